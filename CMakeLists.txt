@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(voxface VERSION 0.1.0 DESCRIPTION "Voice-driven facial animation (Brand & Shan, TR-98-20)" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Release by default: the EM and trajectory benchmarks are meaningless unoptimised.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(VOX_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(VOX_BUILD_BENCHMARKS "Build the Google Benchmark binaries in bench/" ${PROJECT_IS_TOP_LEVEL})
+option(VOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(VOX_SANITIZE_ADDRESS "Build with AddressSanitizer" OFF)
+option(VOX_SANITIZE_UNDEFINED "Build with UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VOX_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
+if(VOX_SANITIZE_ADDRESS)
+  add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
+if(VOX_SANITIZE_UNDEFINED)
+  add_compile_options(-fsanitize=undefined)
+  add_link_options(-fsanitize=undefined)
+endif()
+
+# Every dependency is a Debian package (scripts/install-deps); nothing is downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)            # header-only parts: Boost.Math lambert_w0 / lambert_wm1
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect video)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale libswresample)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
+
+# Where the shared reference data lives in CI and developer checkouts (absent in a user's clone).
+set(VOX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ reference data")
+
+include(cmake/VoxStage.cmake)
+add_subdirectory(src)
+add_subdirectory(tools/voxface)
+
+if(VOX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(VOX_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# bench/bench_STAGE*.cpp -> one Google Benchmark binary each, linked to vox::STAGE.
+# Run them with one thread (they are single-threaded) and record results in RESULTS.md.
+file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${benches})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "^bench_([a-z]+).*$" "\\1" stage ${name})
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE vox::${stage} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE VOX_SHARED_DIR="${VOX_SHARED_DIR}")
+endforeach()

@@ -1,0 +1,40 @@
+# vox_stage(NAME DEPS ...): one static library per pipeline stage, built from every .cpp in
+# src/NAME/, so a new source file needs no CMake edit. Headers are included as "stage/file.h"
+# relative to src/. DEPS lists only the stages (and packages) this stage really uses.
+function(vox_stage name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(vox_${name} STATIC ${srcs})
+    set(vis PUBLIC)
+  else()
+    add_library(vox_${name} INTERFACE)
+    set(vis INTERFACE)
+  endif()
+  target_include_directories(vox_${name} ${vis} ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(vox_${name} ${vis} ${ARG_DEPS})
+  target_compile_definitions(vox_${name} ${vis} VOX_VERSION="${PROJECT_VERSION}")
+  add_library(vox::${name} ALIAS vox_${name})
+endfunction()
+
+# vox_test_suite(STAGE LIBS ...): tests/STAGE/*_test.cpp become one GoogleTest binary,
+# vox_STAGE_tests, whose cases CTest discovers. Tests that read ../shared name "Shared" in
+# their suite and skip with a message when it is absent.
+function(vox_test_suite stage)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_util.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(vox_${stage}_tests ${srcs})
+  target_include_directories(vox_${stage}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(vox_${stage}_tests PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(vox_${stage}_tests PRIVATE
+    VOX_SHARED_DIR="${VOX_SHARED_DIR}"
+    VOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VOX_CLI_PATH="$<TARGET_FILE:voxface>")
+  add_dependencies(vox_${stage}_tests voxface)
+  gtest_discover_tests(vox_${stage}_tests
+    PROPERTIES LABELS ${stage}
+    DISCOVERY_TIMEOUT 60)
+endfunction()

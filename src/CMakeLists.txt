@@ -1,0 +1,11 @@
+# Pipeline stages, lowest first; each links only the stages below it that it uses.
+vox_stage(core   DEPS Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+vox_stage(audio  DEPS vox::core PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::FFMPEG)
+vox_stage(video  DEPS vox::core PkgConfig::FFMPEG ${OpenCV_LIBS})
+vox_stage(track  DEPS vox::core vox::video ${OpenCV_LIBS})
+vox_stage(hmm    DEPS vox::core Boost::headers)
+vox_stage(face   DEPS vox::core vox::track)
+vox_stage(synth  DEPS vox::core vox::hmm)
+vox_stage(model  DEPS vox::core vox::hmm vox::face vox::audio)
+vox_stage(render DEPS vox::core vox::audio vox::video ${OpenCV_LIBS} PkgConfig::FFMPEG)
+vox_stage(eval   DEPS vox::core vox::hmm vox::synth vox::render)

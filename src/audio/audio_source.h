@@ -1,0 +1,42 @@
+// Audio input as a pull stream of mono float samples at the analysis rate, so that an hour of
+// audio never has to sit in memory (issue: peak memory for a one-hour file at most 200 MB).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace vox::audio {
+
+struct OpenAudioOptions {
+  // Rate every source is resampled to (soxr). 16 kHz: the rastamat / speech-recognition
+  // convention, and it keeps the 3-8 kHz sonorant band below Nyquist.
+  int target_rate = 16000;
+  // Sample rate of raw PCM read from standard input ("-"); 0 means "not given" (an error for "-").
+  int raw_rate = 0;
+  // Channel count of raw PCM on standard input (interleaved signed 16-bit little-endian).
+  int raw_channels = 1;
+};
+
+// A decoded, downmixed, resampled stream. Not thread-safe; one reader at a time.
+class AudioSource {
+ public:
+  virtual ~AudioSource() = default;
+  // Rate of the samples Read() returns (== OpenAudioOptions::target_rate).
+  virtual int sample_rate() const = 0;
+  // Rate and channel count of the file before downmix and resampling, for reports.
+  virtual int source_rate() const = 0;
+  virtual int source_channels() const = 0;
+  // Name used in error messages (the path, or "<stdin>").
+  virtual const std::string& name() const = 0;
+  // Fills up to `max_samples` mono samples in [-1, 1] (full scale = 1.0); returns how many were
+  // written, 0 only at the end of the stream. Throws vox::Error naming the file on corrupt data.
+  virtual std::size_t Read(float* out, std::size_t max_samples) = 0;
+};
+
+// Opens any supported input: WAV/FLAC/Ogg/MP3 (libsndfile), the audio track of a video or other
+// container (FFmpeg), or "-" for raw PCM on stdin. Throws vox::Error naming `path` on a missing,
+// empty, unreadable or audio-less file.
+std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioOptions& options);
+
+}  // namespace vox::audio

@@ -1,0 +1,30 @@
+// Brand's entropic MAP estimate of a multinomial (algorithms.md §1.1-1.6):
+//   theta* = argmax_theta  sum_i omega_i log theta_i - Z * H(theta),  sum theta = 1,
+// solved in closed form through the Lambert W function (eq. 2 of §1.2) with a safeguarded
+// root finder for the Lagrange multiplier lambda (§1.4).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace vox::hmm {
+
+struct EntropicMapResult {
+  Eigen::VectorXd theta;   // the estimate; sums to 1; theta_i = 0 exactly where omega_i = 0 and Z > 0
+  double lambda = 0.0;     // Lagrange multiplier at the solution
+  int w0_cell = -1;        // index of the one cell on the W_0 branch, or -1 if all are on W_{-1}
+  int iterations = 0;      // root-finder iterations used
+  double residual = 0.0;   // max_i |omega_i/theta_i + Z(log theta_i + 1) + lambda| over live cells
+};
+
+// omega: evidence (expected counts), all >= 0 and finite, not all zero. Z: prior weight
+// (Z = 1 Brand's entropic prior, Z = 0 maximum likelihood, Z < 0 maximum-entropy bias).
+// Throws vox::Error on invalid evidence.
+EntropicMapResult EntropicMap(const Eigen::VectorXd& omega, double z);
+
+// Lambert W on both real branches, with the log form for arguments that underflow (§1.5).
+double LambertW0(double x);
+double LambertWm1(double x);
+// W_{-1}(-exp(x)) for any x <= -1, computed without forming exp(x) (Brand NC 1999 eqs. 38-39).
+double LambertWm1OfNegExp(double x);
+
+}  // namespace vox::hmm

@@ -1,0 +1,47 @@
+// Video input with exact frame timestamps (FFmpeg's libraries), one decoded frame at a time.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace vox::video {
+
+struct Rational {
+  int64_t num = 0;
+  int64_t den = 1;
+  double value() const { return den ? static_cast<double>(num) / static_cast<double>(den) : 0.0; }
+};
+
+struct VideoInfo {
+  int width = 0;
+  int height = 0;
+  Rational fps;              // nominal frame rate, e.g. 25/1 or 30000/1001
+  int64_t frame_count = -1;  // from the container; -1 when unknown
+  double duration_s = 0.0;
+  bool has_audio = false;
+};
+
+struct VideoFrame {
+  int64_t index = 0;   // 0-based decode order after sorting by presentation time
+  double time_s = 0;   // presentation time of the frame, seconds from the stream start
+  cv::Mat bgr;         // 8-bit, 3 channels
+  cv::Mat gray;        // 8-bit, 1 channel
+};
+
+class VideoReader {
+ public:
+  virtual ~VideoReader() = default;
+  virtual const VideoInfo& info() const = 0;
+  virtual const std::string& name() const = 0;
+  // Decodes the next frame into `frame`; false at the end. Throws vox::Error on corrupt data
+  // that FFmpeg cannot get past.
+  virtual bool Next(VideoFrame* frame) = 0;
+};
+
+// Throws vox::Error naming `path` when it is missing, unreadable, or has no video stream.
+std::unique_ptr<VideoReader> OpenVideo(const std::string& path);
+
+}  // namespace vox::video
