@@ -8,9 +8,15 @@
 namespace vox::hmm {
 
 // `gradient(i)` = dlogP(X|theta)/dtheta_i evaluated at the current theta (for a transition
-// a_jk that is xi_jk / a_jk from the E-step at these parameters). Sets trimmed entries to exactly
-// 0 and renormalises the row; never trims the last live entry; Z <= 0 trims nothing.
-// Returns the number of entries trimmed.
+// a_jk that is xi_jk / a_jk from the E-step at these parameters, §1.7 — not at the M-step's new
+// theta, where the test degenerates to all-or-none). Sets trimmed entries to exactly 0 and, if
+// anything was trimmed, renormalises the row; Z <= 0 trims nothing (no prior gain to win).
+// Entries already 0 are ignored (their gradient may be anything, even NaN).
+// Never trims the last live entry: if every live entry qualifies, the one whose deletion gains
+// least, theta_i * (-Z log theta_i - gradient_i), survives (lowest index on ties).
+// The test is evaluated as Z log theta_i + gradient_i < 0, so no exp() can overflow.
+// Returns the number of entries trimmed. Throws vox::Error on a size mismatch, a negative or
+// non-finite theta, or a NaN gradient on a live entry.
 int TrimParameters(Eigen::Ref<Eigen::VectorXd> theta, const Eigen::VectorXd& gradient, double z);
 
 }  // namespace vox::hmm
