@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(audio)
+add_subdirectory(audio_decode)
 add_subdirectory(video)
 add_subdirectory(track)
 add_subdirectory(hmm)

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace vox::audio {
 
@@ -16,6 +18,9 @@ struct OpenAudioOptions {
   int raw_rate = 0;
   // Channel count of raw PCM on standard input (interleaved signed 16-bit little-endian).
   int raw_channels = 1;
+
+  // Throws vox::Error for a target rate outside 4..384 kHz or a negative/absurd raw format.
+  void Validate() const;
 };
 
 // A decoded, downmixed, resampled stream. Not thread-safe; one reader at a time.
@@ -30,13 +35,29 @@ class AudioSource {
   // Name used in error messages (the path, or "<stdin>").
   virtual const std::string& name() const = 0;
   // Fills up to `max_samples` mono samples in [-1, 1] (full scale = 1.0); returns how many were
-  // written, 0 only at the end of the stream. Throws vox::Error naming the file on corrupt data.
+  // written, 0 only at the end of the stream. Throws vox::Error naming the file on corrupt data
+  // or a NaN/Inf sample. Channels are averaged; samples beyond full scale (float files, or
+  // resampler overshoot on clipped audio) are clamped to +-1; DC is kept. A file resampled
+  // from rate r with n frames yields round(n * target_rate / r) samples (within a sample).
   virtual std::size_t Read(float* out, std::size_t max_samples) = 0;
 };
 
 // Opens any supported input: WAV/FLAC/Ogg/MP3 (libsndfile), the audio track of a video or other
 // container (FFmpeg), or "-" for raw PCM on stdin. Throws vox::Error naming `path` on a missing,
-// empty, unreadable or audio-less file.
+// empty, unreadable or audio-less file. A valid file with zero frames (a header and no data)
+// opens fine and Read() returns 0 at once: it is a well-formed empty recording, and the caller
+// decides whether "no audio" is an error for its purpose.
+// Dispatch: known container extensions (.mpg .mp4 .mov .mkv ...) go to FFmpeg; everything else
+// tries libsndfile first and FFmpeg second, and the error quotes both when neither reads it.
 std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioOptions& options);
+
+// Raw interleaved signed 16-bit little-endian PCM from `stream` (not owned) at
+// options.raw_rate / raw_channels; what OpenAudio("-") uses on stdin. `name` is for errors.
+std::unique_ptr<AudioSource> OpenRawPcm(std::FILE* stream, const std::string& name,
+                                        const OpenAudioOptions& options);
+
+// Reads `source` to the end. For clips (a 3 s GRID sentence is 48000 floats); stream long
+// inputs with Read() instead.
+std::vector<float> ReadAllSamples(AudioSource& source);
 
 }  // namespace vox::audio

@@ -1,0 +1,98 @@
+#include "audio/decode_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "audio/downmix.h"
+#include "audio/resampler.h"
+#include "core/error.h"
+
+namespace vox::audio {
+namespace {
+
+class DecodedSource final : public AudioSource {
+ public:
+  DecodedSource(std::unique_ptr<FrameDecoder> decoder, std::string name, int target_rate)
+      : decoder_(std::move(decoder)),
+        name_(std::move(name)),
+        target_rate_(target_rate),
+        resampler_(decoder_->rate(), target_rate),
+        frames_(kDecodeBlockFrames * static_cast<std::size_t>(decoder_->channels())) {}
+
+  int sample_rate() const override { return target_rate_; }
+  int source_rate() const override { return decoder_->rate(); }
+  int source_channels() const override { return decoder_->channels(); }
+  const std::string& name() const override { return name_; }
+
+  std::size_t Read(float* out, std::size_t max_samples) override {
+    std::size_t written = 0;
+    while (written < max_samples) {
+      if (pos_ < ready_.size()) {
+        const std::size_t n = std::min(max_samples - written, ready_.size() - pos_);
+        std::copy_n(ready_.begin() + static_cast<std::ptrdiff_t>(pos_), n, out + written);
+        pos_ += n;
+        written += n;
+        continue;
+      }
+      if (finished_) break;
+      Refill();
+    }
+    return written;
+  }
+
+ private:
+  // Decodes one block into ready_ (possibly empty while soxr primes its filter).
+  void Refill() {
+    ready_.clear();
+    pos_ = 0;
+    const std::size_t n = decoder_->ReadFrames(frames_.data(), kDecodeBlockFrames);
+    if (n == 0) {
+      resampler_.Flush(ready_);
+      finished_ = true;
+    } else {
+      VOX_ASSERT(n <= kDecodeBlockFrames);
+      // In place: the mono write index never overtakes the interleaved read index.
+      DownmixToMono(frames_.data(), n, decoder_->channels(), frames_.data());
+      for (std::size_t i = 0; i < n; ++i) {
+        // Float WAV/FLAC can carry NaN or Inf; one would poison every feature downstream.
+        if (!std::isfinite(frames_[i]))
+          Fail("{}: non-finite sample at {:.3f} s", name_,
+               static_cast<double>(frames_decoded_ + i) / decoder_->rate());
+      }
+      frames_decoded_ += n;
+      resampler_.Process(frames_.data(), n, ready_);
+    }
+    // The interface promises [-1, 1]: float files may exceed full scale, and resampling a
+    // clipped waveform overshoots it by a few percent (Gibbs). Clamp rather than rescale, so
+    // unclipped audio keeps its level.
+    for (float& x : ready_) x = std::clamp(x, -1.0f, 1.0f);
+  }
+
+  std::unique_ptr<FrameDecoder> decoder_;
+  std::string name_;
+  int target_rate_;
+  Resampler resampler_;
+  std::vector<float> frames_;  // one block, interleaved, downmixed in place
+  std::vector<float> ready_;   // resampled output not yet returned
+  std::size_t pos_ = 0;
+  std::size_t frames_decoded_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<AudioSource> MakeDecodedSource(std::unique_ptr<FrameDecoder> decoder,
+                                               std::string name,
+                                               const OpenAudioOptions& options) {
+  VOX_ASSERT(decoder != nullptr);
+  if (decoder->rate() <= 0 || decoder->channels() <= 0)
+    Fail("{}: invalid stream ({} Hz, {} channels)", name, decoder->rate(), decoder->channels());
+  const std::string context = name;  // `name` moves into the source below
+  return WithContext(context, [&] {
+    return std::unique_ptr<AudioSource>(
+        new DecodedSource(std::move(decoder), std::move(name), options.target_rate));
+  });
+}
+
+}  // namespace vox::audio

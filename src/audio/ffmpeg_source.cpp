@@ -1,0 +1,193 @@
+#include "audio/ffmpeg_source.h"
+
+#include <algorithm>
+#include <vector>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/channel_layout.h>
+#include <libavutil/error.h>
+#include <libswresample/swresample.h>
+}
+
+#include "core/error.h"
+#include "core/log.h"
+
+namespace vox::audio {
+namespace {
+
+std::string AvError(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+
+struct FormatCloser { void operator()(AVFormatContext* f) const { avformat_close_input(&f); } };
+struct CodecFreer { void operator()(AVCodecContext* c) const { avcodec_free_context(&c); } };
+struct PacketFreer { void operator()(AVPacket* p) const { av_packet_free(&p); } };
+struct FrameFreer { void operator()(AVFrame* f) const { av_frame_free(&f); } };
+struct SwrFreer { void operator()(SwrContext* s) const { swr_free(&s); } };
+
+class FfmpegDecoder final : public FrameDecoder {
+ public:
+  explicit FfmpegDecoder(std::string path) : path_(std::move(path)) {}
+  ~FfmpegDecoder() override {
+    if (corrupt_packets_ > 0)
+      LogInfo("{}: skipped {} undecodable audio packet(s)", path_, corrupt_packets_);
+  }
+
+  void Open() {
+    // The "file:" prefix pins the file protocol, so a name with a colon is never taken for a
+    // URL and FFmpeg never opens the network on our behalf.
+    AVFormatContext* raw = nullptr;
+    const std::string url = "file:" + path_;
+    if (int rc = avformat_open_input(&raw, url.c_str(), nullptr, nullptr); rc < 0)
+      Fail("{}: not a readable audio or video file ({})", path_, AvError(rc));
+    format_.reset(raw);
+    if (int rc = avformat_find_stream_info(format_.get(), nullptr); rc < 0)
+      Fail("{}: cannot read stream info ({})", path_, AvError(rc));
+    const AVCodec* codec = nullptr;
+    stream_ = av_find_best_stream(format_.get(), AVMEDIA_TYPE_AUDIO, -1, -1, &codec, 0);
+    if (stream_ == AVERROR_STREAM_NOT_FOUND) Fail("{}: no audio track", path_);
+    if (stream_ == AVERROR_DECODER_NOT_FOUND || (stream_ >= 0 && codec == nullptr))
+      Fail("{}: no decoder installed for its audio codec", path_);
+    if (stream_ < 0) Fail("{}: cannot select an audio track ({})", path_, AvError(stream_));
+    const AVCodecParameters* par = format_->streams[stream_]->codecpar;
+    // Demux only the audio: skipping the video packets roughly halves the work on GRID clips.
+    for (unsigned i = 0; i < format_->nb_streams; ++i)
+      if (static_cast<int>(i) != stream_) format_->streams[i]->discard = AVDISCARD_ALL;
+    codec_.reset(avcodec_alloc_context3(codec));
+    if (!codec_) Fail("{}: out of memory allocating a decoder", path_);
+    if (int rc = avcodec_parameters_to_context(codec_.get(), par); rc < 0)
+      Fail("{}: bad audio parameters ({})", path_, AvError(rc));
+    codec_->thread_count = 1;  // single-threaded library; audio decoders gain nothing anyway
+    if (int rc = avcodec_open2(codec_.get(), codec, nullptr); rc < 0)
+      Fail("{}: cannot open the {} decoder ({})", path_, codec->name, AvError(rc));
+    rate_ = codec_->sample_rate;
+    channels_ = codec_->ch_layout.nb_channels;
+    if (rate_ <= 0 || channels_ <= 0)
+      Fail("{}: audio track has no sample rate or channels ({} Hz, {} ch)", path_, rate_,
+           channels_);
+    packet_.reset(av_packet_alloc());
+    frame_.reset(av_frame_alloc());
+    if (!packet_ || !frame_) Fail("{}: out of memory allocating FFmpeg buffers", path_);
+  }
+
+  int rate() const override { return rate_; }
+  int channels() const override { return channels_; }
+
+  std::size_t ReadFrames(float* interleaved, std::size_t max_frames) override {
+    while (pos_ == pending_.size()) {
+      if (!DecodeFrame()) return 0;
+    }
+    const std::size_t ch = static_cast<std::size_t>(channels_);
+    const std::size_t frames = std::min(max_frames, (pending_.size() - pos_) / ch);
+    std::copy_n(pending_.begin() + static_cast<std::ptrdiff_t>(pos_), frames * ch, interleaved);
+    pos_ += frames * ch;
+    return frames;
+  }
+
+ private:
+  // Decodes the next audio frame into pending_ (interleaved float); false at end of stream.
+  bool DecodeFrame() {
+    while (true) {
+      const int rc = avcodec_receive_frame(codec_.get(), frame_.get());
+      if (rc == 0) {
+        Convert();
+        av_frame_unref(frame_.get());
+        return true;
+      }
+      if (rc == AVERROR_EOF) return false;
+      if (rc == AVERROR_INVALIDDATA) {  // see FeedPacket: skip a damaged frame
+        ++corrupt_packets_;
+        continue;
+      }
+      if (rc != AVERROR(EAGAIN)) Fail("{}: audio decode failed ({})", path_, AvError(rc));
+      FeedPacket();
+    }
+  }
+
+  void FeedPacket() {
+    if (draining_) Fail("{}: decoder stalled while draining", path_);
+    while (true) {
+      const int rc = av_read_frame(format_.get(), packet_.get());
+      if (rc == AVERROR_EOF) {
+        draining_ = true;
+        avcodec_send_packet(codec_.get(), nullptr);  // flush: the decoder returns its tail
+        return;
+      }
+      if (rc < 0) Fail("{}: read failed ({})", path_, AvError(rc));
+      const bool ours = packet_->stream_index == stream_;
+      const int sent = ours ? avcodec_send_packet(codec_.get(), packet_.get()) : 0;
+      av_packet_unref(packet_.get());
+      if (!ours) continue;
+      // A damaged packet (a bit error in a broadcast capture) costs one frame; players skip it
+      // and so do we, reporting the count once when the file is closed.
+      if (sent == AVERROR_INVALIDDATA) {
+        ++corrupt_packets_;
+        continue;
+      }
+      if (sent < 0) Fail("{}: audio decode failed ({})", path_, AvError(sent));
+      return;
+    }
+  }
+
+  // Converts frame_ to interleaved float at its own rate and layout; swresample handles every
+  // FFmpeg sample format (planar or not, 8- to 64-bit).
+  void Convert() {
+    const AVFrame& f = *frame_;
+    if (f.sample_rate != rate_ || f.ch_layout.nb_channels != channels_)
+      Fail("{}: audio format changes mid-stream ({} Hz {} ch -> {} Hz {} ch), unsupported",
+           path_, rate_, channels_, f.sample_rate, f.ch_layout.nb_channels);
+    if (!swr_ || f.format != swr_format_) {
+      AVChannelLayout layout{};
+      av_channel_layout_copy(&layout, &f.ch_layout);
+      if (layout.order == AV_CHANNEL_ORDER_UNSPEC) {
+        av_channel_layout_uninit(&layout);
+        av_channel_layout_default(&layout, channels_);
+      }
+      SwrContext* raw = nullptr;
+      const int rc = swr_alloc_set_opts2(&raw, &layout, AV_SAMPLE_FMT_FLT, rate_, &layout,
+                                         static_cast<AVSampleFormat>(f.format), rate_, 0,
+                                         nullptr);
+      av_channel_layout_uninit(&layout);
+      swr_.reset(raw);
+      if (rc < 0 || swr_init(swr_.get()) < 0)
+        Fail("{}: cannot convert FFmpeg sample format {}", path_, f.format);
+      swr_format_ = f.format;
+    }
+    pending_.resize(static_cast<std::size_t>(f.nb_samples) * static_cast<std::size_t>(channels_));
+    pos_ = 0;
+    auto* out = reinterpret_cast<uint8_t*>(pending_.data());
+    const int got = swr_convert(swr_.get(), &out, f.nb_samples,
+                                const_cast<const uint8_t**>(f.extended_data), f.nb_samples);
+    if (got < 0) Fail("{}: sample conversion failed ({})", path_, AvError(got));
+    pending_.resize(static_cast<std::size_t>(got) * static_cast<std::size_t>(channels_));
+  }
+
+  std::string path_;
+  std::unique_ptr<AVFormatContext, FormatCloser> format_;
+  std::unique_ptr<AVCodecContext, CodecFreer> codec_;
+  std::unique_ptr<AVPacket, PacketFreer> packet_;
+  std::unique_ptr<AVFrame, FrameFreer> frame_;
+  std::unique_ptr<SwrContext, SwrFreer> swr_;
+  int swr_format_ = -1;
+  int stream_ = -1;
+  int rate_ = 0;
+  int channels_ = 0;
+  std::vector<float> pending_;  // one decoded frame (1152 samples for Layer II, 1024 for AAC)
+  std::size_t pos_ = 0;
+  bool draining_ = false;
+  int corrupt_packets_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameDecoder> OpenFfmpegDecoder(const std::string& path) {
+  auto decoder = std::make_unique<FfmpegDecoder>(path);
+  decoder->Open();
+  return decoder;
+}
+
+}  // namespace vox::audio

@@ -1,0 +1,106 @@
+// OpenAudio: validates the path, picks a decoder (libsndfile first for audio files, FFmpeg for
+// containers and as the fallback, raw PCM for "-") and wraps it in the shared downmix/resample
+// pipeline.
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <string_view>
+#include <system_error>
+
+#include "audio/audio_source.h"
+#include "audio/decode_pipeline.h"
+#include "audio/ffmpeg_source.h"
+#include "audio/raw_pcm_source.h"
+#include "audio/sndfile_source.h"
+#include "core/error.h"
+
+namespace vox::audio {
+namespace {
+
+// Containers that hold video (or audio codecs libsndfile lacks) go straight to FFmpeg:
+// libsndfile cannot demux them, and its MP3 sniffer must not get a chance to lock onto an
+// MPEG frame sync inside a program stream.
+constexpr std::array<std::string_view, 16> kContainerExtensions = {
+    ".mpg", ".mpeg", ".mp4", ".m4a", ".m4v", ".mov", ".mkv", ".webm",
+    ".avi", ".ts",   ".mts", ".flv", ".3gp", ".wmv", ".wma", ".aac"};
+
+bool IsContainer(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return std::find(kContainerExtensions.begin(), kContainerExtensions.end(), ext) !=
+         kContainerExtensions.end();
+}
+
+// Checks the cheap things first so the user sees "no such file" rather than a decoder's guess.
+void CheckReadableFile(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) Fail("{}: no such file", path);
+  if (std::filesystem::is_directory(status)) Fail("{}: is a directory, not an audio file", path);
+  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) == 0 &&
+      !ec)
+    Fail("{}: file is empty", path);
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) Fail("{}: cannot open for reading", path);
+  std::fclose(f);
+}
+
+std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
+  if (IsContainer(path)) return OpenFfmpegDecoder(path);
+  std::string sndfile_why;
+  if (auto decoder = OpenSndfileDecoder(path, sndfile_why)) return decoder;
+  // libsndfile does not know the format: let FFmpeg try (AC-3, WavPack, odd WAV codecs, ...).
+  // If it fails too, report both verdicts in one line.
+  try {
+    return OpenFfmpegDecoder(path);
+  } catch (const Error& ffmpeg_error) {
+    std::string ffmpeg_why = ffmpeg_error.what();
+    if (ffmpeg_why.rfind(path + ": ", 0) == 0) ffmpeg_why.erase(0, path.size() + 2);
+    Fail("{}: not a supported audio file (libsndfile: {}; FFmpeg: {})", path, sndfile_why,
+         ffmpeg_why);
+  }
+}
+
+}  // namespace
+
+void OpenAudioOptions::Validate() const {
+  // 4 kHz is the lowest rate that still carries the first two formants (TR-98-20 §3 features);
+  // 384 kHz is the highest any converter produces. Outside that range it is a typo.
+  if (target_rate < 4000 || target_rate > 384000)
+    Fail("audio: target_rate {} Hz is outside 4000..384000", target_rate);
+  if (raw_rate < 0 || raw_rate > 384000)
+    Fail("audio: raw_rate {} Hz is outside 1..384000 (0 = not given)", raw_rate);
+  if (raw_channels < 1 || raw_channels > 64)
+    Fail("audio: raw_channels {} is outside 1..64", raw_channels);
+}
+
+std::unique_ptr<AudioSource> OpenRawPcm(std::FILE* stream, const std::string& name,
+                                        const OpenAudioOptions& options) {
+  options.Validate();
+  return MakeDecodedSource(OpenRawPcmDecoder(stream, name, options.raw_rate, options.raw_channels),
+                           name, options);
+}
+
+std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioOptions& options) {
+  options.Validate();
+  if (path == "-") return OpenRawPcm(stdin, "<stdin>", options);
+  CheckReadableFile(path);
+  return MakeDecodedSource(OpenFileDecoder(path), path, options);
+}
+
+std::vector<float> ReadAllSamples(AudioSource& source) {
+  std::vector<float> samples;
+  constexpr std::size_t kChunk = 16384;  // 1 s at 16 kHz per call; the vector grows geometrically
+  std::size_t got = 0;
+  do {
+    samples.resize(samples.size() + kChunk);
+    got = source.Read(samples.data() + samples.size() - kChunk, kChunk);
+    samples.resize(samples.size() - kChunk + got);
+  } while (got > 0);
+  return samples;
+}
+
+}  // namespace vox::audio

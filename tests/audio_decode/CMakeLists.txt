@@ -1,0 +1,1 @@
+vox_test_suite(audio_decode LIBS vox::audio)
