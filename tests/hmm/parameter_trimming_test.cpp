@@ -77,10 +77,11 @@ TEST(TrimParameters, TinyEntryDecidedWithoutUnderflow) {
 }
 
 TEST(TrimParameters, AllOrNoneAtEntropicFixedPoint) {
-  // §1.7: with gradient omega/theta at theta = MAP(omega), the test reduces to 1 + lambda/Z > 0.
+  // §1.7: with gradient omega/theta at theta = MAP(omega), the test reduces to 1 + lambda/Z > 0
+  // (Z H(theta) > sum omega): the 8-cell row has 1 + lambda/Z = 0.365, the others are negative.
   int all = 0, none = 0;
   for (const auto& [omega, z] : {std::pair{V({4, 2, 1, 0.5, 0.1}), 1.0},
-                                 std::pair{V({0.05, 0.02, 0.01}), 1.0},
+                                 std::pair{V({0.3, 0.33, 0.36, 0.39, 0.42, 0.45, 0.48, 0.51}), 2.0},
                                  std::pair{V({0.5, 0.3, 0.2}), 2.0}}) {
     const EntropicMapResult map = EntropicMap(omega, z);
     Eigen::VectorXd theta = map.theta;
