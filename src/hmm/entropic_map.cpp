@@ -171,7 +171,9 @@ EntropicMapResult EntropicMap(const Eigen::VectorXd& omega, double z) {
         const double lo = -3.0;  // theta_top(-3) = exp(w + 2) >= e > 1: S - 1 > 0 with margin
         const double f_lo = Evaluate(c, lo, out.theta, &df);
         ++out.iterations;
-        mu = SolveBracketed(c, lo, f_lo, mu_star, start, out.theta, &out.iterations);
+        // The top cell takes most of the mass: theta_top ~ 1 gives w_top ~ -r_top and, from
+        // log theta = w - 1 - mu, mu ~ -1 - r_top (the identity-(3) start is poor here).
+        mu = SolveBracketed(c, lo, f_lo, mu_star, -1.0 - c.r(top), out.theta, &out.iterations);
       }
     } else {
       // Z < 0: S decreasing in mu; by identity (3) with 0 <= H <= log K the root lies in
