@@ -38,10 +38,28 @@ class VideoReader {
   virtual const std::string& name() const = 0;
   // Decodes the next frame into `frame`; false at the end. Throws vox::Error on corrupt data
   // that FFmpeg cannot get past.
+  //
+  // frame->bgr and frame->gray are refilled in place when the caller holds the only reference to
+  // them and their size matches, so a loop over one VideoFrame allocates nothing; a Mat the caller
+  // kept a copy of (shared refcount) is replaced by a new one instead of being overwritten.
+  //
+  // Damaged input: packets the decoder rejects are skipped and counted (errors()); a file that
+  // ends early (truncated) yields every frame before the damage and then returns false. Only when
+  // the stream ends with errors and no frame ever decoded does Next throw.
   virtual bool Next(VideoFrame* frame) = 0;
+  // Number of packets that could not be read or decoded so far (0 for a clean file).
+  virtual int64_t errors() const { return 0; }
+};
+
+struct VideoReaderOptions {
+  // Decoder threads; 0 lets FFmpeg pick one per core. 1 by default: GRID-sized frames (360x288)
+  // decode at thousands of frames/s on one core, and the tracker after us is the real cost.
+  int threads = 1;
+  void Validate() const;
 };
 
 // Throws vox::Error naming `path` when it is missing, unreadable, or has no video stream.
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path);
+std::unique_ptr<VideoReader> OpenVideo(const std::string& path, const VideoReaderOptions& options);
 
 }  // namespace vox::video

@@ -1,0 +1,235 @@
+#include "video/video_reader.h"
+
+#include <climits>
+#include <cmath>
+#include <filesystem>
+#include <string_view>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "video/ffmpeg_util.h"
+
+namespace vox::video {
+
+void VideoReaderOptions::Validate() const {
+  if (threads < 0) Fail("video reader: threads must be >= 0 (0 = one per core), got {}", threads);
+}
+
+namespace {
+
+// A cover image in an audio file is a one-frame "video" stream; it is not a video.
+int FindVideoStream(AVFormatContext* format) {
+  int best = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  auto usable = [&](int i) {
+    return i >= 0 && !(format->streams[i]->disposition & AV_DISPOSITION_ATTACHED_PIC);
+  };
+  if (usable(best)) return best;
+  for (unsigned i = 0; i < format->nb_streams; ++i)
+    if (format->streams[i]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO && usable(static_cast<int>(i)))
+      return static_cast<int>(i);
+  return -1;
+}
+
+// swscale wants the range as a flag, not as the deprecated full-range "J" pixel formats.
+AVPixelFormat WithoutJpegRange(AVPixelFormat f, bool* full_range) {
+  switch (f) {
+    case AV_PIX_FMT_YUVJ420P: *full_range = true; return AV_PIX_FMT_YUV420P;
+    case AV_PIX_FMT_YUVJ422P: *full_range = true; return AV_PIX_FMT_YUV422P;
+    case AV_PIX_FMT_YUVJ444P: *full_range = true; return AV_PIX_FMT_YUV444P;
+    case AV_PIX_FMT_YUVJ440P: *full_range = true; return AV_PIX_FMT_YUV440P;
+    default: return f;
+  }
+}
+
+// Reuses `m` only if nobody else holds it, so a frame the caller kept is never overwritten.
+void PrepareMat(cv::Mat* m, int rows, int cols, int type) {
+  bool reusable = m->u != nullptr && m->u->refcount == 1 && !m->isSubmatrix() && m->rows == rows &&
+                  m->cols == cols && m->type() == type;
+  if (!reusable) *m = cv::Mat(rows, cols, type);
+}
+
+class FfmpegVideoReader final : public VideoReader {
+ public:
+  FfmpegVideoReader(std::string path, const VideoReaderOptions& options) : path_(std::move(path)) {
+    options.Validate();
+    SetFfmpegLogLevel();
+    std::error_code ec;
+    if (!std::filesystem::exists(path_, ec)) Fail("{}: no such file", path_);
+    if (std::filesystem::is_directory(path_, ec)) Fail("{}: is a folder, not a video", path_);
+    AVFormatContext* raw = nullptr;
+    if (int rc = avformat_open_input(&raw, path_.c_str(), nullptr, nullptr); rc < 0)
+      Fail("{}: not a readable video ({})", path_, AvErrorText(rc));
+    format_.reset(raw);
+    // FFmpeg's "tty" demuxer shows any .txt file as ANSI art; a text file is not a video.
+    if (std::string_view(format_->iformat->name) == "tty")
+      Fail("{}: looks like a text file, not a video", path_);
+    if (int rc = avformat_find_stream_info(format_.get(), nullptr); rc < 0)
+      Fail("{}: cannot read stream information ({})", path_, AvErrorText(rc));
+    stream_index_ = FindVideoStream(format_.get());
+    if (stream_index_ < 0) Fail("{}: has no video stream", path_);
+    stream_ = format_->streams[stream_index_];
+    for (unsigned i = 0; i < format_->nb_streams; ++i) {
+      if (format_->streams[i]->codecpar->codec_type == AVMEDIA_TYPE_AUDIO) info_.has_audio = true;
+      // Skipping other streams at the demuxer saves parsing audio we never use.
+      if (static_cast<int>(i) != stream_index_) format_->streams[i]->discard = AVDISCARD_ALL;
+    }
+    OpenDecoder(options);
+    FillInfo();
+    packet_.reset(av_packet_alloc());
+    frame_.reset(av_frame_alloc());
+    if (!packet_ || !frame_) Fail("{}: out of memory allocating decoder buffers", path_);
+  }
+
+  const VideoInfo& info() const override { return info_; }
+  const std::string& name() const override { return path_; }
+  int64_t errors() const override { return errors_; }
+
+  bool Next(VideoFrame* out) override {
+    VOX_ASSERT(out != nullptr);
+    while (!finished_) {
+      int rc = avcodec_receive_frame(codec_.get(), frame_.get());
+      if (rc == 0) {
+        Convert(out);
+        av_frame_unref(frame_.get());
+        return true;
+      }
+      if (rc == AVERROR_EOF || (rc == AVERROR(EAGAIN) && draining_)) {
+        finished_ = true;
+        break;
+      }
+      if (rc != AVERROR(EAGAIN)) {
+        ++errors_;  // a damaged picture; the decoder resynchronises at the next one
+        LogDebug("{}: skipping undecodable frame ({})", path_, AvErrorText(rc));
+      }
+      if (!draining_) Feed();
+    }
+    if (decoded_ == 0 && errors_ > 0)
+      Fail("{}: no decodable video frames ({} damaged packets)", path_, errors_);
+    if (errors_ > 0) LogInfo("{}: stopped after {} frames; {} damaged packets", path_, decoded_, errors_);
+    return false;
+  }
+
+ private:
+  void OpenDecoder(const VideoReaderOptions& options) {
+    const AVCodec* decoder = avcodec_find_decoder(stream_->codecpar->codec_id);
+    if (!decoder)
+      Fail("{}: no decoder for video codec {}", path_, avcodec_get_name(stream_->codecpar->codec_id));
+    codec_.reset(avcodec_alloc_context3(decoder));
+    if (!codec_) Fail("{}: out of memory allocating the decoder", path_);
+    if (int rc = avcodec_parameters_to_context(codec_.get(), stream_->codecpar); rc < 0)
+      Fail("{}: bad video codec parameters ({})", path_, AvErrorText(rc));
+    codec_->thread_count = options.threads;
+    codec_->pkt_timebase = stream_->time_base;
+    if (int rc = avcodec_open2(codec_.get(), decoder, nullptr); rc < 0)
+      Fail("{}: cannot open the {} decoder ({})", path_, decoder->name, AvErrorText(rc));
+  }
+
+  void FillInfo() {
+    info_.width = stream_->codecpar->width;
+    info_.height = stream_->codecpar->height;
+    // r_frame_rate / avg_frame_rate as FFmpeg reconciles them; kept exact (30000/1001).
+    AVRational rate = av_guess_frame_rate(format_.get(), stream_, nullptr);
+    if (rate.num > 0 && rate.den > 0) {
+      av_reduce(&rate.num, &rate.den, rate.num, rate.den, INT_MAX);
+      info_.fps = ToRational(rate);
+    }
+    // The step for frames without a timestamp; 25 fps (PAL, GRID) when the rate is unknown.
+    frame_step_s_ = info_.fps.num > 0 ? 1.0 / info_.fps.value() : 0.04;
+    if (stream_->nb_frames > 0) info_.frame_count = stream_->nb_frames;
+    if (stream_->duration != AV_NOPTS_VALUE)
+      info_.duration_s = static_cast<double>(stream_->duration) * av_q2d(stream_->time_base);
+    else if (format_->duration != AV_NOPTS_VALUE)
+      info_.duration_s = static_cast<double>(format_->duration) / AV_TIME_BASE;
+  }
+
+  // Sends the next video packet to the decoder; at the end of the file (or a read error, as in a
+  // truncated file) switches to draining the frames the decoder still holds.
+  void Feed() {
+    while (true) {
+      int rc = av_read_frame(format_.get(), packet_.get());
+      if (rc < 0) {
+        if (rc != AVERROR_EOF) {
+          ++errors_;
+          LogDebug("{}: read error, treating as end of file ({})", path_, AvErrorText(rc));
+        }
+        avcodec_send_packet(codec_.get(), nullptr);
+        draining_ = true;
+        return;
+      }
+      if (packet_->stream_index != stream_index_) {
+        av_packet_unref(packet_.get());
+        continue;
+      }
+      rc = avcodec_send_packet(codec_.get(), packet_.get());
+      av_packet_unref(packet_.get());
+      if (rc < 0 && rc != AVERROR(EAGAIN)) {
+        ++errors_;
+        LogDebug("{}: skipping damaged packet ({})", path_, AvErrorText(rc));
+        continue;
+      }
+      return;
+    }
+  }
+
+  void Convert(VideoFrame* out) {
+    const int w = frame_->width, h = frame_->height;
+    bool full_range = frame_->color_range == AVCOL_RANGE_JPEG;
+    AVPixelFormat src = WithoutJpegRange(static_cast<AVPixelFormat>(frame_->format), &full_range);
+    sws_.reset(sws_getCachedContext(sws_.release(), w, h, src, w, h, AV_PIX_FMT_BGR24,
+                                    SWS_BILINEAR, nullptr, nullptr, nullptr));
+    if (!sws_) Fail("{}: cannot convert pixel format {} to BGR", path_, av_get_pix_fmt_name(src));
+    // Honour the stream's matrix (BT.709 for HD, BT.601 otherwise) and range, as vf_scale does.
+    sws_setColorspaceDetails(sws_.get(), sws_getCoefficients(frame_->colorspace), full_range ? 1 : 0,
+                             sws_getCoefficients(SWS_CS_DEFAULT), 1, 0, 1 << 16, 1 << 16);
+    PrepareMat(&out->bgr, h, w, CV_8UC3);
+    uint8_t* dst[4] = {out->bgr.data, nullptr, nullptr, nullptr};
+    int dst_stride[4] = {static_cast<int>(out->bgr.step[0]), 0, 0, 0};
+    sws_scale(sws_.get(), frame_->data, frame_->linesize, 0, h, dst, dst_stride);
+    PrepareMat(&out->gray, h, w, CV_8UC1);
+    cv::cvtColor(out->bgr, out->gray, cv::COLOR_BGR2GRAY);
+
+    double t = decoded_ == 0 ? 0.0 : last_time_s_ + frame_step_s_;
+    int64_t pts = frame_->best_effort_timestamp;
+    if (pts != AV_NOPTS_VALUE) {
+      if (start_pts_ == AV_NOPTS_VALUE)
+        start_pts_ = stream_->start_time != AV_NOPTS_VALUE ? stream_->start_time : pts;
+      t = static_cast<double>(pts - start_pts_) * av_q2d(stream_->time_base);
+    }
+    // A repeated or missing timestamp would break every consumer that interpolates in time.
+    if (decoded_ > 0 && !(t > last_time_s_)) t = last_time_s_ + frame_step_s_;
+    out->index = decoded_++;
+    out->time_s = t;
+    last_time_s_ = t;
+  }
+
+  std::string path_;
+  VideoInfo info_;
+  InputFormatPtr format_;
+  CodecContextPtr codec_;
+  PacketPtr packet_;
+  FramePtr frame_;
+  SwsPtr sws_;
+  AVStream* stream_ = nullptr;
+  int stream_index_ = -1;
+  int64_t start_pts_ = AV_NOPTS_VALUE;
+  double frame_step_s_ = 0.04;
+  double last_time_s_ = 0.0;
+  int64_t decoded_ = 0;
+  int64_t errors_ = 0;
+  bool draining_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<VideoReader> OpenVideo(const std::string& path) {
+  return OpenVideo(path, VideoReaderOptions{});
+}
+
+std::unique_ptr<VideoReader> OpenVideo(const std::string& path, const VideoReaderOptions& options) {
+  return std::make_unique<FfmpegVideoReader>(path, options);
+}
+
+}  // namespace vox::video
