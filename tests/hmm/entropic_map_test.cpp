@@ -131,7 +131,7 @@ TEST(EntropicMap, IsMaximumOnRandomRows) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::gamma_distribution<double> gamma(1.0);
   int w0_rows = 0;
-  for (double z : {0.5, 1.0, 2.0, 5.0}) {
+  for (double z : {0.5, 1.0, 2.0, 5.0, -1.0}) {  // Z < 0 too: strictly concave, §1.3
     for (int trial = 0; trial < 60; ++trial) {
       const int k = 2 + trial % 7;
       const double scale = std::pow(10.0, -2.0 + 4.0 * unit(rng));  // weak to strong evidence
