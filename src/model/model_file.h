@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include <boost/crc.hpp>
+
 namespace vox::model {
 
 // 8 bytes, NUL-terminated so that `head -c 8` shows the name and no text format starts this way.
@@ -31,13 +33,31 @@ enum class SectionType : std::uint8_t {
   kBytes = 5,      // opaque bytes, e.g. an encoded PNG
 };
 
-// Human-readable type name for error messages ("f64 matrix", "JSON text", ...).
-std::string_view SectionTypeName(SectionType type);
+// Human-readable type name for error messages ("an f64 matrix", "JSON text", ...).
+inline std::string_view SectionTypeName(SectionType type) {
+  switch (type) {
+    case SectionType::kMatrixF64: return "an f64 matrix";
+    case SectionType::kVectorI64: return "an i64 vector";
+    case SectionType::kString: return "a UTF-8 string";
+    case SectionType::kJson: return "JSON text";
+    case SectionType::kBytes: return "raw bytes";
+  }
+  return "an unknown type";
+}
 
-// True when `tag` is one of the SectionType values above.
-bool IsKnownSectionType(std::uint8_t tag);
+// True when `tag` is one of the SectionType values above (an unknown tag means a newer or
+// corrupt file, never a section to skip).
+inline bool IsKnownSectionType(std::uint8_t tag) {
+  return tag >= static_cast<std::uint8_t>(SectionType::kMatrixF64) &&
+         tag <= static_cast<std::uint8_t>(SectionType::kBytes);
+}
 
-// CRC-32 (IEEE 802.3, boost::crc_32_type) of `bytes`.
-std::uint32_t Crc32(std::string_view bytes);
+// CRC-32 (IEEE 802.3, boost::crc_32_type) of `bytes`: catches any single flipped byte and every
+// burst up to 32 bits, which is what a damaged download or disk looks like.
+inline std::uint32_t Crc32(std::string_view bytes) {
+  boost::crc_32_type crc;
+  crc.process_bytes(bytes.data(), bytes.size());
+  return crc.checksum();
+}
 
 }  // namespace vox::model
