@@ -1,0 +1,111 @@
+#include "audio/video_alignment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace vox::audio {
+
+std::string Rational::ToString() const {
+  return den == 1 ? fmt::format("{}", num) : fmt::format("{}/{}", num, den);
+}
+
+Rational Rational::Parse(const std::string& text) {
+  Rational r{0, 1};
+  try {
+    std::size_t used = 0;
+    if (const auto slash = text.find('/'); slash != std::string::npos) {
+      r.num = std::stoll(text.substr(0, slash), &used);
+      if (used != slash) throw std::invalid_argument(text);
+      r.den = std::stoll(text.substr(slash + 1), &used);
+      if (used != text.size() - slash - 1) throw std::invalid_argument(text);
+    } else if (text == "29.97" || text == "23.976" || text == "59.94") {
+      // The NTSC rates are 1000/1001 of 30, 24 and 60; nobody means the decimal literally.
+      r = {text == "29.97" ? 30000 : text == "23.976" ? 24000 : 60000, 1001};
+    } else {
+      const double v = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+      r = {std::llround(v * 1000.0), 1000};
+      if (std::abs(static_cast<double>(r.num) / 1000.0 - v) > 1e-9) throw std::invalid_argument(text);
+    }
+  } catch (const std::logic_error&) {
+    Fail("--fps: '{}' is not a frame rate (use e.g. 25, 30000/1001 or 29.97)", text);
+  }
+  if (r.den <= 0 || r.num <= 0 || r.value() > 1000.0)
+    Fail("--fps: {} is outside (0, 1000] frames per second", text);
+  const std::int64_t g = std::gcd(r.num, r.den);
+  return {r.num / g, r.den / g};
+}
+
+std::int64_t NumVideoFrames(std::int64_t num_samples, int sample_rate, Rational fps) {
+  // round(n * num / (rate * den)) with halves up: floor((2 n num + rate den) / (2 rate den)).
+  VOX_ASSERT(num_samples >= 0 && fps.num > 0 &&
+             num_samples < std::numeric_limits<std::int64_t>::max() / (4 * fps.num));
+  const std::int64_t denom = std::int64_t{2} * sample_rate * fps.den;
+  return (std::int64_t{2} * num_samples * fps.num + denom / 2) / denom;
+}
+
+VideoFrameAligner::VideoFrameAligner(const FrameLayout& layout, Rational fps, int dim,
+                                     int gated_column, std::int64_t max_frames)
+    : layout_(layout), fps_(fps), dim_(dim), gated_(gated_column), max_frames_(max_frames) {
+  // Pending frames overlap one cell at most: hop * fps + 2 of them, plus one spare.
+  const auto pending = static_cast<std::size_t>(
+      std::ceil(static_cast<double>(layout.hop) / layout.sample_rate * fps.value())) + 3;
+  slots_.resize(pending);
+  for (Slot& s : slots_) {
+    s.sum.assign(dim_, 0.0);
+    s.gated_sum.assign(dim_, 0.0);
+  }
+  last_row_.assign(dim_, 0.0);
+  out_.assign(dim_, 0.0);
+}
+
+void VideoFrameAligner::EmitFrame(std::int64_t t, const Emit& emit) {
+  Slot& s = SlotFor(t);
+  if (s.weight > 0.0) {
+    for (int j = 0; j < dim_; ++j) out_[j] = s.sum[j] / s.weight;
+    if (gated_ >= 0)
+      out_[gated_] = s.gated_weight >= 0.5 * s.weight ? s.gated_sum[gated_] / s.gated_weight : 0.0;
+  } else {
+    out_ = last_row_;  // no cell overlaps (fps above 100 or past the end): nearest frame
+  }
+  emit(t, static_cast<double>(t) * fps_.den / fps_.num, out_.data());
+  std::fill(s.sum.begin(), s.sum.end(), 0.0);
+  std::fill(s.gated_sum.begin(), s.gated_sum.end(), 0.0);
+  s.weight = s.gated_weight = 0.0;
+}
+
+void VideoFrameAligner::Push(const double* row, const Emit& emit) {
+  const double centre = layout_.CentreTime(pushed_);
+  const double half = 0.5 * layout_.hop / layout_.sample_rate;
+  const double lo = centre - half, hi = centre + half;
+  std::copy(row, row + dim_, last_row_.begin());
+  for (std::int64_t t = next_; Lo(t) < hi && (max_frames_ < 0 || t < max_frames_); ++t) {
+    const double w = std::min(hi, Hi(t)) - std::max(lo, Lo(t));
+    if (w <= 0.0) continue;
+    VOX_ASSERT(t - next_ < static_cast<std::int64_t>(slots_.size()));
+    Slot& s = SlotFor(t);
+    for (int j = 0; j < dim_; ++j) s.sum[j] += w * row[j];
+    s.weight += w;
+    if (gated_ >= 0 && row[gated_] > 0.0) {
+      s.gated_sum[gated_] += w * row[gated_];
+      s.gated_weight += w;
+    }
+  }
+  ++pushed_;
+  // Frames whose interval ends inside this cell have all their data.
+  while (Hi(next_) <= hi && (max_frames_ < 0 || next_ < max_frames_)) EmitFrame(next_++, emit);
+}
+
+void VideoFrameAligner::Finish(std::int64_t num_frames, const Emit& emit) {
+  VOX_ASSERT(pushed_ > 0);
+  if (max_frames_ >= 0) num_frames = max_frames_;
+  while (next_ < num_frames) EmitFrame(next_++, emit);
+}
+
+}  // namespace vox::audio
