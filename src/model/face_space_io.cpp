@@ -1,0 +1,48 @@
+#include "model/face_space_io.h"
+
+#include <vector>
+
+#include "core/error.h"
+
+namespace vox::model {
+
+void PutFaceSpace(ModelWriter& writer, const std::string& prefix, const face::FaceSpace& space) {
+  std::string joined;
+  for (const auto& name : space.point_names()) {
+    if (name.find('\n') != std::string::npos)
+      Fail("model section '{}.points': point name contains a newline", prefix);
+    if (!joined.empty()) joined += '\n';
+    joined += name;
+  }
+  const face::Pca& pca = space.pca();
+  writer.Put(prefix + ".points", joined);
+  writer.Put(prefix + ".pca.mean", Eigen::MatrixXd(pca.mean()));
+  writer.Put(prefix + ".pca.basis", pca.basis());
+  writer.Put(prefix + ".pca.variances", Eigen::MatrixXd(pca.variances()));
+  writer.Put(prefix + ".pca.total", Eigen::MatrixXd::Constant(1, 1, pca.total_variance()));
+}
+
+face::FaceSpace GetFaceSpace(const ModelReader& reader, const std::string& prefix) {
+  const std::string joined = reader.GetString(prefix + ".points");
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = joined.find('\n', start);
+    names.push_back(joined.substr(start, end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  const Eigen::MatrixXd mean = reader.GetMatrix(prefix + ".pca.mean");
+  const Eigen::MatrixXd variances = reader.GetMatrix(prefix + ".pca.variances");
+  const Eigen::MatrixXd total = reader.GetMatrix(prefix + ".pca.total");
+  if (mean.rows() != 1 || variances.cols() != 1 || total.size() != 1)
+    Fail("{}: face space '{}' sections have the wrong shapes (mean {} x {}, variances {} x {})",
+         reader.source(), prefix, mean.rows(), mean.cols(), variances.rows(), variances.cols());
+  return WithContext(reader.source() + ": face space '" + prefix + "'", [&] {
+    face::Pca pca = face::Pca::FromParts(mean.row(0), reader.GetMatrix(prefix + ".pca.basis"),
+                                         variances.col(0), total(0, 0));
+    return face::FaceSpace::FromParts(std::move(names), std::move(pca));
+  });
+}
+
+}  // namespace vox::model
