@@ -33,7 +33,8 @@ function(vox_test_suite stage)
     VOX_SHARED_DIR="${VOX_SHARED_DIR}"
     VOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOX_CLI_PATH="$<TARGET_FILE:voxface>")
-  add_dependencies(vox_${stage}_tests voxface)
+  # VOX_CLI_PATH names the CLI without depending on it, so building one stage's tests does not
+  # rebuild every stage; `make test` builds everything before CTest runs.
   gtest_discover_tests(vox_${stage}_tests
     PROPERTIES LABELS ${stage}
     DISCOVERY_TIMEOUT 60)
