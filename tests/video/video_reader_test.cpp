@@ -129,7 +129,9 @@ TEST_P(VideoReaderContainers, GivesEveryFrameInOrder) {
 
 INSTANTIATE_TEST_SUITE_P(Formats, VideoReaderContainers,
                          ::testing::Values(ContainerCase{"mkv", "libx264"}, ContainerCase{"mov", "libx264"},
-                                           ContainerCase{"avi", "mpeg4"}, ContainerCase{"mpg", "mpeg1video"}),
+                                           ContainerCase{"avi", "mpeg4"}, ContainerCase{"mpg", "mpeg1video"},
+                                           // MPEG-TS streams start at 1.4 s: times are from the stream start
+                                           ContainerCase{"ts", "libx264"}),
                          [](const auto& info) { return info.param.extension; });
 
 TEST(VideoReader, RefillsItsOwnMatsButNeverOneTheCallerKept) {
