@@ -1,0 +1,124 @@
+#include "hmm/baum_welch.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "hmm/kmeans_init.h"
+#include "hmm/reestimation.h"
+#include "hmm/state_trimming.h"
+
+namespace vox::hmm {
+namespace {
+
+struct LoopState {
+  GaussianHmm model;
+  std::vector<Eigen::MatrixXd> log_b;
+  EStepStats stats;
+  ForwardBackwardScratch scratch;
+};
+
+void Evaluate(LoopState& s, const std::vector<Eigen::MatrixXd>& data) {
+  const EmissionModel em(s.model);
+  s.log_b.resize(data.size());
+  Eigen::MatrixXd scratch;
+  for (size_t i = 0; i < data.size(); ++i) em.LogLikelihoods(data[i], s.log_b[i], scratch);
+  RunEStep(s.model, s.log_b, s.stats, s.scratch);
+}
+
+bool Converged(const std::vector<IterationRecord>& h, const TrainOptions& o) {
+  if (h.size() < 2) return false;
+  const IterationRecord& a = h[h.size() - 2];
+  const IterationRecord& b = h.back();
+  // Only at the final Z: while annealing, the objective itself changes between iterations.
+  if (a.z != b.z) return false;
+  if (o.estimator == Estimator::kEntropic && !o.z.Finished(a.iteration)) return false;
+  if (b.parameters_trimmed > 0 || b.states_trimmed > 0 || b.states_unused_removed > 0) return false;
+  return std::abs(b.log_posterior - a.log_posterior) <= o.tolerance * std::abs(b.log_posterior);
+}
+
+}  // namespace
+
+TrainResult TrainHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options,
+                     const ProgressCallback& progress) {
+  return TrainHmmFrom(InitialHmm(data, options), data, options, progress);
+}
+
+TrainResult TrainHmmFrom(const GaussianHmm& start, const std::vector<Eigen::MatrixXd>& data,
+                         const TrainOptions& options, const ProgressCallback& progress) {
+  options.Validate();
+  start.Validate();
+  ValidateSequences(data, start.Dims());
+  Eigen::Index frames = 0;
+  for (const auto& x : data) frames += x.rows();
+  if (frames < start.States())
+    Fail("training: {} frames in total but {} states; need at least one frame per state", frames,
+         start.States());
+  TrainResult result;
+  result.report.variance_floor_absolute =
+      AbsoluteVarianceFloor(StackFrames(data), options.variance_floor);
+  const bool entropic = options.estimator == Estimator::kEntropic;
+  LoopState s;
+  s.model = start;
+  for (int k = 0;; ++k) {
+    const double z = options.ZAt(k);
+    const bool trimming = entropic && options.trimming && z > 0;
+    Evaluate(s, data);
+    IterationRecord rec;
+    rec.iteration = k;
+    rec.z = z;
+    rec.log_posterior_before_trim =
+        s.stats.log_likelihood + LogPrior(s.model, z, options.covariance_prior);
+    if (trimming && k % options.trim_interval == 0 && s.model.States() > 1) {
+      const StateTrimResult st = TrimStates(s.model, s.log_b, s.stats.occupancy,
+                                            {z, options.covariance_prior, 1e-6}, s.scratch);
+      rec.states_trimmed = st.trimmed;
+      rec.states_unused_removed = st.unused_removed;
+      if (st.trimmed + st.unused_removed > 0) {
+        RunEStep(s.model, s.log_b, s.stats, s.scratch);
+        if (st.unused_removed > 0) rec.log_posterior_before_trim = st.log_posterior_before;
+      }
+    }
+    double log_post = s.stats.log_likelihood + LogPrior(s.model, z, options.covariance_prior);
+    if (trimming) {
+      // §1.7 with the gradients of this E-step, applied to this model; the first-order test is
+      // confirmed by the exact posterior so a trim never lowers it.
+      GaussianHmm trimmed = s.model;
+      const int count = TrimModelParameters(trimmed, s.stats, z);
+      if (count > 0) {
+        EStepStats stats;
+        RunEStep(trimmed, s.log_b, stats, s.scratch);
+        const double lp = stats.log_likelihood + LogPrior(trimmed, z, options.covariance_prior);
+        if (lp >= log_post) {
+          s.model = std::move(trimmed);
+          s.stats = std::move(stats);
+          log_post = lp;
+          rec.parameters_trimmed = count;
+        } else {
+          rec.parameter_trims_rejected = count;
+        }
+      }
+    }
+    rec.log_likelihood = s.stats.log_likelihood;
+    rec.log_posterior = log_post;
+    rec.states = s.model.States();
+    rec.transitions = CountTransitions(s.model);
+    VOX_ASSERT(std::isfinite(rec.log_likelihood) && std::isfinite(rec.log_posterior));
+    result.report.history.push_back(rec);
+    if (progress) progress(rec);
+    if (Converged(result.report.history, options)) {
+      result.report.converged = true;
+      break;
+    }
+    if (k >= options.max_iterations) break;
+    MStepOptions m;
+    m.z = z;
+    m.covariance_prior = options.covariance_prior;
+    m.variance_floor = result.report.variance_floor_absolute;
+    s.model = MStep(s.model, s.stats, data, m);
+    AssertFiniteModel(s.model);  // no parameter is ever NaN (checked every iteration)
+  }
+  result.model = std::move(s.model);
+  return result;
+}
+
+}  // namespace vox::hmm
