@@ -8,6 +8,7 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/channel_layout.h>
 #include <libavutil/error.h>
+#include <libavutil/log.h>
 #include <libswresample/swresample.h>
 }
 
@@ -38,6 +39,10 @@ class FfmpegDecoder final : public FrameDecoder {
   }
 
   void Open() {
+    // FFmpeg's own warnings ("Format flac detected only with low score", "Header missing")
+    // repeat what our one-line errors already say. Quieten them only while the level is still
+    // FFmpeg's default, so a program that chose a level (e.g. --verbose) keeps it.
+    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
     // The "file:" prefix pins the file protocol, so a name with a colon is never taken for a
     // URL and FFmpeg never opens the network on our behalf.
     AVFormatContext* raw = nullptr;

@@ -45,6 +45,8 @@ std::unique_ptr<FrameDecoder> OpenSndfileDecoder(const std::string& path, std::s
   SNDFILE* file = sf_open(path.c_str(), SFM_READ, &info);
   if (file == nullptr) {
     why = sf_strerror(nullptr);
+    // libsndfile ends its messages with a full stop; ours continue after it.
+    if (!why.empty() && why.back() == '.') why.pop_back();
     return nullptr;
   }
   // Integer formats are read normalised so full scale maps to 1.0 (-32768 -> -1.0 for 16-bit),
