@@ -1,0 +1,60 @@
+// Where the tracker's frames come from. The spring re-estimation of TR-98-20 §2.1 runs "the
+// video through the system" several times, so a source can be rewound; a file is re-decoded on
+// each pass rather than held in memory (an hour of 360x288 video is 9 GB of gray frames).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "video/video_reader.h"
+
+namespace vox::track {
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual double fps() const = 0;
+  virtual const std::string& name() const = 0;
+  // Starts again from frame 0.
+  virtual void Rewind() = 0;
+  // Next frame's 8-bit gray image and presentation time; false at the end.
+  virtual bool Next(cv::Mat* gray, double* time_s) = 0;
+};
+
+// Frames of a video file through vox::video::OpenVideo (whose errors name the file).
+class VideoFileSource : public FrameSource {
+ public:
+  explicit VideoFileSource(std::string path);
+  double fps() const override { return fps_; }
+  const std::string& name() const override { return path_; }
+  const video::VideoInfo& info() const { return reader_->info(); }
+  void Rewind() override;
+  bool Next(cv::Mat* gray, double* time_s) override;
+
+ private:
+  std::string path_;
+  std::unique_ptr<video::VideoReader> reader_;
+  video::VideoFrame frame_;
+  double fps_ = 0;
+};
+
+// Frames held in memory (synthetic tests, benchmarks).
+class MemoryFrameSource : public FrameSource {
+ public:
+  MemoryFrameSource(std::vector<cv::Mat> gray, double fps, std::string name = "<memory>");
+  double fps() const override { return fps_; }
+  const std::string& name() const override { return name_; }
+  void Rewind() override { next_ = 0; }
+  bool Next(cv::Mat* gray, double* time_s) override;
+
+ private:
+  std::vector<cv::Mat> frames_;
+  double fps_;
+  std::string name_;
+  size_t next_ = 0;
+};
+
+}  // namespace vox::track

@@ -1,0 +1,28 @@
+// Tracks made by other tools, read into the same Tracks structure so users can train from them
+// (issue 4 item 6): OpenFace 2.0 FeatureExtraction CSVs and plain per-frame point CSVs.
+#pragma once
+
+#include <filesystem>
+
+#include "track/tracks.h"
+
+namespace vox::track {
+
+struct ImportOptions {
+  // Frame rate for files that carry no timestamps (plain CSV); 25 = PAL and the GRID corpus.
+  double fps = 25;
+};
+
+// OpenFace 2.0 CSV: columns frame, timestamp, confidence, success, x_0..x_67, y_0..y_67 (header
+// names may have leading spaces; other columns are ignored). Points are named lm_0..lm_67 (the
+// iBUG 68-point order); a frame with success = 0 gets confidence 0. When the file holds several
+// faces (face_id), the lowest id is kept. Registration uses the eye corners and nose (36, 39,
+// 42, 45, 30-35).
+Tracks ReadOpenFaceCsv(const std::filesystem::path& path, const ImportOptions& options = {});
+
+// Plain CSV: the first column is the frame, then x, y per point. With a header, points are named
+// by the NAME_x / NAME_y columns and optional `time` and NAME_conf columns are used (so our own
+// tracks.csv reads back); without one, points are p0, p1, ... and confidence is 1.
+Tracks ReadPointsCsv(const std::filesystem::path& path, const ImportOptions& options = {});
+
+}  // namespace vox::track
