@@ -89,8 +89,9 @@ TEST(BaumWelch, TrimmingOnlyAcceptsPosteriorRaisingDeletions) {
   const TrainResult r = TrainHmmFrom(WithDuplicates(), data, o);
   int state_trims = 0, parameter_trims = 0;
   for (const IterationRecord& rec : r.report.history) {
-    if (rec.states_trimmed + rec.parameters_trimmed > 0 && rec.states_unused_removed == 0)
+    if (rec.states_trimmed + rec.parameters_trimmed > 0 && rec.states_unused_removed == 0) {
       EXPECT_GT(rec.log_posterior, rec.log_posterior_before_trim) << "iteration " << rec.iteration;
+    }
     EXPECT_GE(rec.log_posterior, rec.log_posterior_before_trim);
     state_trims += rec.states_trimmed;
     parameter_trims += rec.parameters_trimmed;
