@@ -30,7 +30,8 @@ struct FeaturePipelineOptions {
   bool analysis_rate = false;
   // 25/1: the GRID corpus and PAL video rate the project trains on.
   Rational fps{25, 1};
-  // 0: round(duration * fps) frames; > 0: exactly this many (the video's own frame count).
+  // 0: NumVideoFrames(duration) = ceil(duration * fps); > 0: exactly this many (the video's
+  // own frame count, when the caller knows it).
   std::int64_t num_video_frames = 0;
   // false: deltas (d_ columns, rastamat deltas.m on analysis frames) double the dimension;
   // the facial HMM adds its own velocities, so the vocal side opts in.

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Core>
+
 #include "audio/frame_analysis.h"
 #include "core/error.h"
 
@@ -74,11 +76,9 @@ double LpcComputer::Compute(const float* samples, double* a, Scratch* scratch) c
   for (int i = 1; i < n; ++i) x[i] = (samples[i] - alpha * samples[i - 1]) * window_[i];
   // Biased autocorrelation r_k = sum_n x_n x_{n+k}.
   double* r = scratch->r.data();
-  for (int k = 0; k <= p; ++k) {
-    double acc = 0.0;
-    for (int i = 0; i + k < n; ++i) acc += x[i] * x[i + k];
-    r[k] = acc;
-  }
+  // (Eigen's dot products vectorise with several accumulators; a plain loop cannot reorder.)
+  for (int k = 0; k <= p; ++k)
+    r[k] = Eigen::Map<const Eigen::VectorXd>(x, n - k).dot(Eigen::Map<const Eigen::VectorXd>(x + k, n - k));
   r[0] *= 1.0 + options_.noise_correction;
   return LevinsonDurbin(r, p, a, scratch->tmp.data());
 }

@@ -1,3 +1,6 @@
+// Plain complex products in kissfft (see power_spectrum.cpp); the inputs are finite.
+#pragma GCC optimize("cx-limited-range")
+
 #include "audio/pitch.h"
 
 #include <algorithm>

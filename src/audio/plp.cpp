@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Core>
+
 #include "audio/lpc.h"
 #include "core/error.h"
 
@@ -49,9 +51,9 @@ BarkFilterbank::BarkFilterbank(int num_bins, int sample_rate, double width)
 void BarkFilterbank::Apply(const double* power, double* bands) const {
   for (int b = 0; b < num_bands_; ++b) {
     const double* row = &weights_[static_cast<std::size_t>(b) * num_bins_];
-    double acc = 0.0;
-    for (int k = first_[b]; k <= last_[b]; ++k) acc += row[k] * power[k];
-    bands[b] = acc;
+    const int n = last_[b] - first_[b] + 1;
+    bands[b] = Eigen::Map<const Eigen::VectorXd>(row + first_[b], n)
+                   .dot(Eigen::Map<const Eigen::VectorXd>(power + first_[b], n));
   }
 }
 
@@ -112,12 +114,10 @@ void PlpComputer::Compute(const double* power, RastaFilter::State* rasta_state, 
   bands[nb - 1] = bands[nb - 2];
   // Convert the auditory spectrum to autocorrelation (dolpc).
   double* r = scratch->r.data();
-  for (int k = 0; k < nb; ++k) {
-    const double* row = &cosines_[static_cast<std::size_t>(k) * nb];
-    double acc = 0.0;
-    for (int n = 0; n < nb; ++n) acc += row[n] * bands[n];
-    r[k] = acc;
-  }
+  Eigen::Map<Eigen::VectorXd>(r, nb).noalias() =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          cosines_.data(), nb, nb) *
+      Eigen::Map<const Eigen::VectorXd>(bands, nb);
   // Convert autocorrelation to LPC, normalised by the prediction error (a/e).
   double* a = scratch->a.data();
   const double error = std::max(LevinsonDurbin(r, options_.order, a, scratch->tmp.data()), 1e-300);

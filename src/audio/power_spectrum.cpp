@@ -1,3 +1,8 @@
+// kissfft multiplies std::complex<double>; without this GCC guards every product with the
+// C99 Annex G NaN/Inf recovery (a libcall): energy-only extraction of the GRID audio took 137
+// instead of 100 ms. The inputs are finite, so the recovery can never trigger.
+#pragma GCC optimize("cx-limited-range")
+
 #include "audio/power_spectrum.h"
 
 #include <algorithm>

@@ -43,11 +43,12 @@ Rational Rational::Parse(const std::string& text) {
 }
 
 std::int64_t NumVideoFrames(std::int64_t num_samples, int sample_rate, Rational fps) {
-  // round(n * num / (rate * den)) with halves up: floor((2 n num + rate den) / (2 rate den)).
+  // Frames t >= 0 whose centre t/fps lies inside the audio, t/fps < n/rate:
+  // ceil(n * num / (rate * den)) in integers.
   VOX_ASSERT(num_samples >= 0 && fps.num > 0 &&
-             num_samples < std::numeric_limits<std::int64_t>::max() / (4 * fps.num));
-  const std::int64_t denom = std::int64_t{2} * sample_rate * fps.den;
-  return (std::int64_t{2} * num_samples * fps.num + denom / 2) / denom;
+             num_samples < std::numeric_limits<std::int64_t>::max() / (2 * fps.num));
+  const std::int64_t denom = std::int64_t{sample_rate} * fps.den;
+  return (num_samples * fps.num + denom - 1) / denom;
 }
 
 VideoFrameAligner::VideoFrameAligner(const FrameLayout& layout, Rational fps, int dim,

@@ -31,8 +31,9 @@ struct Rational {
   static Rational Parse(const std::string& text);
 };
 
-// Number of video frames a user expects for `num_samples` at `sample_rate`: round(duration*fps),
-// halves rounded up, in exact integer arithmetic (a 3 s GRID clip at 25 fps gives 75).
+// Number of video frames a user expects for `num_samples` at `sample_rate`: every frame whose
+// centre t/fps lies inside the audio, ceil(duration * fps), in exact integers. A GRID clip's
+// audio track is 2.978 s (74.45 frames) against 3.000 s of video: both give the video's 75.
 std::int64_t NumVideoFrames(std::int64_t num_samples, int sample_rate, Rational fps);
 
 class VideoFrameAligner {

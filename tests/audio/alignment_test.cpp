@@ -22,15 +22,17 @@ FeatureTable Extract(const std::vector<float>& x, const FeaturePipelineOptions& 
   return table;
 }
 
-TEST(NumVideoFrames, RoundsDurationTimesRate) {
-  EXPECT_EQ(NumVideoFrames(48000, 16000, {25, 1}), 75);      // a 3 s GRID clip
-  EXPECT_EQ(NumVideoFrames(47648, 16000, {25, 1}), 74);      // 2.978 s -> 74.45
+TEST(NumVideoFrames, CountsFramesCentredInsideTheAudio) {
+  EXPECT_EQ(NumVideoFrames(48000, 16000, {25, 1}), 75);      // a 3 s clip
+  EXPECT_EQ(NumVideoFrames(47648, 16000, {25, 1}), 75);      // GRID audio, 2.978 s -> 74.45
   EXPECT_EQ(NumVideoFrames(160000, 16000, {30000, 1001}), 300);  // 10 s -> 299.7
   EXPECT_EQ(NumVideoFrames(8320, 16000, {25, 1}), 13);       // 13.0 exactly
   EXPECT_EQ(NumVideoFrames(8640, 16000, {50, 1}), 27);       // 27.0
   EXPECT_EQ(NumVideoFrames(8160, 16000, {25, 1}), 13);       // 12.75 -> 13
   EXPECT_EQ(NumVideoFrames(8000 + 320, 16000, {50, 1}), 26);  // 26.0
-  EXPECT_EQ(NumVideoFrames(16000 * 3600, 16000, {30000, 1001}), 107892);  // an hour
+  EXPECT_EQ(NumVideoFrames(16000 * 3600, 16000, {30000, 1001}), 107893);  // an hour: 107892.1
+  EXPECT_EQ(NumVideoFrames(0, 16000, {25, 1}), 0);
+  EXPECT_EQ(NumVideoFrames(1, 16000, {25, 1}), 1);  // frame 0 is centred on t = 0
 }
 
 TEST(Rational, ParsesRatesAndNtscDecimals) {
