@@ -18,7 +18,6 @@
 #include "audio/deltas.h"
 #include "audio/feature_set.h"
 #include "audio/frame_sink.h"
-#include "audio/normalization.h"
 #include "audio/video_alignment.h"
 
 namespace vox::audio {

@@ -1,6 +1,7 @@
 // Where feature rows go: a streaming consumer, so a pipeline over an hour of audio can write
 // each row as it is produced. FeatureTable collects rows in memory (tests, library callers);
-// NormalizingSink buffers the utterance, normalises it (normalization.h) and forwards it.
+// NormalizingSink buffers the utterance, applies the optional per-utterance mean and variance
+// normalisation (cepstral mean/variance normalisation on every column) and forwards it.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +10,20 @@
 
 #include <Eigen/Core>
 
-#include "audio/normalization.h"
-
 namespace vox::audio {
+
+struct NormalizationOptions {
+  // true: zero mean per column, the usual channel compensation for cepstra.
+  bool mean = true;
+  // true: unit variance per column, so no feature dominates the HMM's Gaussians by scale.
+  bool variance = true;
+  // 1e-10: a column whose standard deviation is below this (constant, e.g. voicing in a
+  // silent file) is only mean-removed instead of being blown up.
+  double min_stddev = 1e-10;
+};
+
+// Normalises x (T x D, rows = frames) in place; population statistics over its rows.
+void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x);
 
 class FrameSink {
  public:
