@@ -64,7 +64,7 @@ class Pass {
     weight_.assign(k, 0.0);
   }
 
-  void Run(FrameSource& source, Tracks* out, EdgeStats* stats) {
+  void Run(FrameSource& source, int start, Tracks* out, EdgeStats* stats) {
     source.Rewind();
     cv::Mat gray;
     double time = 0;
@@ -73,13 +73,18 @@ class Pass {
     std::vector<std::vector<double>> confs;
     std::vector<Similarity> heads;
     for (int t = 0; source.Next(&gray, &time); ++t) {
-      BuildPyramid(gray, o_.pyramid_levels, &pyr_);
-      if (t == 0) {
-        InitTemplates();
+      if (t < start) {
+        p_ = initial_;
+        conf_.assign(face_.size(), 0.0);
       } else {
-        TrackFrame();
+        BuildPyramid(gray, o_.pyramid_levels, &pyr_);
+        if (t == start) {
+          InitTemplates();
+        } else {
+          TrackFrame();
+        }
+        Confidence();
       }
-      Confidence();
       times.push_back(time);
       pos.push_back(p_);
       confs.push_back(conf_);
@@ -87,6 +92,7 @@ class Pass {
       Accumulate(stats);
     }
     if (times.empty()) Fail("{}: video has no frames", source.name());
+    if (static_cast<int>(times.size()) <= start) Fail("{}: no frame {} to start from", source.name(), start);
     const int k = face_.size();
     out->Resize(static_cast<int>(times.size()), k);
     out->time_s = times;
@@ -223,7 +229,8 @@ MeshTracker::MeshTracker(FaceTemplate face, TrackOptions options)
   options_.Validate();
 }
 
-Tracks MeshTracker::Track(FrameSource& source, const std::vector<cv::Point2d>& initial) const {
+Tracks MeshTracker::Track(FrameSource& source, const std::vector<cv::Point2d>& initial,
+                          int start) const {
   VOX_ASSERT(static_cast<int>(initial.size()) == face_.size());
   Springs springs;
   for (const auto& [a, b] : face_.edges) {
@@ -235,7 +242,7 @@ Tracks MeshTracker::Track(FrameSource& source, const std::vector<cv::Point2d>& i
   const double min_var = options_.min_spring_sd * options_.min_spring_sd;
   for (int pass = 0; pass < options_.passes; ++pass) {
     EdgeStats stats(face_.edges.size());
-    Pass(face_, options_, springs, initial).Run(source, &out, &stats);
+    Pass(face_, options_, springs, initial).Run(source, start, &out, &stats);
     LogDebug("track: {} pass {}: mean confidence {:.3f}", source.name(), pass + 1, out.conf.mean());
     // TR-98-20 §2.1: "record the mean and variance of the distance between pairs of trackers,
     // and use this to revise the spring properties".

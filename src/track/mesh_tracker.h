@@ -56,9 +56,10 @@ struct TrackOptions {
 class MeshTracker {
  public:
   MeshTracker(FaceTemplate face, TrackOptions options);
-  // Tracks every frame of `source`; `initial` holds the points on its frame 0 (template order).
-  // Throws vox::Error when the source has no frames.
-  Tracks Track(FrameSource& source, const std::vector<cv::Point2d>& initial) const;
+  // Tracks every frame of `source`; `initial` holds the points (template order) on frame
+  // `start`, where the templates are taken. Frames before `start` (a damaged or blank opening)
+  // keep the start positions with confidence 0. Throws vox::Error when there is no frame `start`.
+  Tracks Track(FrameSource& source, const std::vector<cv::Point2d>& initial, int start = 0) const;
   const TrackOptions& options() const { return options_; }
   const FaceTemplate& face() const { return face_; }
 

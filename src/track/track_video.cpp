@@ -8,20 +8,30 @@ namespace vox::track {
 
 namespace {
 
-std::vector<cv::Point2d> Initialise(VideoFileSource& src, const TrackVideoOptions& o) {
+StartPoints Initialise(VideoFileSource& src, const TrackVideoOptions& o) {
   cv::Mat gray;
   double time = 0;
   if (!src.Next(&gray, &time)) Fail("{}: video has no frames", src.name());
   const FaceTemplate& face = DefaultFaceTemplate();
-  if (!o.init_points.empty()) return PointsFromJson(o.init_points, gray, face, o.init);
+  if (!o.init_points.empty()) return {0, PointsFromJson(o.init_points, gray, face, o.init)};
   return WithContext(src.name() + ": initialising on frame 0", [&] {
-    return DetectFacePoints(gray, face, o.init);
+    for (int t = 0;; ++t) {
+      try {
+        return StartPoints{t, DetectFacePoints(gray, face, o.init)};
+      } catch (const Error&) {
+        // Frame 0 decides the message; later frames are only a second chance.
+        if (t + 1 >= o.init.search_frames || !src.Next(&gray, &time)) {
+          if (t == 0) throw;
+          Fail("no face found in frames 0-{}; give the points with --init points.json", t);
+        }
+      }
+    }
   });
 }
 
 }  // namespace
 
-std::vector<cv::Point2d> InitialPoints(const std::string& path, const TrackVideoOptions& o) {
+StartPoints InitialPoints(const std::string& path, const TrackVideoOptions& o) {
   VideoFileSource src(path);
   return Initialise(src, o);
 }
@@ -29,9 +39,10 @@ std::vector<cv::Point2d> InitialPoints(const std::string& path, const TrackVideo
 Tracks TrackVideo(const std::string& path, const TrackVideoOptions& o) {
   o.track.Validate();
   VideoFileSource src(path);
-  const std::vector<cv::Point2d> init = Initialise(src, o);
+  const StartPoints init = Initialise(src, o);
+  if (init.frame > 0) LogInfo("track: {}: no face on frames 0-{}, starting at frame {}", path, init.frame - 1, init.frame);
   const MeshTracker tracker(DefaultFaceTemplate(), o.track);
-  Tracks tr = tracker.Track(src, init);
+  Tracks tr = tracker.Track(src, init.points, init.frame);
   LogInfo("track: {}: {} frames, {} points, mean confidence {:.2f}", path, tr.frames(), tr.points(),
           tr.conf.mean());
   return tr;

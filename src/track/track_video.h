@@ -22,7 +22,12 @@ struct TrackVideoOptions {
 // initialisation's (no face found: use --init).
 Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options);
 
-// The points a run would start from (frame 0), without tracking.
-std::vector<cv::Point2d> InitialPoints(const std::string& path, const TrackVideoOptions& options);
+// Where a run would start, without tracking: the frame (0 unless frame 0 has no face and a
+// later one within InitOptions::search_frames does) and the points on it.
+struct StartPoints {
+  int frame = 0;
+  std::vector<cv::Point2d> points;
+};
+StartPoints InitialPoints(const std::string& path, const TrackVideoOptions& options);
 
 }  // namespace vox::track
