@@ -73,8 +73,9 @@ void ExpectBurstsAligned(Rational fps, bool check_symmetry) {
     const double peak = table.values(t, 0);
     EXPECT_GT(peak, table.values(t - 1, 0)) << "frame " << t << " at " << fps.ToString();
     EXPECT_GT(peak, table.values(t + 1, 0)) << "frame " << t << " at " << fps.ToString();
-    if (check_symmetry)
+    if (check_symmetry) {
       EXPECT_NEAR(table.values(t - 1, 0), table.values(t + 1, 0), 2.0) << "frame " << t;
+    }
   }
 }
 
