@@ -1,0 +1,209 @@
+// Clip data for training and evaluation: tracks + audio features on one frame grid.
+#include "pipeline/clip_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "audio/audio_source.h"
+#include "audio/frame_sink.h"
+#include "core/error.h"
+#include "track/face_template.h"
+#include "track/tracks_import.h"
+#include "video/video_reader.h"
+
+namespace vox::pipeline {
+
+void ClipDataOptions::Validate() const {
+  track.track.Validate();
+  features.Validate();
+  if (features.analysis_rate) Fail("clip data: features must be at the video frame rate");
+  if (max_frame_mismatch < 0) Fail("clip data: max_frame_mismatch must be >= 0");
+}
+
+audio::FeaturePipelineOptions DefaultVocalFeatures() {
+  audio::FeaturePipelineOptions o;
+  o.deltas = true;
+  return o;
+}
+
+Eigen::MatrixXd RegisteredPoints(const track::Tracks& tr) {
+  Eigen::MatrixXd out(tr.frames(), 2 * tr.points());
+  for (int k = 0; k < tr.points(); ++k) {
+    out.col(2 * k) = tr.rx.col(k);
+    out.col(2 * k + 1) = tr.ry.col(k);
+  }
+  return out;
+}
+
+Eigen::MatrixXd ImagePoints(const track::Tracks& tr) {
+  Eigen::MatrixXd out(tr.frames(), 2 * tr.points());
+  for (int k = 0; k < tr.points(); ++k) {
+    out.col(2 * k) = tr.x.col(k);
+    out.col(2 * k + 1) = tr.y.col(k);
+  }
+  return out;
+}
+
+track::Tracks ReadTracksFile(const std::filesystem::path& path, double fps) {
+  std::ifstream in(path);
+  if (!in) Fail("{}: cannot open tracks file", path.string());
+  std::string header;
+  std::getline(in, header);
+  // OpenFace headers carry spaces after the commas (" success", " x_0").
+  std::string squeezed;
+  for (char c : header)
+    if (c != ' ' && c != '\r') squeezed += c;
+  squeezed = "," + squeezed + ",";
+  const bool openface = squeezed.find(",success,") != std::string::npos &&
+                        squeezed.find(",x_0,") != std::string::npos;
+  track::ImportOptions options;
+  options.fps = fps;
+  return openface ? track::ReadOpenFaceCsv(path, options) : track::ReadPointsCsv(path, options);
+}
+
+namespace {
+
+// The template's springs when an imported file names exactly the template's points (a voxface
+// tracks.csv read back); imports of other point sets have no mesh.
+std::vector<std::array<int, 2>> EdgesFor(const track::Tracks& tr) {
+  std::vector<std::array<int, 2>> edges;
+  for (const auto& [a, b] : tr.edges) edges.push_back({a, b});
+  if (!edges.empty()) return edges;
+  const track::FaceTemplate& face = track::DefaultFaceTemplate();
+  if (tr.points() != face.size()) return edges;
+  for (int k = 0; k < face.size(); ++k)
+    if (tr.names[k] != face.points[k].name) return edges;
+  for (const auto& [a, b] : face.edges) edges.push_back({a, b});
+  return edges;
+}
+
+audio::FeatureTable ExtractClipFeatures(const std::string& video, const audio::FeaturePipelineOptions& o) {
+  std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(video, {});
+  audio::FeatureTable table;
+  audio::ExtractFeatures(*source, o, &table);
+  return table;
+}
+
+}  // namespace
+
+ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options) {
+  options.Validate();
+  return WithContext("clip " + input.video, [&] {
+    ClipData clip;
+    clip.name = input.video;
+    clip.tracks_file = input.tracks;
+    const video::VideoInfo info = video::OpenVideo(input.video)->info();
+    if (!info.has_audio) Fail("no audio track (training and evaluation need the speech)");
+    if (info.fps.num <= 0 || info.fps.den <= 0) Fail("unknown frame rate");
+    clip.fps_num = info.fps.num;
+    clip.fps_den = info.fps.den;
+
+    track::Tracks tracks =
+        input.tracks.empty()
+            ? track::TrackVideo(input.video, options.track)
+            : WithContext("tracks " + input.tracks, [&] { return ReadTracksFile(input.tracks, info.fps.value()); });
+    if (tracks.frames() < 1) Fail("no tracked frames");
+    clip.point_names = tracks.names;
+    clip.mesh_edges = EdgesFor(tracks);
+    clip.points = RegisteredPoints(tracks);
+    clip.image_points = ImagePoints(tracks);
+    clip.confidence = tracks.conf.rowwise().mean();
+    if (!clip.points.allFinite()) Fail("tracked points are not finite");
+
+    audio::FeaturePipelineOptions fo = options.features;
+    fo.fps = audio::Rational{info.fps.num, info.fps.den};
+    fo.num_video_frames = 0;  // the audio's own count, so a mismatch can be seen
+    audio::FeatureTable table = ExtractClipFeatures(input.video, fo);
+    clip.feature_columns = table.columns;
+    clip.audio_frames = static_cast<int>(table.values.rows());
+    const int t = tracks.frames();
+    if (clip.audio_frames < 1) Fail("no audio frames");
+    if (std::abs(clip.audio_frames - t) > options.max_frame_mismatch)
+      Fail("audio gives {} frames at {} fps but the {} has {} (more than {} apart)", clip.audio_frames,
+           fo.fps.ToString(), input.tracks.empty() ? "video" : "tracks file", t,
+           options.max_frame_mismatch);
+    clip.features.resize(t, table.values.cols());
+    const int common = std::min(t, clip.audio_frames);
+    clip.features.topRows(common) = table.values.topRows(common);
+    for (int r = common; r < t; ++r) clip.features.row(r) = table.values.row(common - 1);
+    return clip;
+  });
+}
+
+std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
+                                const ClipProgress& progress) {
+  if (inputs.empty()) Fail("no clips given");
+  std::vector<ClipData> clips;
+  clips.reserve(inputs.size());
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    clips.push_back(LoadClip(inputs[i], options));
+    const ClipData& c = clips.back();
+    const ClipData& first = clips.front();
+    if (c.point_names != first.point_names)
+      Fail("clip {}: its points differ from those of {} ({} vs {} points)", c.name, first.name,
+           c.point_names.size(), first.point_names.size());
+    if (c.fps_num * first.fps_den != first.fps_num * c.fps_den)
+      Fail("clip {}: frame rate {}/{} differs from {}'s {}/{}", c.name, c.fps_num, c.fps_den, first.name,
+           first.fps_num, first.fps_den);
+    if (c.feature_columns != first.feature_columns)
+      Fail("clip {}: audio feature columns differ from {}'s", c.name, first.name);
+    if (progress) progress(i, inputs.size(), c);
+  }
+  return clips;
+}
+
+std::vector<uint8_t> EncodeFramePng(const std::string& path, int frame) {
+  return WithContext("reference frame of " + path, [&] {
+    auto reader = video::OpenVideo(path);
+    video::VideoFrame f;
+    for (int t = 0; t <= frame; ++t)
+      if (!reader->Next(&f)) Fail("video has no frame {}", frame);
+    std::vector<uint8_t> png;
+    if (!cv::imencode(".png", f.bgr, png)) Fail("PNG encoding failed");
+    return png;
+  });
+}
+
+nlohmann::json FeatureConfigToJson(const audio::FeaturePipelineOptions& o) {
+  nlohmann::json groups = nlohmann::json::array();
+  for (audio::FeatureGroup g : o.features.groups) groups.push_back(audio::FeatureGroupName(g));
+  return {{"groups", groups},
+          {"lpc_order", o.features.lpc.order},
+          {"deltas", o.deltas},
+          {"normalize", o.normalize},
+          {"normalize_mean", o.normalization.mean},
+          {"normalize_variance", o.normalization.variance}};
+}
+
+audio::FeaturePipelineOptions FeatureConfigFromJson(const nlohmann::json& j) {
+  return WithContext("feature configuration", [&] {
+    if (!j.is_object()) Fail("not a JSON object");
+    auto need = [&](const char* key) -> const nlohmann::json& {
+      if (!j.contains(key)) Fail("missing '{}'", key);
+      return j.at(key);
+    };
+    audio::FeaturePipelineOptions o;
+    std::string list;
+    for (const auto& g : need("groups")) {
+      if (!g.is_string()) Fail("'groups' must hold names");
+      if (!list.empty()) list += ',';
+      list += g.get<std::string>();
+    }
+    o.features.groups = audio::ParseFeatureGroups(list);
+    if (!need("lpc_order").is_number_integer()) Fail("'lpc_order' must be an integer");
+    o.features.lpc.order = need("lpc_order").get<int>();
+    for (const char* key : {"deltas", "normalize", "normalize_mean", "normalize_variance"})
+      if (!need(key).is_boolean()) Fail("'{}' must be true or false", key);
+    o.deltas = j.at("deltas").get<bool>();
+    o.normalize = j.at("normalize").get<bool>();
+    o.normalization.mean = j.at("normalize_mean").get<bool>();
+    o.normalization.variance = j.at("normalize_variance").get<bool>();
+    o.Validate();
+    return o;
+  });
+}
+
+}  // namespace vox::pipeline

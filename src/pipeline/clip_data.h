@@ -1,0 +1,103 @@
+// One training or evaluation clip as the learner sees it (TR-98-20 §2.1, Figure 1): the face
+// tracked through the video (registered points, one row per frame) and the audio features of the
+// same clip at the video's frame rate, row t of both describing frame t.
+//
+//   ClipDataOptions options;                             // tracker and feature defaults
+//   ClipData clip = LoadClip({"bbaf2n.mpg", ""}, options);
+//   clip.points    // T x 2P registered [x_0, y_0, x_1, ...] (glossary.h)
+//   clip.features  // T x F audio features, clip.feature_columns names them
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "audio/feature_pipeline.h"
+#include "track/track_video.h"
+#include "track/tracks.h"
+
+namespace vox::pipeline {
+
+struct ClipDataOptions {
+  // The tracker's own defaults (TR-98-20 §2.1 spring mesh, 3 passes): training data should come
+  // from the same tracker configuration users get from `voxface track`.
+  track::TrackVideoOptions track;
+  // Audio features for the vocal HMM. `fps` and `num_video_frames` are set per clip from the
+  // video; the rest is the model's feature configuration (see DefaultVocalFeatures()).
+  audio::FeaturePipelineOptions features;
+  // Largest disagreement, in frames, between the video's tracked frame count and the audio's
+  // frame count that is silently mended (last audio row repeated, or extra rows dropped). One
+  // frame is the rounding slack of an audio track that ends a few ms before or after the video
+  // (GRID: 2.978 s audio against 3.000 s video); more means the streams are not one recording.
+  int max_frame_mismatch = 1;
+  void Validate() const;  // throws vox::Error
+};
+
+// The feature configuration a model is trained with: the audio stage's default set
+// (RASTA-PLP + LPC cepstra + log energy, TR-98-20 §2.1 "a mix of LPC and RASTA-PLP features")
+// with deltas, because TR-98-20 §3 drives its vocal HMM with "PLP bands, and velocities thereof".
+audio::FeaturePipelineOptions DefaultVocalFeatures();
+
+// What to read for one clip: the video (sound and, unless `tracks` is given, the face) and an
+// optional tracks file made earlier or by another tool (ReadTracksFile's formats).
+struct ClipInput {
+  std::string video;
+  std::string tracks;
+};
+
+struct ClipData {
+  std::string name;              // the video path as given, for messages and provenance
+  std::string tracks_file;       // the imported tracks file, or empty when tracked here
+  int64_t fps_num = 25, fps_den = 1;  // the video's frame rate
+  std::vector<std::string> point_names;
+  std::vector<std::array<int, 2>> mesh_edges;  // the tracker's springs (template edges on import)
+  Eigen::MatrixXd points;        // T x 2P registered coordinates, pixels (Tracks::rx, ry)
+  Eigen::MatrixXd image_points;  // T x 2P image coordinates, pixels (Tracks::x, y)
+  Eigen::VectorXd confidence;    // T: mean point confidence per frame
+  Eigen::MatrixXd features;      // T x F, same T as points
+  std::vector<std::string> feature_columns;
+  int audio_frames = 0;          // rows the audio gave before trimming/padding to T
+
+  int frames() const { return static_cast<int>(points.rows()); }
+  double fps() const { return static_cast<double>(fps_num) / static_cast<double>(fps_den); }
+};
+
+// Tracks (or imports), extracts features, aligns the two. Every error names the clip: a video
+// without an audio track, audio too short to analyse, no face found, a tracks file of another
+// length, audio and video more than max_frame_mismatch frames apart.
+ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options);
+
+// Called after each clip with its index and data, e.g. for progress lines.
+using ClipProgress = std::function<void(size_t index, size_t count, const ClipData& clip)>;
+
+// LoadClip on each input in order; all clips must share the frame rate, the point names and the
+// feature columns (vox::Error naming the first clip that differs).
+std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
+                                const ClipProgress& progress = {});
+
+// Reads a tracks file in one of the tracker's import formats, chosen by content: an OpenFace 2.0
+// CSV (has `success` and `x_0` columns) or a plain / voxface points CSV (track/tracks_import.h).
+// `fps` is used by formats without timestamps.
+track::Tracks ReadTracksFile(const std::filesystem::path& path, double fps);
+
+// Registered coordinates as one T x 2P face-vector matrix [rx_0, ry_0, rx_1, ry_1, ...].
+Eigen::MatrixXd RegisteredPoints(const track::Tracks& tracks);
+// Image coordinates in the same layout.
+Eigen::MatrixXd ImagePoints(const track::Tracks& tracks);
+
+// Frame `frame` of a video as PNG bytes (cv::imencode), for the model's reference image.
+std::vector<uint8_t> EncodeFramePng(const std::string& video, int frame);
+
+// The feature configuration as JSON and back (VoxfaceModel::feature_config): the fields the
+// model depends on (groups, LPC order, deltas, normalisation); framing and filters are the audio
+// stage's fixed defaults. Parse throws vox::Error naming the bad field.
+nlohmann::json FeatureConfigToJson(const audio::FeaturePipelineOptions& options);
+audio::FeaturePipelineOptions FeatureConfigFromJson(const nlohmann::json& json);
+
+}  // namespace vox::pipeline
