@@ -50,6 +50,18 @@ void PrepareMat(cv::Mat* m, int rows, int cols, int type) {
   if (!reusable) *m = cv::Mat(rows, cols, type);
 }
 
+// swscale's SIMD converters write past the last pixel of a packed BGR24 picture (24 bytes for
+// 360x288 yuv420p with FFmpeg 5.1, found as heap corruption in the GRID tests), so the BGR
+// buffer gets one spare row and the frame is a view of its first `rows` rows. Reused, like
+// PrepareMat, only while nobody else holds it.
+void PrepareBgr(cv::Mat* m, int rows, int cols) {
+  const auto needed = static_cast<std::ptrdiff_t>(rows + 1) * cols * 3;
+  bool reusable = m->u != nullptr && m->u->refcount == 1 && m->rows == rows && m->cols == cols &&
+                  m->type() == CV_8UC3 && m->data == m->datastart &&
+                  m->step[0] == static_cast<size_t>(cols) * 3 && m->datalimit - m->datastart >= needed;
+  if (!reusable) *m = cv::Mat(rows + 1, cols, CV_8UC3).rowRange(0, rows);
+}
+
 class FfmpegVideoReader final : public VideoReader {
  public:
   FfmpegVideoReader(std::string path, const VideoReaderOptions& options) : path_(std::move(path)) {
@@ -183,7 +195,7 @@ class FfmpegVideoReader final : public VideoReader {
     // Honour the stream's matrix (BT.709 for HD, BT.601 otherwise) and range, as vf_scale does.
     sws_setColorspaceDetails(sws_.get(), sws_getCoefficients(frame_->colorspace), full_range ? 1 : 0,
                              sws_getCoefficients(SWS_CS_DEFAULT), 1, 0, 1 << 16, 1 << 16);
-    PrepareMat(&out->bgr, h, w, CV_8UC3);
+    PrepareBgr(&out->bgr, h, w);
     uint8_t* dst[4] = {out->bgr.data, nullptr, nullptr, nullptr};
     int dst_stride[4] = {static_cast<int>(out->bgr.step[0]), 0, 0, 0};
     sws_scale(sws_.get(), frame_->data, frame_->linesize, 0, h, dst, dst_stride);

@@ -151,6 +151,26 @@ TEST(VideoReader, RefillsItsOwnMatsButNeverOneTheCallerKept) {
   EXPECT_EQ(cv::norm(kept, kept_copy, cv::NORM_INF), 0.0);
 }
 
+// swscale writes past the end of a packed BGR24 picture (24 bytes at 360x288 yuv420p, FFmpeg
+// 5.1); the frame must sit in a buffer with room for that, or the heap is corrupted.
+TEST(VideoReader, BgrBufferHasRoomForSwscaleOverrun) {
+  VOX_REQUIRE_FFMPEG();
+  TempDir dir;
+  std::string path = dir / "grid_like.mpg";
+  ASSERT_TRUE(RunFfmpeg("-f lavfi -i testsrc=size=360x288:rate=25 -t 0.4 -c:v mpeg1video " + path));
+  auto reader = OpenVideo(path);
+  VideoFrame f;
+  int frames = 0;
+  while (reader->Next(&f)) {
+    ++frames;
+    ASSERT_EQ(f.bgr.rows, 288);
+    ASSERT_EQ(f.bgr.cols, 360);
+    EXPECT_GE(f.bgr.datalimit - f.bgr.data, static_cast<std::ptrdiff_t>(289 * f.bgr.step[0]));
+    EXPECT_TRUE(f.bgr.isContinuous());
+  }
+  EXPECT_EQ(frames, 10);
+}
+
 TEST(VideoReaderErrors, MissingFileNamesIt) {
   ExpectErrorNaming("/nonexistent/clip.mp4", [] { OpenVideo("/nonexistent/clip.mp4"); });
 }
