@@ -28,15 +28,22 @@ class BlockTridiagonalSystem {
 
 // Caller-owned buffers; after the first solve of a given size nothing is allocated.
 struct BlockSolverScratch {
-  std::vector<double> factors;  // T packed lower-triangular R_t, D(D+1)/2 each
+  std::vector<double> factors;  // T packed lower-triangular R_t, D(D+1)/2 each (layout per kernel)
   Eigen::MatrixXd s, prev, x, sub;
   Eigen::MatrixXd cols;  // D x T: z_t, then y_t, one contiguous column per frame
   Eigen::VectorXd c, v;
 };
 
+// Which per-frame kernel runs. kAuto takes the fixed-size kernel (D a compile-time constant, so
+// every D-long column operation is unrolled and vectorised; ~4x faster at D = 20) for
+// D <= kMaxFixedBlockDim and Eigen's dynamic-size routines above it. kDynamic forces the latter
+// (tests compare the two).
+enum class BlockKernel { kAuto, kDynamic };
+inline constexpr int kMaxFixedBlockDim = 32;
+
 // Solves A Y = b; Y is T x D (row t = y_t, glossary.h). Throws vox::Error naming the frame if a
 // pivot block S_t is not positive definite (then A is not SPD: a singular precision somewhere).
 void SolveBlockTridiagonal(const BlockTridiagonalSystem& system, BlockSolverScratch& scratch,
-                           Eigen::MatrixXd& y);
+                           Eigen::MatrixXd& y, BlockKernel kernel = BlockKernel::kAuto);
 
 }  // namespace vox::synth

@@ -1,0 +1,102 @@
+// The fixed-size kernel (D <= kMaxFixedBlockDim) against the dynamic-size one and a dense solve, on
+// random SPD block-tridiagonal systems (algorithms.md §3.3).
+#include "synth/trajectory_block_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/error.h"
+#include "synth/trajectory_test_util.h"
+
+namespace vox::synth {
+namespace {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// Stored blocks. Each A_tt = Q Qᵀ / D + (‖A_{t,t-1}‖ + ‖A_{t+1,t}‖ + 1) I, so A is SPD by block
+// diagonal dominance whatever the random sub-diagonal blocks are.
+class StoredSystem final : public BlockTridiagonalSystem {
+ public:
+  StoredSystem(Index frames, Index d, std::mt19937_64& rng) {
+    for (Index t = 0; t < frames; ++t) sub_.push_back(testing::RandomNormal(d, d, rng));
+    for (Index t = 0; t < frames; ++t) {
+      const MatrixXd q = testing::RandomNormal(d, d, rng);
+      double shift = 1.0 + (t > 0 ? sub_[t].norm() : 0.0);
+      if (t + 1 < frames) shift += sub_[t + 1].norm();
+      diag_.push_back(q * q.transpose() / static_cast<double>(d) +
+                      shift * MatrixXd::Identity(d, d));
+      rhs_.push_back(testing::RandomNormal(d, 1, rng));
+    }
+  }
+  Index frames() const override { return static_cast<Index>(diag_.size()); }
+  Index dim() const override { return diag_.front().rows(); }
+  void Diagonal(Index t, MatrixXd& out) const override { out = diag_[t]; }
+  void SubDiagonal(Index t, MatrixXd& out) const override { out = sub_[t]; }
+  void Rhs(Index t, VectorXd& out) const override { out = rhs_[t]; }
+
+  MatrixXd DenseSolve() const {
+    const Index d = dim(), n = frames() * d;
+    MatrixXd a = MatrixXd::Zero(n, n);
+    VectorXd b(n);
+    for (Index t = 0; t < frames(); ++t) {
+      a.block(t * d, t * d, d, d) = diag_[t];
+      if (t > 0) {
+        a.block(t * d, (t - 1) * d, d, d) = sub_[t];
+        a.block((t - 1) * d, t * d, d, d) = sub_[t].transpose();
+      }
+      b.segment(t * d, d) = rhs_[t];
+    }
+    const VectorXd y = a.ldlt().solve(b);
+    return Eigen::Map<const MatrixXd>(y.data(), d, frames()).transpose();
+  }
+
+  std::vector<MatrixXd> diag_, sub_;
+  std::vector<VectorXd> rhs_;
+};
+
+TEST(BlockTridiagonalSolver, FixedKernelMatchesDynamicAndDense) {
+  for (Index d : {1, 2, 3, 7, 20, 32, 33}) {
+    for (Index frames : {1, 2, 5, 60}) {
+      std::mt19937_64 rng(static_cast<uint64_t>(d * 100 + frames));
+      const StoredSystem system(frames, d, rng);
+      BlockSolverScratch scratch;
+      MatrixXd fixed, dynamic;
+      SolveBlockTridiagonal(system, scratch, fixed);
+      SolveBlockTridiagonal(system, scratch, dynamic, BlockKernel::kDynamic);
+      ASSERT_EQ(fixed.rows(), frames);
+      ASSERT_EQ(fixed.cols(), d);
+      EXPECT_LT(testing::RelativeError(fixed, dynamic), 1e-12) << "D " << d << " T " << frames;
+      if (frames * d <= 600) {
+        EXPECT_LT(testing::RelativeError(fixed, system.DenseSolve()), 1e-10)
+            << "D " << d << " T " << frames;
+      }
+    }
+  }
+}
+
+TEST(BlockTridiagonalSolver, BothKernelsNameTheFrameThatIsNotPositiveDefinite) {
+  for (Index d : {3, 20, 40}) {
+    std::mt19937_64 rng(static_cast<uint64_t>(d));
+    StoredSystem system(6, d, rng);
+    system.diag_[4] = -MatrixXd::Identity(d, d);
+    for (BlockKernel kernel : {BlockKernel::kAuto, BlockKernel::kDynamic}) {
+      BlockSolverScratch scratch;
+      MatrixXd y;
+      try {
+        SolveBlockTridiagonal(system, scratch, y, kernel);
+        ADD_FAILURE() << "D " << d << ": no error";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("frame 4"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vox::synth
