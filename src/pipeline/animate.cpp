@@ -1,0 +1,111 @@
+#include "pipeline/animate.h"
+
+#include <memory>
+
+#include "audio/frame_sink.h"
+#include "core/error.h"
+#include "pipeline/clip_data.h"
+
+namespace vox::pipeline {
+namespace {
+
+const model::VoxfaceModel& Validated(const model::VoxfaceModel& m) {
+  m.Validate();
+  return m;
+}
+
+audio::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
+  audio::FeaturePipelineOptions o = FeatureConfigFromJson(m.feature_config);
+  o.analysis_rate = false;
+  o.fps = audio::Rational{m.fps_num, m.fps_den};
+  o.num_video_frames = 0;  // ceil(duration * fps): every frame centred inside the audio
+  o.Validate();
+  return o;
+}
+
+}  // namespace
+
+void AnimateOptions::Validate() const { trajectory.Validate(); }
+
+std::vector<synth::PosVelGaussian> PosVelStates(const hmm::GaussianHmm& facial) {
+  std::vector<synth::PosVelGaussian> states;
+  states.reserve(facial.outputs.size());
+  for (const hmm::Gaussian& g : facial.outputs) states.push_back({g.mean, g.covariance});
+  return states;
+}
+
+Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& options)
+    : model_(Validated(model)),
+      options_((options.Validate(), options)),
+      features_(ModelFeatures(model_)),
+      emissions_(model_.vocal),
+      synthesizer_(PosVelStates(model_.facial), options_.trajectory) {}
+
+Animation Animator::Run(audio::AudioSource& source) const {
+  const int rate = source.sample_rate();
+  if (rate != open_options().target_rate)
+    Fail("{}: audio at {} Hz, the model's features are computed at {} Hz", source.name(), rate,
+         open_options().target_rate);
+  audio::FeatureTable table;
+  std::unique_ptr<audio::NormalizingSink> normalizing;
+  audio::FrameSink* sink = &table;
+  if (features_.normalize) {
+    normalizing = std::make_unique<audio::NormalizingSink>(features_.normalization, &table);
+    sink = normalizing.get();
+  }
+  audio::FeaturePipeline pipeline(features_, rate, source.name());
+  std::vector<float> block(1 << 14);
+  int64_t total = 0;
+  while (const std::size_t n = source.Read(block.data(), block.size())) {
+    pipeline.Push(block.data(), n, sink);
+    total += static_cast<int64_t>(n);
+  }
+  // One frame lasts den/num s; anything shorter cannot carry even the first frame's interval.
+  const int64_t one_frame = (static_cast<int64_t>(rate) * model_.fps_den + model_.fps_num - 1) /
+                            model_.fps_num;
+  if (total < one_frame)
+    Fail("{}: audio is {:.3f} s long, shorter than one frame ({:.3f} s at {} fps)", source.name(),
+         static_cast<double>(total) / rate, static_cast<double>(model_.fps_den) / model_.fps_num,
+         model_.fps());
+  pipeline.Finish(sink);
+  if (table.columns != model_.feature_columns)
+    Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
+         source.name(), table.columns.size(), model_.feature_columns.size());
+  AnimateScratch scratch;
+  Animation a = WithContext(source.name(), [&] { return RunFeatures(table.values, scratch); });
+  a.samples = total;
+  a.sample_rate = rate;
+  return a;
+}
+
+Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& s) const {
+  if (features.rows() == 0) Fail("no feature frames");
+  if (features.cols() != model_.vocal.Dims())
+    Fail("features have {} columns, the vocal HMM {}", features.cols(), model_.vocal.Dims());
+  if (!features.allFinite()) Fail("features hold NaN or Inf");
+  const hmm::GaussianHmm& vocal = model_.vocal;
+  // TR-98-20 §2.3: the most probable facial state sequence under the vocal HMM...
+  emissions_.LogLikelihoods(features, s.log_b, s.emission);
+  hmm::Viterbi(vocal.initial, vocal.transition, s.log_b, s.path, s.viterbi);
+  // ... and the state posteriors, for the per-frame confidence (and the soft trajectory).
+  hmm::ForwardBackward(vocal.initial, vocal.transition, s.log_b, s.posteriors, s.forward_backward);
+  Animation a;
+  a.fps_num = model_.fps_num;
+  a.fps_den = model_.fps_den;
+  a.point_names = model_.face_space.point_names();
+  a.states = s.path.states;
+  a.confidence.resize(features.rows());
+  for (Eigen::Index t = 0; t < features.rows(); ++t)
+    a.confidence(t) = s.posteriors.gamma(t, a.states[static_cast<std::size_t>(t)]);
+  // Eq. 3 through the facial outputs of those states.
+  if (options_.soft)
+    synthesizer_.RunSoft(s.posteriors.gamma, s.trajectory, s.positions);
+  else
+    synthesizer_.Run(a.states, s.trajectory, s.positions);
+  a.points = model_.face_space.ToPoints(s.positions);
+  if (!a.points.allFinite() || !a.confidence.allFinite())
+    Fail("the synthesised trajectory is not finite (ill-conditioned facial covariances)");
+  return a;
+}
+
+}  // namespace vox::pipeline

@@ -1,0 +1,90 @@
+// The production pathway of TR-98-20 Figure 1 (§2.3): new audio -> features at the model's frame
+// rate -> vocal HMM Viterbi state sequence (+ posteriors) -> eq. 3 trajectory through the facial
+// output Gaussians -> PCA back to named point positions per frame.
+//
+//   const model::VoxfaceModel model = model::LoadModel("default.vxf");
+//   const pipeline::Animator animator(model, {});
+//   pipeline::Animation a = animator.Run(*audio::OpenAudio("speech.wav", animator.open_options()));
+//   a.points.row(t)  // [x_0, y_0, x_1, y_1, ...] in the model's registered-face pixels
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "audio/audio_source.h"
+#include "audio/feature_pipeline.h"
+#include "hmm/forward_backward.h"
+#include "hmm/gaussian_hmm.h"
+#include "hmm/viterbi.h"
+#include "model/voxface_model.h"
+#include "synth/trajectory_solver.h"
+
+namespace vox::pipeline {
+
+struct AnimateOptions {
+  // false: eq. 3 over the Viterbi state sequence, as TR-98-20 §2.3 synthesises; true: the
+  // posterior-weighted (Voice Puppetry) trajectory of algorithms.md §2 step 4.
+  bool soft = false;
+  // The trajectory solver's ridge (0 = eq. 3 exactly; trained covariances are PD).
+  synth::TrajectoryOptions trajectory;
+  void Validate() const;
+};
+
+struct Animation {
+  int64_t fps_num = 25, fps_den = 1;     // the model's frame rate; frame t is at t * den / num s
+  std::vector<std::string> point_names;  // P names, the order of the point columns
+  std::vector<int> states;               // T vocal-HMM Viterbi states
+  Eigen::VectorXd confidence;            // T: P(s_t = states[t] | audio), forward-backward
+  Eigen::MatrixXd points;                // T x 2P: [x_0, y_0, x_1, y_1, ...] per frame, pixels
+  int64_t samples = 0;                   // audio samples analysed
+  int sample_rate = 0;                   // their rate
+
+  int frames() const { return static_cast<int>(points.rows()); }
+  double time(int64_t frame) const {
+    return static_cast<double>(frame) * static_cast<double>(fps_den) / static_cast<double>(fps_num);
+  }
+};
+
+// Caller-owned buffers, so that animating many files allocates each only once (all T-sized).
+struct AnimateScratch {
+  Eigen::MatrixXd log_b, emission;            // T x N emission log-likelihoods; T x D scratch
+  hmm::ViterbiScratch viterbi;                // N x T back-pointers
+  hmm::ViterbiPath path;
+  hmm::ForwardBackwardScratch forward_backward;
+  hmm::Posteriors posteriors;                 // T x N gamma
+  synth::TrajectoryScratch trajectory;
+  Eigen::MatrixXd positions;                  // T x K PCA trajectory
+};
+
+class Animator {
+ public:
+  // Validates the model (throws vox::Error naming the inconsistency), keeps a copy of it and
+  // precomputes the vocal emission densities and the facial trajectory blocks.
+  Animator(const model::VoxfaceModel& model, const AnimateOptions& options);
+
+  // The feature pipeline options of the model (its feature configuration at its fps).
+  const audio::FeaturePipelineOptions& feature_options() const { return features_; }
+  // How to open audio for it (16 kHz mono).
+  audio::OpenAudioOptions open_options() const { return {}; }
+
+  // Reads `source` to the end. Throws vox::Error naming the source when it is shorter than one
+  // video frame, or when its sample rate or feature columns differ from the model's.
+  Animation Run(audio::AudioSource& source) const;
+  // From features already at the model's frame rate (T x D, the model's feature columns).
+  Animation RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
+
+ private:
+  model::VoxfaceModel model_;
+  AnimateOptions options_;
+  audio::FeaturePipelineOptions features_;
+  hmm::EmissionModel emissions_;
+  synth::TrajectorySynthesizer synthesizer_;
+};
+
+// The facial HMM's outputs as the trajectory solver's [position, velocity] Gaussians.
+std::vector<synth::PosVelGaussian> PosVelStates(const hmm::GaussianHmm& facial);
+
+}  // namespace vox::pipeline

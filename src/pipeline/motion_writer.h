@@ -1,0 +1,27 @@
+// Writes an Animation (animate.h) as the synthesised motion that `voxface animate` outputs:
+//   JSON {"fps": 25, "point_names": [...], "frames": [{"frame": 0, "time": 0, "state": 3,
+//         "confidence": 0.98, "points": {"NAME": [x, y], ...}}, ...]}
+//   CSV  frame,time,state,confidence,NAME_x,NAME_y,...   (one row per frame)
+// Frame t is at t / fps seconds (glossary.h); points in the model's face pixels (3 decimals),
+// time in seconds (6 decimals), confidence to 6 significant digits. Rows are streamed, so an
+// hour of motion is never held as text; the file is written atomically.
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+
+#include "pipeline/animate.h"
+
+namespace vox::pipeline {
+
+enum class MotionFormat { kJson, kCsv };
+
+// From the extension (.json / .csv, case-insensitive); throws vox::Error naming the path.
+MotionFormat MotionFormatForPath(const std::filesystem::path& path);
+
+void WriteMotionJson(const Animation& animation, std::ostream& out);
+void WriteMotionCsv(const Animation& animation, std::ostream& out);
+// Through vox::AtomicFile: a failure leaves no file at `path`.
+void WriteMotion(const Animation& animation, const std::filesystem::path& path, MotionFormat format);
+
+}  // namespace vox::pipeline

@@ -1,0 +1,136 @@
+#include "pipeline/animate.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "pipeline/animate_test_util.h"
+#include "pipeline/motion_writer.h"
+
+namespace vox::pipeline {
+namespace {
+
+using testing::LipGap;
+using testing::MemorySource;
+using testing::Recording;
+using testing::TrainedModel;
+
+Animation Animate(const std::vector<float>& samples, bool soft = false) {
+  AnimateOptions options;
+  options.soft = soft;
+  const Animator animator(TrainedModel(), options);
+  auto source = MemorySource(samples);
+  return animator.Run(*source);
+}
+
+TEST(Animate, DigitalSilenceGivesAStillClosedMouth) {
+  const model::VoxfaceModel& m = TrainedModel();
+  const Animation a = Animate(std::vector<float>(2 * testing::kRate, 0.0f));
+  ASSERT_EQ(a.frames(), 50);
+  ASSERT_EQ(a.points.cols(), 6);
+  EXPECT_EQ(a.point_names, m.face_space.point_names());
+  // One state throughout: the closed-mouth (silence) state, and the face sits on its mean.
+  const int s = a.states.front();
+  for (int st : a.states) EXPECT_EQ(st, s);
+  const int k = m.face_space.components();
+  const Eigen::RowVectorXd closed =
+      m.face_space.ToPoints(m.facial.outputs[static_cast<std::size_t>(s)].mean.head(k).transpose());
+  EXPECT_NEAR(LipGap(closed), testing::kClosed, 0.5);
+  for (int t = 0; t < a.frames(); ++t) {
+    EXPECT_NEAR(LipGap(a.points.row(t)), testing::kClosed, 0.5) << t;
+    EXPECT_LT((a.points.row(t) - closed).cwiseAbs().maxCoeff(), 0.05) << t;
+    EXPECT_GT(a.confidence(t), 0.99);
+  }
+}
+
+TEST(Animate, ATonePassageOpensTheMouth) {
+  // New tones (other pitches than in training) between silences.
+  const Animation a = Animate(Recording({0.8, 1.2, 0.8}, 190));
+  ASSERT_EQ(a.frames(), 70);
+  EXPECT_NEAR(LipGap(a.points.row(10)), testing::kClosed, 1.0);
+  EXPECT_NEAR(LipGap(a.points.row(35)), testing::kOpen, 1.5);
+  EXPECT_NEAR(LipGap(a.points.row(65)), testing::kClosed, 1.0);
+  EXPECT_NE(a.states[10], a.states[35]);
+  EXPECT_EQ(a.samples, 2.8 * testing::kRate);
+  for (int t = 0; t < a.frames(); ++t) {
+    EXPECT_GE(a.confidence(t), 0.0);
+    EXPECT_LE(a.confidence(t), 1.0 + 1e-12);
+  }
+  // The soft (occupancy-weighted) trajectory agrees where the states are certain.
+  const Animation soft = Animate(Recording({0.8, 1.2, 0.8}, 190), true);
+  EXPECT_EQ(soft.states, a.states);
+  EXPECT_NEAR(LipGap(soft.points.row(35)), LipGap(a.points.row(35)), 0.5);
+}
+
+TEST(Animate, AudioShorterThanOneFrameIsAnError) {
+  for (std::size_t n : {std::size_t{0}, std::size_t{500}}) {
+    try {
+      Animate(std::vector<float>(n, 0.1f));
+      FAIL() << n;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("memory.wav: audio is"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("shorter than one frame (0.040 s at 25 fps)"),
+                std::string::npos) << e.what();
+    }
+  }
+  // Exactly one frame's worth animates one frame.
+  EXPECT_EQ(Animate(std::vector<float>(640, 0.0f)).frames(), 1);
+}
+
+TEST(Animate, ModelFileRoundTripAnimatesIdentically) {
+  const auto path = std::filesystem::temp_directory_path() / "voxface_animate_roundtrip.vxf";
+  model::SaveModel(TrainedModel(), path);
+  const model::VoxfaceModel loaded = model::LoadModel(path);
+  const std::vector<float> audio = Recording({0.4, 0.6}, 170);
+  const Animator a(TrainedModel(), {}), b(loaded, {});
+  auto s1 = MemorySource(audio), s2 = MemorySource(audio);
+  const Animation x = a.Run(*s1), y = b.Run(*s2);
+  EXPECT_EQ(x.states, y.states);
+  EXPECT_EQ(x.points, y.points);
+  std::filesystem::remove(path);
+}
+
+TEST(MotionWriter, JsonAndCsvCarryEveryFrame) {
+  const Animation a = Animate(Recording({0.4, 0.4}, 160));
+  std::ostringstream js, csv;
+  WriteMotionJson(a, js);
+  const nlohmann::json j = nlohmann::json::parse(js.str());
+  EXPECT_EQ(j.at("fps").get<double>(), 25.0);
+  EXPECT_EQ(j.at("point_names"), nlohmann::json(a.point_names));
+  ASSERT_EQ(j.at("frames").size(), static_cast<std::size_t>(a.frames()));
+  const nlohmann::json& f = j.at("frames")[7];
+  EXPECT_EQ(f.at("frame").get<int>(), 7);
+  EXPECT_NEAR(f.at("time").get<double>(), 0.28, 1e-9);
+  EXPECT_EQ(f.at("state").get<int>(), a.states[7]);
+  EXPECT_NEAR(f.at("confidence").get<double>(), a.confidence(7), 1e-5);
+  EXPECT_NEAR(f.at("points").at("jaw")[1].get<double>(), a.points(7, 5), 1e-3);
+  WriteMotionCsv(a, csv);
+  std::istringstream lines(csv.str());
+  std::string header, row;
+  std::getline(lines, header);
+  EXPECT_EQ(header, "frame,time,state,confidence,lip_top_x,lip_top_y,lip_bottom_x,lip_bottom_y,"
+                    "jaw_x,jaw_y");
+  int rows = 0;
+  while (std::getline(lines, row)) ++rows;
+  EXPECT_EQ(rows, a.frames());
+  EXPECT_EQ(MotionFormatForPath("x/OUT.JSON"), MotionFormat::kJson);
+  EXPECT_EQ(MotionFormatForPath("out.csv"), MotionFormat::kCsv);
+  EXPECT_THROW(MotionFormatForPath("out.txt"), Error);
+  const auto path = std::filesystem::temp_directory_path() / "voxface_motion_test.csv";
+  WriteMotion(a, path, MotionFormat::kCsv);
+  EXPECT_EQ(ReadFile(path), csv.str());
+  std::filesystem::remove(path);
+  Animation broken = a;
+  broken.states.pop_back();
+  EXPECT_THROW(WriteMotion(broken, path, MotionFormat::kJson), Error);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+}  // namespace
+}  // namespace vox::pipeline
