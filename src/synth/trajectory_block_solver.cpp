@@ -112,6 +112,14 @@ void SolveDynamic(const BlockTridiagonalSystem& system, BlockSolverScratch& scra
 // packed by columns: column j holds 1/L(j,j), L(j+1..D-1, j) at offset j·D − j(j−1)/2, so both
 // substitutions of the back sweep read contiguous segments.
 
+// A_{t,t-1}, read in place when the system stores it, else written into `buffer`.
+inline const double* SubDiagonalData(const BlockTridiagonalSystem& system, Index t,
+                                     Eigen::MatrixXd& buffer) {
+  if (const Eigen::MatrixXd* stored = system.StoredSubDiagonal(t)) return stored->data();
+  system.SubDiagonal(t, buffer);
+  return buffer.data();
+}
+
 // Packed column J of L: 1/L(J,J), then L(J+1..D−1, J).
 template <int D, int J>
 constexpr int PackedOffset() {
@@ -121,8 +129,9 @@ constexpr int PackedOffset() {
 // v := L⁻¹ v in place, L packed by columns (inverse diagonal): column axpys. J is a template
 // argument (fold over the columns) so every segment has a compile-time length.
 template <int D, int... J>
-inline void PackedSolveLowerImpl(const double* p, double* v, std::integer_sequence<int, J...>) {
-  const auto step = [&]<int kJ>(std::integral_constant<int, kJ>) {
+inline void PackedSolveLowerImpl(const double* __restrict p, double* __restrict v,
+                                 std::integer_sequence<int, J...>) {
+  const auto step = [p, v]<int kJ>(std::integral_constant<int, kJ>) {
     const double* col = p + PackedOffset<D, kJ>();
     const double vj = v[kJ] * col[0];
     v[kJ] = vj;
@@ -139,9 +148,9 @@ inline void PackedSolveLower(const double* p, double* v) {
 // v := L⁻ᵀ v in place: column dots, last column first. Eigen's fixed-size dot keeps several
 // packet accumulators (a plain loop would be one serial chain of adds).
 template <int D, int... J>
-inline void PackedSolveLowerTransposedImpl(const double* p, double* v,
+inline void PackedSolveLowerTransposedImpl(const double* __restrict p, double* __restrict v,
                                            std::integer_sequence<int, J...>) {
-  const auto step = [&]<int kJ>(std::integral_constant<int, kJ>) {
+  const auto step = [p, v]<int kJ>(std::integral_constant<int, kJ>) {
     constexpr int kJj = D - 1 - kJ;  // columns D−1 down to 0
     const double* col = p + PackedOffset<D, kJj>();
     double sum = v[kJj];
@@ -212,8 +221,7 @@ void SolveFixed(const BlockTridiagonalSystem& system, BlockSolverScratch& sc, Ei
     double* c = sc.c.data();
     const bool coupled = t > 0;
     if (coupled) {
-      system.SubDiagonal(t, sc.sub);
-      const double* b = sc.sub.data();
+      const double* b = SubDiagonalData(system, t, sc.sub);
       const double* r = sc.prev.data();  // L_{t-1}, inverse diagonal
       for (int i = 0; i < D; ++i) {
         double acc[D];
@@ -247,8 +255,7 @@ void SolveFixed(const BlockTridiagonalSystem& system, BlockSolverScratch& sc, Ei
                                 cols.col(frames - 1).data());
   for (Index t = frames - 2; t >= 0; --t) {
     const double* factor = sc.factors.data() + t * kPacked;
-    system.SubDiagonal(t + 1, sc.sub);
-    const double* b = sc.sub.data();
+    const double* b = SubDiagonalData(system, t + 1, sc.sub);
     const double* next = cols.col(t + 1).data();
     double* v = sc.v.data();
     using Block = Eigen::Matrix<double, D, D>;

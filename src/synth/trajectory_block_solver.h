@@ -24,6 +24,10 @@ class BlockTridiagonalSystem {
   virtual void SubDiagonal(Eigen::Index t, Eigen::MatrixXd& out) const = 0;
   // Writes b_t.
   virtual void Rhs(Eigen::Index t, Eigen::VectorXd& out) const = 0;
+  // Optional: A_{t,t-1} when it is a stored D x D matrix that the solver may read in place (the
+  // hard case's per-state blocks), saving the copy SubDiagonal makes twice per frame; null when
+  // blocks are formed on demand. Must equal what SubDiagonal writes.
+  virtual const Eigen::MatrixXd* StoredSubDiagonal(Eigen::Index /*t*/) const { return nullptr; }
 };
 
 // Caller-owned buffers; after the first solve of a given size nothing is allocated.

@@ -36,6 +36,7 @@ class HardSystem final : public BlockTridiagonalSystem {
     if (t + 1 < frames()) out += m_.blocks(s_[t + 1]).p22;
   }
   void SubDiagonal(Index t, MatrixXd& out) const override { out = m_.blocks(s_[t]).sub; }
+  const MatrixXd* StoredSubDiagonal(Index t) const override { return &m_.blocks(s_[t]).sub; }
   void Rhs(Index t, VectorXd& out) const override {
     const StateBlocks& b = m_.blocks(s_[t]);
     out = t == 0 ? b.first_rhs : b.rhs;
