@@ -1,0 +1,120 @@
+// `voxface animate` end to end (VOX_CLI_PATH) and the MP4 renderer, on the in-test model.
+#include <gtest/gtest.h>
+#include <sndfile.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "model/voxface_model.h"
+#include "pipeline/animate.h"
+#include "pipeline/animate_test_util.h"
+#include "pipeline/animate_video.h"
+#include "video/video_reader.h"
+
+namespace vox::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+class AnimateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("voxface_animate_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    model::SaveModel(testing::TrainedModel(), dir / "m.vxf");
+    WriteWav(dir / "speech.wav", testing::Recording({0.5, 1.0, 0.5}, 180));  // 2 s, 50 frames
+    WriteWav(dir / "short.wav", std::vector<float>(400, 0.1f));              // 25 ms
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  static void WriteWav(const fs::path& path, const std::vector<float>& x) {
+    SF_INFO info{};
+    info.samplerate = testing::kRate;
+    info.channels = 1;
+    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+    SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
+    ASSERT_NE(f, nullptr);
+    sf_writef_float(f, x.data(), static_cast<sf_count_t>(x.size()));
+    sf_close(f);
+  }
+
+  int Cli(const std::string& args, std::string* err_text = nullptr) {
+    const std::string err = (dir / "stderr.txt").string();
+    const int rc = std::system((std::string(VOX_CLI_PATH) + " animate " + args + " 2>" + err).c_str());
+    if (err_text) {
+      std::ifstream in(err);
+      *err_text = std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    return WEXITSTATUS(rc);
+  }
+
+  std::string Model() const { return " --model " + (dir / "m.vxf").string(); }
+
+  fs::path dir;
+};
+
+TEST_F(AnimateCli, WritesJsonCsvAndMp4) {
+  ASSERT_EQ(Cli((dir / "speech.wav").string() + Model() + " -o " + (dir / "o.json").string()), 0);
+  std::ifstream in(dir / "o.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("frames").size(), 50u);
+  EXPECT_EQ(j.at("point_names")[2], "jaw");
+  ASSERT_EQ(Cli((dir / "speech.wav").string() + Model() + " --soft -o " + (dir / "o.csv").string()), 0);
+  ASSERT_EQ(Cli((dir / "speech.wav").string() + Model() + " -o " + (dir / "o.mp4").string()), 0);
+  auto video = video::OpenVideo((dir / "o.mp4").string());
+  EXPECT_TRUE(video->info().has_audio);
+  EXPECT_EQ(video->info().width, 120);
+  EXPECT_EQ(video->info().height, 100);
+  video::VideoFrame frame;
+  int frames = 0;
+  while (video->Next(&frame)) ++frames;
+  EXPECT_EQ(frames, 50);
+  EXPECT_NEAR(video->info().duration_s, 2.0, 0.04 + 0.03);  // within a frame (+ AAC priming)
+}
+
+TEST_F(AnimateCli, ErrorsAreOneLineAndLeaveNoFile) {
+  std::string err;
+  const fs::path out = dir / "x.json";
+  EXPECT_EQ(Cli((dir / "short.wav").string() + Model() + " -o " + out.string(), &err), 1);
+  EXPECT_NE(err.find("shorter than one frame"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(Cli((dir / "speech.wav").string() + Model() + " -o " + (dir / "x.txt").string(), &err), 1);
+  EXPECT_NE(err.find("unknown output format '.txt'"), std::string::npos) << err;
+  EXPECT_EQ(Cli((dir / "speech.wav").string() + " --model " + (dir / "none.vxf").string() + " -o " +
+                    out.string(), &err), 1);
+  EXPECT_NE(err.find("none.vxf"), std::string::npos) << err;
+  {
+    std::ofstream bad(dir / "bad.vxf");
+    bad << "not a model";
+  }
+  EXPECT_EQ(Cli((dir / "speech.wav").string() + " --model " + (dir / "bad.vxf").string() +
+                    " -o " + (dir / "x.mp4").string(), &err), 1);
+  EXPECT_NE(err.find("not a voxface model"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(dir / "x.mp4"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(AnimateVideo, ModelWithoutReferenceImageIsRefused) {
+  model::VoxfaceModel m = testing::TrainedModel();
+  m.reference_png.clear();
+  m.reference_points.resize(0, 0);
+  const Animator animator(m, {});
+  auto source = testing::MemorySource(testing::Recording({0.2, 0.2}, 150));
+  const Animation a = animator.Run(*source);
+  auto again = testing::MemorySource(testing::Recording({0.2, 0.2}, 150));
+  const fs::path out = fs::temp_directory_path() / "voxface_noref.mp4";
+  EXPECT_THROW(WriteAnimationVideo(m, a, *again, out), Error);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace vox::pipeline
