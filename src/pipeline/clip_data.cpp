@@ -11,6 +11,7 @@
 #include "audio/frame_sink.h"
 #include "core/error.h"
 #include "track/face_template.h"
+#include "track/registration.h"
 #include "track/tracks_import.h"
 #include "video/video_reader.h"
 
@@ -133,6 +134,46 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options) {
   });
 }
 
+Eigen::RowVectorXd MeanFace(const ClipData& clip) { return clip.points.colwise().mean(); }
+
+namespace {
+
+std::vector<int> StablePoints(const std::vector<std::string>& names) {
+  std::vector<int> out;
+  for (const track::TemplatePoint& p : track::DefaultFaceTemplate().points)
+    if (p.stable)
+      for (size_t k = 0; k < names.size(); ++k)
+        if (names[k] == p.name) out.push_back(static_cast<int>(k));
+  if (out.size() >= 2) return out;
+  out.clear();
+  for (int i : {36, 39, 42, 45, 30, 31, 32, 33, 34, 35})
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] == "lm_" + std::to_string(i)) out.push_back(static_cast<int>(k));
+  if (out.size() >= 2) return out;
+  out.clear();
+  for (size_t k = 0; k < names.size(); ++k) out.push_back(static_cast<int>(k));
+  return out;
+}
+
+}  // namespace
+
+void AlignToFace(const Eigen::RowVectorXd& reference, ClipData* clip) {
+  VOX_ASSERT(reference.size() == clip->points.cols());
+  const Eigen::RowVectorXd mean = MeanFace(*clip);
+  std::vector<cv::Point2d> from, to;
+  for (int k : StablePoints(clip->point_names)) {
+    from.emplace_back(mean(2 * k), mean(2 * k + 1));
+    to.emplace_back(reference(2 * k), reference(2 * k + 1));
+  }
+  const track::Similarity s = track::FitSimilarity(from, to, std::vector<double>(from.size(), 1.0), {});
+  for (Eigen::Index t = 0; t < clip->points.rows(); ++t)
+    for (Eigen::Index k = 0; 2 * k < clip->points.cols(); ++k) {
+      const cv::Point2d p = s.Apply({clip->points(t, 2 * k), clip->points(t, 2 * k + 1)});
+      clip->points(t, 2 * k) = p.x;
+      clip->points(t, 2 * k + 1) = p.y;
+    }
+}
+
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
                                 const ClipProgress& progress) {
   if (inputs.empty()) Fail("no clips given");
@@ -152,6 +193,8 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
       Fail("clip {}: audio feature columns differ from {}'s", c.name, first.name);
     if (progress) progress(i, inputs.size(), c);
   }
+  const Eigen::RowVectorXd reference = MeanFace(clips.front());
+  for (size_t i = 1; i < clips.size(); ++i) AlignToFace(reference, &clips[i]);
   return clips;
 }
 

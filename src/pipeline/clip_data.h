@@ -77,9 +77,19 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options);
 using ClipProgress = std::function<void(size_t index, size_t count, const ClipData& clip)>;
 
 // LoadClip on each input in order; all clips must share the frame rate, the point names and the
-// feature columns (vox::Error naming the first clip that differs).
+// feature columns (vox::Error naming the first clip that differs). Every clip is then brought
+// into the first clip's head-fixed frame (AlignToFace on its mean face): each clip's registered
+// points are relative to its own frame-0 head pose, and a head that sits a few pixels elsewhere
+// in another recording would otherwise dominate the face space with between-clip offsets.
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
                                 const ClipProgress& progress = {});
+
+// The clip's mean registered face (1 x 2P).
+Eigen::RowVectorXd MeanFace(const ClipData& clip);
+// Maps the clip's registered points by the least-squares similarity (track::FitSimilarity) that
+// takes its mean face's head-stable points (eye corners, nose: the template's `stable` points or
+// the iBUG-68 ones; all points when neither is present) onto those of `reference` (1 x 2P).
+void AlignToFace(const Eigen::RowVectorXd& reference, ClipData* clip);
 
 // Reads a tracks file in one of the tracker's import formats, chosen by content: an OpenFace 2.0
 // CSV (has `success` and `x_0` columns) or a plain / voxface points CSV (track/tracks_import.h).

@@ -1,0 +1,203 @@
+// TR-98-20 §3.1 reconstruction table on held-out clips, with conventional-HMM and ridge baselines.
+#include "pipeline/evaluate.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "face/action_units.h"
+#include "face/face_vectors.h"
+#include "hmm/hmm_diagnostics.h"
+#include "hmm/markov_diagnostics.h"
+#include "hmm/viterbi.h"
+#include "pipeline/train.h"
+#include "synth/vocal_hmm.h"
+
+namespace vox::pipeline {
+
+void EvaluateOptions::Validate() const {
+  animate.Validate();
+  metrics.Validate();
+  ridge.Validate();
+}
+
+eval::MetricsOptions MetricsFor(const std::vector<std::string>& names) {
+  eval::MetricsOptions o;
+  if (face::FindPoint(names, o.left_eye) >= 0) return o;
+  if (face::FindPoint(names, "lm_36") >= 0) {
+    // iBUG 68: 36 / 45 outer eye corners, 51 / 57 outer lip mid-points.
+    o.left_eye = "lm_36", o.right_eye = "lm_45", o.upper_lip = "lm_51", o.lower_lip = "lm_57";
+  }
+  return o;
+}
+
+namespace {
+
+// The §3.1 "most probable state sequence" reconstruction: Viterbi on the true observations,
+// then the eq. 3 trajectory through that state sequence.
+Eigen::MatrixXd StateSequenceReconstruction(const model::VoxfaceModel& m,
+                                            const synth::TrajectorySynthesizer& synth,
+                                            const Eigen::MatrixXd& truth) {
+  const Eigen::MatrixXd obs = m.face_space.Observations({truth})[0];
+  const Eigen::MatrixXd log_b = hmm::EmissionLogLikelihoods(m.facial, {obs})[0];
+  const hmm::ViterbiPath path = hmm::Viterbi(m.facial.initial, m.facial.transition, log_b);
+  return m.face_space.ToPoints(synth.Run(path.states));
+}
+
+std::vector<Eigen::MatrixXd> Animate(const model::VoxfaceModel& m, const AnimateOptions& o,
+                                     const std::vector<ClipData>& clips) {
+  const Animator animator(m, o);
+  AnimateScratch scratch;
+  std::vector<Eigen::MatrixXd> out;
+  for (const ClipData& c : clips)
+    out.push_back(WithContext("clip " + c.name, [&] { return animator.RunFeatures(c.features, scratch).points; }));
+  return out;
+}
+
+// The conventional model: ML Baum-Welch from the identical k-means start (same seed, states,
+// data and face space), remapped to audio the same way.
+model::VoxfaceModel ConventionalModel(const model::VoxfaceModel& m, const std::vector<ClipData>& train) {
+  TrainModelOptions o = OptionsFromProvenance(m.provenance);
+  o.hmm.estimator = hmm::Estimator::kMaximumLikelihood;
+  const std::vector<Eigen::MatrixXd> obs = FacialObservations(m.face_space, train);
+  LogInfo("eval: training the conventional (ML) facial HMM, {} states, on {} clips", o.hmm.states,
+          train.size());
+  model::VoxfaceModel c = m;
+  c.facial = TrainFacialHmm(obs, o.hmm).model;
+  c.vocal = synth::RemapVocalHmm(c.facial, obs, ClipFeatures(train), o.remap, ClipNames(train)).vocal;
+  return c;
+}
+
+double VocalEntropyRate(const hmm::GaussianHmm& vocal, const std::vector<ClipData>& test) {
+  return hmm::DiagnoseHmm(vocal, ClipFeatures(test), 0.0).entropy_rate_bits;
+}
+
+nlohmann::json MetricsJson(const eval::TrajectoryMetrics& t) {
+  return {{"err", t.err},           {"rmse_px", t.rmse_px}, {"rmse_iod", t.rmse_iod},
+          {"vel_rmse_px", t.vel_rmse_px}, {"mouth_r", t.mouth_r}};
+}
+
+}  // namespace
+
+EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<ClipData>& test_clips,
+                               const std::vector<ClipData>& train, const EvaluateOptions& options) {
+  options.Validate();
+  m.Validate();
+  if (test_clips.empty()) Fail("eval: no test clips");
+  const std::vector<std::string>& names = m.face_space.point_names();
+  std::vector<ClipData> test = test_clips;
+  for (ClipData& c : test) {
+    if (c.point_names != names) Fail("clip {}: its points are not the model's", c.name);
+    if (c.feature_columns != m.feature_columns) Fail("clip {}: its audio features are not the model's", c.name);
+    // The truth in the model's face frame, as the training clips were put (LoadClips).
+    AlignToFace(m.face_space.mean_face(), &c);
+  }
+  EvaluationReport r;
+  std::vector<Eigen::MatrixXd> truth;
+  for (const ClipData& c : test) {
+    r.clips.push_back(c.name);
+    r.frames += c.frames();
+    truth.push_back(c.points);
+  }
+  const Eigen::RowVectorXd& rest = m.face_space.mean_face();
+  auto add_row = [&](const std::string& name, const std::vector<Eigen::MatrixXd>& predicted) {
+    r.rows.push_back({name, eval::EvaluatePooled(predicted, truth, names, options.metrics, rest)});
+  };
+
+  const synth::TrajectorySynthesizer synth(PosVelStates(m.facial), options.animate.trajectory);
+  std::vector<Eigen::MatrixXd> predicted;
+  for (const Eigen::MatrixXd& t : truth) predicted.push_back(StateSequenceReconstruction(m, synth, t));
+  add_row("state_sequence", predicted);
+
+  add_row("vocal", Animate(m, options.animate, test));
+
+  const face::ActionUnitBasis au = face::ActionUnitBasis::Build(names, rest);
+  predicted.clear();
+  for (const Eigen::MatrixXd& t : truth) predicted.push_back(au.Reconstruct(au.Fit(t)));
+  add_row("action_units", predicted);
+
+  r.entropy_rate_entropic_bits = VocalEntropyRate(m.vocal, test);
+  const hmm::MarkovDiagnostics markov = hmm::DiagnoseMarkovChain(m.facial.transition);
+  r.perplexity = markov.perplexity;
+  r.states = m.facial.States();
+
+  if (options.baselines) {
+    if (train.empty()) Fail("eval: the baselines need the model's training clips");
+    const model::VoxfaceModel conventional = ConventionalModel(m, train);
+    add_row("vocal_conventional", Animate(conventional, options.animate, test));
+    r.has_conventional = true;
+    r.entropy_rate_conventional_bits = VocalEntropyRate(conventional.vocal, test);
+    r.perplexity_conventional = hmm::DiagnoseMarkovChain(conventional.facial.transition).perplexity;
+    r.states_conventional = conventional.facial.States();
+
+    LogInfo("eval: fitting the ridge baseline on {} clips", train.size());
+    std::vector<Eigen::MatrixXd> targets;
+    for (const ClipData& c : train) targets.push_back(m.face_space.Positions(c.points));
+    const eval::RidgeModel ridge = eval::RidgeModel::Fit(ClipFeatures(train), targets, options.ridge);
+    r.ridge_context = ridge.context();
+    r.ridge_lambda = ridge.lambda();
+    predicted.clear();
+    for (const ClipData& c : test) predicted.push_back(m.face_space.ToPoints(ridge.Predict(c.features)));
+    add_row("ridge", predicted);
+  }
+  return r;
+}
+
+EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::vector<ClipInput>& test,
+                                       const EvaluateOptions& options) {
+  const Animator animator(m, options.animate);
+  // The training run's tracking options when recorded, so truth and training data agree.
+  ClipDataOptions clip_options;
+  if (options.baselines || m.provenance.contains("options"))
+    clip_options = OptionsFromProvenance(m.provenance).clips;
+  clip_options.features = animator.feature_options();
+  auto progress = [](const char* what) {
+    return [what](size_t i, size_t n, const ClipData& c) {
+      LogInfo("eval: {} clip {}/{} {}: {} frames", what, i + 1, n, c.name, c.frames());
+    };
+  };
+  const std::vector<ClipData> test_clips = LoadClips(test, clip_options, progress("test"));
+  std::vector<ClipData> train_clips;
+  if (options.baselines)
+    train_clips = LoadClips(ClipsFromProvenance(m.provenance), clip_options, progress("training"));
+  return EvaluateModel(m, test_clips, train_clips, options);
+}
+
+nlohmann::json EvaluationReport::ToJson() const {
+  nlohmann::json rows_json = nlohmann::json::object();
+  for (const EvaluationRow& row : rows) rows_json[row.name] = MetricsJson(row.metrics);
+  nlohmann::json entropy = {{"entropic", entropy_rate_entropic_bits}};
+  if (has_conventional) entropy["conventional"] = entropy_rate_conventional_bits;
+  nlohmann::json j = {{"rows", rows_json},
+                      {"entropy_rate_bits", entropy},
+                      {"perplexity", perplexity},
+                      {"states", states},
+                      {"clips", clips},
+                      {"frames", frames}};
+  if (has_conventional) {
+    j["perplexity_conventional"] = perplexity_conventional;
+    j["states_conventional"] = states_conventional;
+    j["ridge"] = {{"context", ridge_context}, {"lambda", ridge_lambda}};
+  }
+  return j;
+}
+
+std::string EvaluationReport::Table() const {
+  std::string s = fmt::format("{:<20} {:>8} {:>9} {:>9} {:>12} {:>8}\n", "row", "err", "rmse_px",
+                              "rmse_iod", "vel_rmse_px", "mouth_r");
+  for (const EvaluationRow& row : rows) {
+    const eval::TrajectoryMetrics& t = row.metrics;
+    s += fmt::format("{:<20} {:>8.4f} {:>9.3f} {:>9.4f} {:>12.3f} {:>8.3f}\n", row.name, t.err, t.rmse_px,
+                     t.rmse_iod, t.vel_rmse_px, t.mouth_r);
+  }
+  s += fmt::format("entropy rate H(S|audio)/T: entropic {:.4f} bits/frame", entropy_rate_entropic_bits);
+  if (has_conventional) s += fmt::format(", conventional {:.4f} bits/frame", entropy_rate_conventional_bits);
+  s += fmt::format("\nfacial perplexity: {:.3f} ({} states)", perplexity, states);
+  if (has_conventional)
+    s += fmt::format(", conventional {:.3f} ({} states); ridge k = {}, lambda = {:g}", perplexity_conventional,
+                     states_conventional, ridge_context, ridge_lambda);
+  s += fmt::format("\n{} test clips, {} frames\n", clips.size(), frames);
+  return s;
+}
+
+}  // namespace vox::pipeline

@@ -1,0 +1,56 @@
+// `voxface eval --model MODEL VIDEO... [--report r.json] [--no-baselines]`: TR-98-20 §3.1's
+// reconstruction table on held-out clips (state sequence, vocal, action units) with the
+// conventional-HMM and ridge baselines, as a table on stdout and optionally JSON
+// (docs/train-eval.md).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "model/voxface_model.h"
+#include "pipeline/evaluate.h"
+
+namespace vox::cli {
+namespace {
+
+struct EvalArgs {
+  std::string model;
+  std::vector<std::string> videos;
+  std::vector<std::string> tracks;
+  std::string report;
+  bool no_baselines = false;
+};
+
+void RunEval(const EvalArgs& a) {
+  if (!a.tracks.empty() && a.tracks.size() != a.videos.size())
+    Fail("--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
+         a.tracks.size(), a.videos.size());
+  const model::VoxfaceModel model = model::LoadModel(a.model);
+  pipeline::EvaluateOptions options;
+  options.metrics = pipeline::MetricsFor(model.face_space.point_names());
+  options.baselines = !a.no_baselines;
+  std::vector<pipeline::ClipInput> inputs;
+  for (size_t i = 0; i < a.videos.size(); ++i)
+    inputs.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
+  const pipeline::EvaluationReport report = pipeline::EvaluateModelOnVideos(model, inputs, options);
+  if (!a.report.empty()) WriteFileAtomically(a.report, report.ToJson().dump(2) + "\n");
+  std::fputs(report.Table().c_str(), stdout);
+}
+
+RunFunction Setup(CLI::App* app) {
+  auto a = std::make_shared<EvalArgs>();
+  app->add_option("--model", a->model, "Model from voxface train")->required();
+  app->add_option("videos", a->videos, "Held-out videos (ground truth = their tracked motion)")->required();
+  app->add_option("--tracks", a->tracks, "Tracks file per video, in order ('-' = track it)");
+  app->add_option("--report", a->report, "Also write the table as JSON");
+  app->add_flag("--no-baselines", a->no_baselines,
+                "Skip vocal_conventional and ridge (they re-track the model's training clips)");
+  return [a] { RunEval(*a); };
+}
+
+const CommandRegistrar kRegistrar({"eval", "Score a model on held-out videos (TR-98-20 §3.1)", Setup});
+
+}  // namespace
+}  // namespace vox::cli
