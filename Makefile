@@ -27,5 +27,14 @@ demo: build
 bench: build
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done
 
+# models/default.vxf: every clip of the shared GRID s1 subset, default options, seed 1
+# (docs/train-eval.md). Deterministic: the same clips and seed give the same model.
+SHARED ?= ../shared
+default-model: build
+	@test -d $(SHARED)/data/grid-s1/video || { echo "default-model: $(SHARED)/data/grid-s1/video not found (set SHARED=...)"; exit 1; }
+	mkdir -p models
+	$(BUILD)/bin/voxface train $(sort $(wildcard $(SHARED)/data/grid-s1/video/*.mpg)) --seed 1 -o models/default.vxf
+	@ls -l models/default.vxf
+
 clean:
 	rm -rf $(BUILD)
