@@ -1,5 +1,6 @@
 #include "pipeline/animate.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "audio/frame_sink.h"
@@ -72,20 +73,42 @@ Animation Animator::Run(audio::AudioSource& source) const {
     Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
          source.name(), table.columns.size(), model_.feature_columns.size());
   AnimateScratch scratch;
-  Animation a = WithContext(source.name(), [&] { return RunFeatures(table.values, scratch); });
+  Animation a = WithContext(source.name(), [&] {
+    Emissions(table.values, scratch);
+    table.values.resize(0, 0);  // the features are spent: decode from log_b alone
+    return Decode(scratch);
+  });
   a.samples = total;
   a.sample_rate = rate;
   return a;
 }
 
 Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& s) const {
+  Emissions(features, s);
+  return Decode(s);
+}
+
+void Animator::Emissions(const Eigen::MatrixXd& features, AnimateScratch& s) const {
   if (features.rows() == 0) Fail("no feature frames");
   if (features.cols() != model_.vocal.Dims())
     Fail("features have {} columns, the vocal HMM {}", features.cols(), model_.vocal.Dims());
   if (!features.allFinite()) Fail("features hold NaN or Inf");
+  // In blocks of frames, so the density scratch is block x D rather than T x D.
+  constexpr Eigen::Index kBlock = 4096;
+  const Eigen::Index t_total = features.rows();
+  s.log_b.resize(t_total, model_.vocal.States());
+  for (Eigen::Index t0 = 0; t0 < t_total; t0 += kBlock) {
+    const Eigen::Index n = std::min(kBlock, t_total - t0);
+    s.block = features.middleRows(t0, n);
+    emissions_.LogLikelihoods(s.block, s.block_log_b, s.emission);
+    s.log_b.middleRows(t0, n) = s.block_log_b;
+  }
+}
+
+Animation Animator::Decode(AnimateScratch& s) const {
   const hmm::GaussianHmm& vocal = model_.vocal;
+  const Eigen::Index frames = s.log_b.rows();
   // TR-98-20 §2.3: the most probable facial state sequence under the vocal HMM...
-  emissions_.LogLikelihoods(features, s.log_b, s.emission);
   hmm::Viterbi(vocal.initial, vocal.transition, s.log_b, s.path, s.viterbi);
   // ... and the state posteriors, for the per-frame confidence (and the soft trajectory).
   hmm::ForwardBackward(vocal.initial, vocal.transition, s.log_b, s.posteriors, s.forward_backward);
@@ -94,9 +117,14 @@ Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch&
   a.fps_den = model_.fps_den;
   a.point_names = model_.face_space.point_names();
   a.states = s.path.states;
-  a.confidence.resize(features.rows());
-  for (Eigen::Index t = 0; t < features.rows(); ++t)
+  a.confidence.resize(frames);
+  for (Eigen::Index t = 0; t < frames; ++t)
     a.confidence(t) = s.posteriors.gamma(t, a.states[static_cast<std::size_t>(t)]);
+  // The recursions' T-sized buffers are not needed by the trajectory: release them before its
+  // block factors are allocated, to keep the peak low on long inputs.
+  s.forward_backward = {};
+  s.viterbi = {};
+  s.log_b.resize(0, 0);
   // Eq. 3 through the facial outputs of those states.
   if (options_.soft)
     synthesizer_.RunSoft(s.posteriors.gamma, s.trajectory, s.positions);

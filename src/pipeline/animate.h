@@ -50,7 +50,8 @@ struct Animation {
 
 // Caller-owned buffers, so that animating many files allocates each only once (all T-sized).
 struct AnimateScratch {
-  Eigen::MatrixXd log_b, emission;            // T x N emission log-likelihoods; T x D scratch
+  Eigen::MatrixXd log_b;                      // T x N emission log-likelihoods
+  Eigen::MatrixXd block, block_log_b, emission;  // one block of frames' features and densities
   hmm::ViterbiScratch viterbi;                // N x T back-pointers
   hmm::ViterbiPath path;
   hmm::ForwardBackwardScratch forward_backward;
@@ -75,6 +76,10 @@ class Animator {
   Animation Run(audio::AudioSource& source) const;
   // From features already at the model's frame rate (T x D, the model's feature columns).
   Animation RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
+  // The two halves of RunFeatures: emission log-likelihoods into scratch.log_b, then decoding
+  // and synthesis from them (Run frees the features in between).
+  void Emissions(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
+  Animation Decode(AnimateScratch& scratch) const;
 
  private:
   model::VoxfaceModel model_;
