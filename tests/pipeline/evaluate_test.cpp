@@ -1,0 +1,238 @@
+// End to end on the shared GRID clips (CI-sized: 4 training clips, few states): train a model,
+// save and reload it, evaluate one held-out clip with every row of TR-98-20 §3.1 plus the
+// baselines, through the library and through `voxface train` / `voxface eval`. Also the report's
+// JSON layout and the metric point choice, which need no data.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "model/voxface_model.h"
+#include "pipeline/evaluate.h"
+#include "pipeline/train.h"
+
+namespace vox::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Dir() {
+  const fs::path d = fs::temp_directory_path() / "vox_pipeline_evaluate_test";
+  fs::create_directories(d);
+  return d;
+}
+
+std::pair<int, std::string> Shell(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 512> buf;
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int rc = p ? pclose(p) : -1;
+  return {WEXITSTATUS(rc), out};
+}
+
+std::string Grid(const std::string& stem) {
+  const fs::path p = fs::path(VOX_SHARED_DIR) / "data/grid-s1/video" / (stem + ".mpg");
+  return fs::exists(p) ? p.string() : "";
+}
+
+const std::vector<std::string> kTrain = {"bbaf2n", "bbas3a", "bbbm1s", "bbie8n"};
+const std::string kTest = "bbir8p";
+
+// Small but real: few states and iterations keep the suite well under a minute on 2 cores.
+TrainModelOptions SmallOptions() {
+  TrainModelOptions o;
+  o.hmm.states = 6;
+  o.hmm.max_iterations = 12;
+  o.hmm.z.anneal_iterations = 4;
+  o.hmm.trim_interval = 3;
+  o.clips.track.track.passes = 2;
+  return o;
+}
+
+// The clips are tracked once for the whole suite.
+struct SharedClips {
+  std::vector<ClipData> train, test;
+};
+const SharedClips* Clips() {
+  static const SharedClips* clips = [] () -> const SharedClips* {
+    if (Grid(kTest).empty()) return nullptr;
+    auto* c = new SharedClips;
+    std::vector<ClipInput> in;
+    for (const std::string& s : kTrain) in.push_back({Grid(s), ""});
+    c->train = LoadClips(in, SmallOptions().clips);
+    c->test = LoadClips({{Grid(kTest), ""}}, SmallOptions().clips);
+    return c;
+  }();
+  return clips;
+}
+
+bool Finite(const eval::TrajectoryMetrics& m) {
+  return std::isfinite(m.err) && std::isfinite(m.rmse_px) && std::isfinite(m.rmse_iod) &&
+         std::isfinite(m.vel_rmse_px) && std::isfinite(m.mouth_r);
+}
+
+TEST(PipelineShared, ClipsHaveTracksAndFeaturesOnOneFrameGrid) {
+  const SharedClips* c = Clips();
+  if (!c) GTEST_SKIP() << "../shared not present";
+  for (const ClipData& clip : c->train) {
+    EXPECT_EQ(clip.frames(), 75) << clip.name;  // GRID: 3.00 s at 25 fps
+    EXPECT_EQ(clip.features.rows(), 75) << clip.name;
+    EXPECT_EQ(clip.points.cols(), 2 * static_cast<int>(clip.point_names.size()));
+    EXPECT_EQ(clip.feature_columns.size(), static_cast<size_t>(clip.features.cols()));
+    EXPECT_EQ(clip.fps_num, 25);
+    EXPECT_FALSE(clip.mesh_edges.empty());
+    EXPECT_TRUE(clip.features.allFinite());
+    EXPECT_LE(std::abs(clip.audio_frames - clip.frames()), 1);
+  }
+  // Deltas double the default 22 columns (DefaultVocalFeatures).
+  EXPECT_EQ(c->train[0].features.cols(), 44);
+}
+
+TEST(PipelineShared, TrainSaveLoadEvaluate) {
+  const SharedClips* c = Clips();
+  if (!c) GTEST_SKIP() << "../shared not present";
+  const TrainModelOptions o = SmallOptions();
+  const TrainedModel trained = TrainModel(c->train, o);
+  const model::VoxfaceModel& m = trained.model;
+  EXPECT_EQ(trained.frames, 4 * 75);
+  EXPECT_LE(m.facial.States(), 6);
+  EXPECT_EQ(m.vocal.States(), m.facial.States());
+  EXPECT_EQ(m.vocal.Dims(), 44);
+  EXPECT_EQ(m.facial.Dims(), 2 * m.face_space.components());
+  EXPECT_GE(m.face_space.pca().kept_fraction(), 0.98);
+  EXPECT_FALSE(m.reference_png.empty());
+  EXPECT_EQ(m.reference_points.rows(), static_cast<int>(m.face_space.point_names().size()));
+  EXPECT_EQ(m.provenance["clips"].size(), 4u);
+  EXPECT_TRUE(m.provenance.contains("data_credit"));
+  EXPECT_NE(m.provenance["data_credit"][0].get<std::string>().find("Cooke"), std::string::npos);
+
+  const fs::path file = Dir() / "small.vxf";
+  model::SaveModel(m, file);
+  ASSERT_TRUE(fs::exists(file));
+  const model::VoxfaceModel loaded = model::LoadModel(file);
+
+  EvaluateOptions eo;
+  eo.metrics = MetricsFor(loaded.face_space.point_names());
+  eo.ridge.contexts = {0, 2};
+  eo.ridge.folds = 2;
+  const EvaluationReport r = EvaluateModel(loaded, c->test, c->train, eo);
+  ASSERT_EQ(r.rows.size(), 5u);
+  const std::vector<std::string> names = {"state_sequence", "vocal", "action_units", "vocal_conventional", "ridge"};
+  for (size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(r.rows[i].name, names[i]);
+    EXPECT_TRUE(Finite(r.rows[i].metrics)) << names[i];
+    EXPECT_GT(r.rows[i].metrics.err, 0) << names[i];
+    EXPECT_EQ(r.rows[i].metrics.frames, 75) << names[i];
+  }
+  // Reconstructing the true motion through its own state sequence beats not modelling it:
+  // both are compared with the same truth, and a 6-state HMM of the face cannot be worse than
+  // the rest face (Err of the mean face alone would be 1).
+  EXPECT_LT(r.rows[0].metrics.err, 1.0);
+  EXPECT_TRUE(std::isfinite(r.entropy_rate_entropic_bits));
+  EXPECT_TRUE(std::isfinite(r.entropy_rate_conventional_bits));
+  EXPECT_GE(r.perplexity, 1.0);
+  EXPECT_EQ(r.states_conventional, 6);  // ML training never trims
+
+  const nlohmann::json j = r.ToJson();
+  for (const std::string& n : names)
+    for (const char* metric : {"err", "rmse_px", "rmse_iod", "vel_rmse_px", "mouth_r"})
+      EXPECT_TRUE(j["rows"][n][metric].is_number()) << n << " " << metric;
+  EXPECT_TRUE(j["entropy_rate_bits"]["entropic"].is_number());
+  EXPECT_TRUE(j["entropy_rate_bits"]["conventional"].is_number());
+  EXPECT_TRUE(j["perplexity"].is_number());
+  EXPECT_NE(r.Table().find("vocal_conventional"), std::string::npos);
+}
+
+TEST(PipelineShared, TrainingIsDeterministicForASeed) {
+  const SharedClips* c = Clips();
+  if (!c) GTEST_SKIP() << "../shared not present";
+  TrainModelOptions o = SmallOptions();
+  o.hmm.max_iterations = 4;
+  const TrainedModel a = TrainModel(c->train, o);
+  const TrainedModel b = TrainModel(c->train, o);
+  EXPECT_EQ(a.model.facial.transition, b.model.facial.transition);
+  EXPECT_EQ(a.model.vocal.outputs[0].mean, b.model.vocal.outputs[0].mean);
+  o.hmm.seed = 2;
+  const TrainedModel other = TrainModel(c->train, o);
+  EXPECT_FALSE(other.model.facial.States() == a.model.facial.States() &&
+               other.model.facial.transition == a.model.facial.transition);
+}
+
+TEST(PipelineShared, FewerFramesThanStatesNamesTheCounts) {
+  const SharedClips* c = Clips();
+  if (!c) GTEST_SKIP() << "../shared not present";
+  TrainModelOptions o = SmallOptions();
+  o.hmm.states = 100;
+  try {
+    TrainModel({c->train[0]}, o);
+    FAIL() << "trained 100 states on 75 frames";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("75 frames in 1 clip(s) is fewer than the 100 HMM states"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
+  if (Grid(kTest).empty()) GTEST_SKIP() << "../shared not present";
+  const fs::path model = Dir() / "cli.vxf", report = Dir() / "report.json";
+  fs::remove(model);
+  fs::remove(report);
+  const std::string cli = VOX_CLI_PATH;
+  const auto [rc, out] = Shell(cli + " train " + Grid(kTrain[0]) + " " + Grid(kTrain[1]) +
+                               " --states 4 --iterations 6 --seed 3 -o " + model.string());
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("train: clip 2/2"), std::string::npos) << out;
+  EXPECT_NE(out.find("train: EM iteration"), std::string::npos) << out;
+  EXPECT_NE(out.find("log-posterior"), std::string::npos) << out;
+  ASSERT_TRUE(fs::exists(model));
+  EXPECT_LT(fs::file_size(model), 5u << 20);
+
+  const auto [rc2, out2] = Shell(cli + " eval --model " + model.string() + " " + Grid(kTest) +
+                                 " --report " + report.string());
+  ASSERT_EQ(rc2, 0) << out2;
+  EXPECT_NE(out2.find("state_sequence"), std::string::npos) << out2;
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["rows"].size(), 5u);
+  for (const auto& [row, metrics] : j["rows"].items())
+    for (const auto& [name, v] : metrics.items()) EXPECT_TRUE(v.is_number()) << row << " " << name;
+  EXPECT_TRUE(j["entropy_rate_bits"]["conventional"].is_number());
+}
+
+TEST(Evaluate, MetricPointsFollowThePointSet) {
+  const eval::MetricsOptions ours = MetricsFor({"eye_l_outer", "eye_r_outer", "lip_upper_mid", "lip_lower_mid"});
+  EXPECT_EQ(ours.left_eye, "eye_l_outer");
+  std::vector<std::string> ibug;
+  for (int k = 0; k < 68; ++k) ibug.push_back("lm_" + std::to_string(k));
+  const eval::MetricsOptions of = MetricsFor(ibug);
+  EXPECT_EQ(of.left_eye, "lm_36");
+  EXPECT_EQ(of.right_eye, "lm_45");
+  EXPECT_EQ(of.upper_lip, "lm_51");
+  EXPECT_EQ(of.lower_lip, "lm_57");
+}
+
+TEST(Evaluate, ReportJsonHasTheIssueLayout) {
+  EvaluationReport r;
+  r.clips = {"a.mpg"};
+  r.frames = 10;
+  eval::TrajectoryMetrics m;
+  m.err = 0.25, m.rmse_px = 1.5, m.rmse_iod = 0.02, m.vel_rmse_px = 0.5, m.mouth_r = 0.7;
+  r.rows = {{"state_sequence", m}, {"vocal", m}};
+  r.entropy_rate_entropic_bits = 0.01;
+  r.perplexity = 2.19;
+  const nlohmann::json j = r.ToJson();
+  EXPECT_DOUBLE_EQ(j["rows"]["vocal"]["err"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(j["rows"]["state_sequence"]["mouth_r"].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(j["entropy_rate_bits"]["entropic"].get<double>(), 0.01);
+  EXPECT_FALSE(j["entropy_rate_bits"].contains("conventional"));  // none computed
+  EXPECT_DOUBLE_EQ(j["perplexity"].get<double>(), 2.19);
+  EXPECT_NE(r.Table().find("0.2500"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vox::pipeline

@@ -1,0 +1,248 @@
+// Training-side pipeline: clip data (tracks + features on one frame grid), tracks-file import
+// dispatch, the feature configuration's JSON, provenance round trips, and bad input that must
+// be a clear error naming the clip (no audio, no face, fewer frames than states).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/error.h"
+#include "pipeline/train.h"
+#include "track/face_template.h"
+
+namespace vox::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Dir() {
+  const fs::path d = fs::temp_directory_path() / "vox_pipeline_train_test";
+  fs::create_directories(d);
+  return d;
+}
+
+std::pair<int, std::string> Shell(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 512> buf;
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int rc = p ? pclose(p) : -1;
+  return {WEXITSTATUS(rc), out};
+}
+
+bool HaveFfmpeg() { return Shell("ffmpeg -version").first == 0; }
+
+// A 2 s synthetic test pattern: no audio track, and no face either.
+fs::path SilentTestPattern() {
+  const fs::path p = Dir() / "testsrc_no_audio.mp4";
+  if (!fs::exists(p))
+    Shell("ffmpeg -y -loglevel error -f lavfi -i testsrc=duration=2:size=320x240:rate=25 -pix_fmt yuv420p " +
+          p.string());
+  return p;
+}
+
+// The same pattern with a tone: audio is fine, there is no face to track.
+fs::path ToneTestPattern() {
+  const fs::path p = Dir() / "testsrc_tone.mp4";
+  if (!fs::exists(p))
+    Shell("ffmpeg -y -loglevel error -f lavfi -i testsrc=duration=2:size=320x240:rate=25 -f lavfi -i "
+          "sine=frequency=220:duration=2 -pix_fmt yuv420p -c:a aac -shortest " + p.string());
+  return p;
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return DescribeException(e);
+  }
+  return "";
+}
+
+TEST(ClipData, VideoWithoutAudioIsAnErrorNamingTheClip) {
+  if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
+  const fs::path video = SilentTestPattern();
+  ASSERT_TRUE(fs::exists(video));
+  const std::string msg = ErrorOf([&] { LoadClip({video.string(), ""}, ClipDataOptions{}); });
+  EXPECT_NE(msg.find(video.string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no audio"), std::string::npos) << msg;
+}
+
+TEST(ClipData, VideoWithoutAFaceIsAnErrorNamingTheClip) {
+  if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
+  const fs::path video = ToneTestPattern();
+  ASSERT_TRUE(fs::exists(video));
+  const std::string msg = ErrorOf([&] { LoadClip({video.string(), ""}, ClipDataOptions{}); });
+  EXPECT_NE(msg.find("clip " + video.string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find("face"), std::string::npos) << msg;
+}
+
+TEST(TrainCli, ClipWithoutAudioFailsWithOneLineNamingIt) {
+  if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
+  const fs::path video = SilentTestPattern();
+  const fs::path model = Dir() / "never.vxf";
+  const auto [rc, out] = Shell(std::string(VOX_CLI_PATH) + " train " + video.string() + " -o " + model.string());
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("voxface: error: clip " + video.string()), std::string::npos) << out;
+  EXPECT_NE(out.find("no audio"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(model));
+}
+
+TEST(TrainCli, TracksCountMustMatchVideos) {
+  const auto [rc, out] = Shell(std::string(VOX_CLI_PATH) + " train a.mpg b.mpg --tracks a.csv -o " +
+                               (Dir() / "x.vxf").string());
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("--tracks: 1 files for 2 videos"), std::string::npos) << out;
+}
+
+// Synthetic clips without video: enough for the stages before the reference frame is read.
+ClipData SyntheticClip(int frames, unsigned seed) {
+  const track::FaceTemplate& face = track::DefaultFaceTemplate();
+  ClipData c;
+  c.name = "synthetic" + std::to_string(seed);
+  for (const auto& p : face.points) c.point_names.push_back(p.name);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  c.points.resize(frames, 2 * face.size());
+  for (int t = 0; t < frames; ++t)
+    for (int k = 0; k < face.size(); ++k) {
+      c.points(t, 2 * k) = 100 + 120 * face.points[k].u + n(rng);
+      c.points(t, 2 * k + 1) = 80 + 140 * face.points[k].v + n(rng);
+    }
+  c.image_points = c.points;
+  c.confidence = Eigen::VectorXd::Ones(frames);
+  c.features = Eigen::MatrixXd::NullaryExpr(frames, 4, [&](Eigen::Index, Eigen::Index) { return n(rng); });
+  c.feature_columns = {"a", "b", "c", "d"};
+  return c;
+}
+
+TEST(Train, FewerFramesThanStatesIsAClearError) {
+  TrainModelOptions o;
+  o.hmm.states = 24;
+  const std::vector<ClipData> clips = {SyntheticClip(10, 1), SyntheticClip(8, 2)};
+  const std::string msg = ErrorOf([&] { TrainModel(clips, o); });
+  EXPECT_NE(msg.find("18 frames in 2 clip(s) is fewer than the 24 HMM states"), std::string::npos) << msg;
+}
+
+TEST(Train, FacialObservationsArePositionsAndVelocitiesPerClip) {
+  const std::vector<ClipData> clips = {SyntheticClip(30, 3), SyntheticClip(20, 4)};
+  std::vector<Eigen::MatrixXd> points = {clips[0].points, clips[1].points};
+  const face::FaceSpace space = face::FaceSpace::Fit(points, clips[0].point_names, {});
+  const std::vector<Eigen::MatrixXd> obs = FacialObservations(space, clips);
+  ASSERT_EQ(obs.size(), 2u);
+  const int k = space.components();
+  EXPECT_EQ(obs[0].rows(), 30);
+  EXPECT_EQ(obs[1].rows(), 20);
+  EXPECT_EQ(obs[1].cols(), 2 * k);
+  // Velocity of frame 0 of the second clip is 0, not the jump from the first clip's end.
+  EXPECT_EQ(obs[1].row(0).tail(k).norm(), 0.0);
+  EXPECT_NEAR((obs[1].row(5).head(k) - obs[1].row(4).head(k) - obs[1].row(5).tail(k)).norm(), 0, 1e-9);
+}
+
+TEST(ClipData, RegisteredPointsInterleaveXAndY) {
+  track::Tracks tr;
+  tr.names = {"a", "b"};
+  tr.Resize(3, 2);
+  for (int t = 0; t < 3; ++t)
+    for (int k = 0; k < 2; ++k) tr.rx(t, k) = 10 * t + k, tr.ry(t, k) = 100 + 10 * t + k;
+  const Eigen::MatrixXd p = RegisteredPoints(tr);
+  ASSERT_EQ(p.rows(), 3);
+  ASSERT_EQ(p.cols(), 4);
+  EXPECT_EQ(p(2, 0), 20);
+  EXPECT_EQ(p(2, 1), 120);
+  EXPECT_EQ(p(2, 2), 21);
+  EXPECT_EQ(p(2, 3), 121);
+}
+
+TEST(ClipData, ReadTracksFileTellsOpenFaceFromPlainCsv) {
+  const fs::path plain = Dir() / "plain.csv";
+  std::ofstream(plain) << "frame,time,a_x,a_y,b_x,b_y\n0,0,1,2,3,4\n1,0.04,1.5,2,3,4.5\n";
+  const track::Tracks p = ReadTracksFile(plain, 25);
+  EXPECT_EQ(p.names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(p.frames(), 2);
+  EXPECT_DOUBLE_EQ(p.x(1, 0), 1.5);
+
+  const fs::path of = Dir() / "openface.csv";
+  {
+    std::ofstream f(of);
+    f << "frame, face_id, timestamp, confidence, success";
+    for (int k = 0; k < 68; ++k) f << ", x_" << k;
+    for (int k = 0; k < 68; ++k) f << ", y_" << k;
+    f << "\n";
+    for (int t = 0; t < 3; ++t) {
+      f << t + 1 << ", 0, " << 0.04 * t << ", 0.98, 1";
+      for (int k = 0; k < 68; ++k) f << ", " << 100 + k + t;
+      for (int k = 0; k < 68; ++k) f << ", " << 200 + (k % 17) * 3;
+      f << "\n";
+    }
+  }
+  const track::Tracks o = ReadTracksFile(of, 25);
+  ASSERT_EQ(o.points(), 68);
+  EXPECT_EQ(o.names[36], "lm_36");
+  EXPECT_EQ(o.frames(), 3);
+  EXPECT_NEAR(o.fps, 25, 1e-9);
+  EXPECT_DOUBLE_EQ(o.x(2, 5), 107);
+
+  EXPECT_THROW(ReadTracksFile(Dir() / "missing.csv", 25), Error);
+}
+
+TEST(FeatureConfig, RoundTripsThroughJson) {
+  audio::FeaturePipelineOptions o = DefaultVocalFeatures();
+  o.features.groups = audio::ParseFeatureGroups("rasta-plp,energy,pitch");
+  o.features.lpc.order = 10;
+  o.normalize = true;
+  o.normalization.variance = false;
+  const audio::FeaturePipelineOptions back = FeatureConfigFromJson(FeatureConfigToJson(o));
+  EXPECT_EQ(back.features.groups, o.features.groups);
+  EXPECT_EQ(back.features.lpc.order, 10);
+  EXPECT_TRUE(back.deltas);
+  EXPECT_TRUE(back.normalize);
+  EXPECT_TRUE(back.normalization.mean);
+  EXPECT_FALSE(back.normalization.variance);
+}
+
+TEST(FeatureConfig, BadFieldsAreErrorsNamingThem) {
+  nlohmann::json j = FeatureConfigToJson(DefaultVocalFeatures());
+  j["groups"] = {"rasta-plp", "no-such-group"};
+  EXPECT_NE(ErrorOf([&] { FeatureConfigFromJson(j); }).find("no-such-group"), std::string::npos);
+  j = FeatureConfigToJson(DefaultVocalFeatures());
+  j.erase("deltas");
+  EXPECT_NE(ErrorOf([&] { FeatureConfigFromJson(j); }).find("'deltas'"), std::string::npos);
+  j = FeatureConfigToJson(DefaultVocalFeatures());
+  j["lpc_order"] = "twelve";
+  EXPECT_NE(ErrorOf([&] { FeatureConfigFromJson(j); }).find("lpc_order"), std::string::npos);
+}
+
+TEST(Provenance, OptionsAndClipsRoundTrip) {
+  TrainModelOptions o;
+  o.hmm.states = 7;
+  o.hmm.seed = 99;
+  o.hmm.z.anneal_iterations = 3;
+  o.remap.mode = synth::RemapMode::kSoft;
+  o.pca.variance_fraction = 0.9;
+  TrainedModel t;
+  t.report.history.push_back({});
+  std::vector<ClipData> clips = {SyntheticClip(5, 1), SyntheticClip(6, 2)};
+  clips[1].tracks_file = "two.csv";
+  t.model.face_space = face::FaceSpace::Fit({clips[0].points, clips[1].points}, clips[0].point_names, {});
+  const nlohmann::json p = TrainingProvenance(clips, o, t);
+  const TrainModelOptions back = OptionsFromProvenance(p);
+  EXPECT_EQ(back.hmm.states, 7);
+  EXPECT_EQ(back.hmm.seed, 99u);
+  EXPECT_EQ(back.hmm.z.anneal_iterations, 3);
+  EXPECT_EQ(back.remap.mode, synth::RemapMode::kSoft);
+  EXPECT_DOUBLE_EQ(back.pca.variance_fraction, 0.9);
+  const std::vector<ClipInput> inputs = ClipsFromProvenance(p);
+  ASSERT_EQ(inputs.size(), 2u);
+  EXPECT_EQ(inputs[0].video, "synthetic1");
+  EXPECT_EQ(inputs[1].tracks, "two.csv");
+  EXPECT_EQ(p["clips"][1]["frames"], 6);
+  EXPECT_THROW(OptionsFromProvenance(nlohmann::json::object()), Error);
+  EXPECT_THROW(ClipsFromProvenance(nlohmann::json::object()), Error);
+}
+
+}  // namespace
+}  // namespace vox::pipeline
