@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/shell_util.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
 #include "pipeline/evaluate.h"
@@ -26,14 +27,7 @@ fs::path Dir() {
   return d;
 }
 
-std::pair<int, std::string> Shell(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 512> buf;
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int rc = p ? pclose(p) : -1;
-  return {WEXITSTATUS(rc), out};
-}
+using testutil::Shell;
 
 std::string Grid(const std::string& stem) {
   const fs::path p = fs::path(VOX_SHARED_DIR) / "data/grid-s1/video" / (stem + ".mpg");

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 
+#include "common/shell_util.h"
 #include "core/error.h"
 #include "pipeline/train.h"
 #include "track/face_template.h"
@@ -24,16 +25,9 @@ fs::path Dir() {
   return d;
 }
 
-std::pair<int, std::string> Shell(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 512> buf;
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int rc = p ? pclose(p) : -1;
-  return {WEXITSTATUS(rc), out};
-}
+using testutil::Shell;
 
-bool HaveFfmpeg() { return Shell("ffmpeg -version").first == 0; }
+using testutil::HaveFfmpeg;
 
 // A 2 s synthetic test pattern: no audio track, and no face either.
 fs::path SilentTestPattern() {

@@ -12,6 +12,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/shell_util.h"
 #include "core/error.h"
 #include "track/face_init.h"
 #include "track/frame_source.h"
@@ -31,17 +32,9 @@ fs::path Dir() {
   return d;
 }
 
-// Runs a shell command, returning its exit status and combined output.
-std::pair<int, std::string> Shell(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 512> buf;
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int rc = p ? pclose(p) : -1;
-  return {WEXITSTATUS(rc), out};
-}
+using testutil::Shell;
 
-bool HaveFfmpeg() { return Shell("ffmpeg -version").first == 0; }
+using testutil::HaveFfmpeg;
 
 // Expects the track CLI to fail with exit 1 and a message containing each of `parts`.
 void ExpectCliError(const fs::path& video, const std::vector<std::string>& parts) {
