@@ -21,11 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() {
-  const fs::path d = fs::temp_directory_path() / "vox_pipeline_evaluate_test";
-  fs::create_directories(d);
-  return d;
-}
+fs::path Dir() { return testutil::ScratchDir("vox_pipeline_evaluate_test"); }
 
 using testutil::Shell;
 

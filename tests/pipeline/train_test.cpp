@@ -19,11 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() {
-  const fs::path d = fs::temp_directory_path() / "vox_pipeline_train_test";
-  fs::create_directories(d);
-  return d;
-}
+fs::path Dir() { return testutil::ScratchDir("vox_pipeline_train_test"); }
 
 using testutil::Shell;
 

@@ -26,11 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() {
-  const fs::path d = fs::temp_directory_path() / "vox_track_bad_input";
-  fs::create_directories(d);
-  return d;
-}
+fs::path Dir() { return testutil::ScratchDir("vox_track_bad_input"); }
 
 using testutil::Shell;
 
