@@ -51,7 +51,12 @@ void RefineMouth(const cv::Mat& eq, const FaceTemplate& face, double box_w, doub
   const cv::Point2d c = 0.5 * (p[ml] + p[mr]);
   const double half = 0.5 * std::abs(p[mr].x - p[ml].x);
   const int x0 = static_cast<int>(c.x - 0.5 * half), x1 = static_cast<int>(c.x + 0.5 * half);
-  const int y0 = static_cast<int>(c.y - 0.07 * box_h), y1 = static_cast<int>(c.y + 0.07 * box_h);
+  // The nostrils are the other dark row nearby: when the template sits high (a short face box),
+  // c.y - 0.07 h reaches them, so the search starts a tenth of the face below them (the
+  // philtrum is about twice that on adult faces) and keeps its 0.14 h height.
+  const double nostrils = std::max(p[face.Find("nostril_l")].y, p[face.Find("nostril_r")].y);
+  const int y0 = static_cast<int>(std::max(c.y - 0.07 * box_h, nostrils + 0.1 * box_h));
+  const int y1 = static_cast<int>(std::max(c.y + 0.07 * box_h, y0 + 0.14 * box_h));
   if (x0 < 1 || y0 < 1 || x1 >= eq.cols - 1 || y1 >= eq.rows - 1 || x1 - x0 < 4) return;
   cv::Mat blur;
   cv::GaussianBlur(eq, blur, cv::Size(5, 5), 0);
@@ -79,6 +84,39 @@ void RefineMouth(const cv::Mat& eq, const FaceTemplate& face, double box_w, doub
   if (std::abs(r - c.x) > 0.7 * half && std::abs(r - c.x) < 1.35 * half) p[mr].x = r;
   p[ml].y = p[mr].y = best_y;
   (void)box_w;
+}
+
+// Moves the chin onto the chin's lower contour: the strongest bright-above/dark-below edge on
+// the mouth's centre line between 0.14 and 0.33 face heights below the lower lip (the skin of
+// the chin over its own shadow or the neck). The cascade's box ends near the chin crease, so
+// the template's guess sits too high on most faces. The jaw points follow half-way down.
+void RefineChin(const cv::Mat& eq, const FaceTemplate& face, double box_h, std::vector<cv::Point2d>* pts) {
+  auto& p = *pts;
+  const int lo = face.Find("lip_lower_mid"), chin = face.Find("chin");
+  const int ml = face.Find("mouth_l"), mr = face.Find("mouth_r");
+  const double half = 0.5 * std::abs(p[mr].x - p[ml].x);
+  const int x0 = static_cast<int>(p[lo].x - 0.3 * half), x1 = static_cast<int>(p[lo].x + 0.3 * half);
+  const int d = std::max(2, static_cast<int>(0.02 * box_h));
+  const int y0 = static_cast<int>(p[lo].y + 0.14 * box_h);
+  const int y1 = std::min(static_cast<int>(p[lo].y + 0.33 * box_h), eq.rows - 1 - d);
+  if (x0 < 0 || x1 >= eq.cols || x1 - x0 < 2 || y0 - d < 0 || y1 < y0) return;
+  cv::Mat blur;
+  cv::GaussianBlur(eq, blur, cv::Size(5, 5), 0);
+  auto row_mean = [&](int y) { return cv::mean(blur(cv::Rect(x0, y, x1 - x0, 1)))[0]; };
+  int best_y = -1;
+  double best = 0;
+  for (int y = y0; y <= y1; ++y) {
+    const double edge = row_mean(y - d) - row_mean(y + d);
+    if (edge > best) best = edge, best_y = y;
+  }
+  LogDebug("track init: chin contour {:.1f} gray levels at y {}", best, best_y);
+  if (best_y < 0 || best < 12) return;  // no clear contour (beard, low contrast): keep the template
+  const double old_chin = p[chin].y;
+  p[chin].y = best_y;
+  for (const char* n : {"jaw_l", "jaw_r"}) {
+    cv::Point2d& j = p[face.Find(n)];
+    j.y += 0.5 * (best_y - old_chin);
+  }
 }
 
 }  // namespace
@@ -117,6 +155,7 @@ std::vector<cv::Point2d> DetectFacePoints(const cv::Mat& gray, const FaceTemplat
   LogDebug("track init: face {}x{} at ({}, {}), eyes {}", box.width, box.height, box.x, box.y,
            el && er ? "found" : "from the face box");
   if (o.refine_mouth) RefineMouth(eq, face, box.width, box.height, &pts);
+  if (o.refine_chin) RefineChin(eq, face, box.height, &pts);
   return pts;
 }
 

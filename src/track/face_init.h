@@ -22,6 +22,9 @@ struct InitOptions {
   // Refine the mouth points on the dark line between the lips (image rows), since cascades
   // locate the mouth to only ~10% of the face height.
   bool refine_mouth = true;
+  // Move the chin onto the chin's lower contour (and the jaw points half as far): the face
+  // cascade's box stops near the chin crease, so the template alone puts the chin too high.
+  bool refine_chin = true;
   // Frames searched for a face when frame 0 has none: one second (25 frames) covers a damaged
   // or blank opening, like GRID brwg8p's grey first frames before its second I-frame.
   int search_frames = 25;

@@ -136,18 +136,22 @@ class Pass {
       for (int it = 0; it < o_.iterations; ++it) {
         a_ = spring_matrix_;
         rhs_.setZero();
+        const cv::Matx22d warp = Warp();
+        const cv::Matx22d inv_t = warp.inv().t();
         for (int i = 0; i < k; ++i) {
           const PatchModel& m = models_[i][l];
-          const PatchFit fit = Linearise(pyr_.levels[l], p_[i] / s, m, o_.residual_clip, scratch_.data());
+          const PatchFit fit = Linearise(pyr_.levels[l], p_[i] / s, m, o_.residual_clip, warp, scratch_.data());
           const double w = (fit.inside < 1.0 ? 0.0 : NccWeight(fit.ncc)) * info;
           weight_[i] = w;
-          // Jacobian with respect to full-resolution coordinates is ∇T / s.
-          a_(2 * i, 2 * i) += w * m.h11 / (s * s);
-          a_(2 * i, 2 * i + 1) += w * m.h12 / (s * s);
-          a_(2 * i + 1, 2 * i) += w * m.h12 / (s * s);
-          a_(2 * i + 1, 2 * i + 1) += w * m.h22 / (s * s);
-          rhs_(2 * i) += w * fit.bx / s;
-          rhs_(2 * i + 1) += w * fit.by / s;
+          // Jacobian with respect to full-resolution image coordinates is A⁻ᵀ ∇T / s.
+          const cv::Matx22d h = inv_t * cv::Matx22d(m.h11, m.h12, m.h12, m.h22) * inv_t.t();
+          const cv::Vec2d b = inv_t * cv::Vec2d(fit.bx, fit.by);
+          a_(2 * i, 2 * i) += w * h(0, 0) / (s * s);
+          a_(2 * i, 2 * i + 1) += w * h(0, 1) / (s * s);
+          a_(2 * i + 1, 2 * i) += w * h(1, 0) / (s * s);
+          a_(2 * i + 1, 2 * i + 1) += w * h(1, 1) / (s * s);
+          rhs_(2 * i) += w * b[0] / s;
+          rhs_(2 * i + 1) += w * b[1] / s;
         }
         if (o_.use_springs)
           for (size_t e = 0; e < face_.edges.size(); ++e) {
@@ -171,6 +175,15 @@ class Pass {
     }
   }
 
+  // The head's rotation and scale since the template frame: patches are sampled through it so
+  // the templates turn and grow with the face (XVision's rotation-and-scale SSD, here driven by
+  // the mesh's head estimate instead of per-patch parameters, which 17 px patches pin poorly).
+  cv::Matx22d Warp() const {
+    if (!o_.warp_templates) return cv::Matx22d::eye();
+    const cv::Point2d ex = head_.ApplyLinear({1, 0}), ey = head_.ApplyLinear({0, 1});
+    return {ex.x, ey.x, ex.y, ey.y};
+  }
+
   // Head similarity from the stable points, weighted by how well their trackers fit.
   void UpdateHead() {
     std::vector<cv::Point2d> from, to;
@@ -187,7 +200,8 @@ class Pass {
     const int k = face_.size();
     conf_.assign(k, 0.0);
     for (int i = 0; i < k; ++i) {
-      const PatchFit fit = Linearise(pyr_.levels[0], p_[i], models_[i][0], o_.residual_clip, scratch_.data());
+      const PatchFit fit =
+          Linearise(pyr_.levels[0], p_[i], models_[i][0], o_.residual_clip, Warp(), scratch_.data());
       conf_[i] = NccWeight(fit.ncc) * texture_[i] * fit.inside * fit.inside;
       weight_[i] = fit.inside < 1.0 ? 0.0 : NccWeight(fit.ncc);
     }

@@ -41,6 +41,9 @@ struct TrackOptions {
   double min_spring_sd = 0.75;
   // Passes over the video with spring re-estimation; the default, "a few" in §2.1.
   int passes = 3;
+  // Sample every template through the head's current rotation and scale (off: translation
+  // only, as plain XVision SSD). Known motion with ±5° and ±6 % head motion: see tracking.md.
+  bool warp_templates = true;
   // Springs on; off gives independent trackers (for comparisons).
   bool use_springs = true;
   // NCC at which a tracker's data term has no weight / full weight: below 0.3 the patch is not

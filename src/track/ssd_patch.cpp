@@ -52,6 +52,58 @@ double SampleGrid(const cv::Mat& img, cv::Point2d c, int r, float* out) {
   return static_cast<double>(inside) / (side * side);
 }
 
+// The same grid mapped through a 2x2 warp A (offset (i, j) samples c + A (i, j)): a rotated or
+// scaled head rotates and scales every patch with it, and a translation-only template would
+// then mistake that for a shift of up to |A − I|·r px at the patch edge.
+double SampleWarpedGrid(const cv::Mat& img, cv::Point2d c, int r, const cv::Matx22d& a, float* out) {
+  const int side = 2 * r + 1;
+  // The grid's corners bound it: when all four are inside, no sample needs a bounds check.
+  bool all_inside = true;
+  for (int su : {-r, r})
+    for (int sv : {-r, r}) {
+      const double x = c.x + a(0, 0) * su + a(0, 1) * sv, y = c.y + a(1, 0) * su + a(1, 1) * sv;
+      all_inside = all_inside && x >= 0 && y >= 0 && x < img.cols - 1 && y < img.rows - 1;
+    }
+  if (all_inside) {
+    for (int j = 0; j < side; ++j) {
+      double x = c.x - a(0, 0) * r + a(0, 1) * (j - r), y = c.y - a(1, 0) * r + a(1, 1) * (j - r);
+      for (int i = 0; i < side; ++i, x += a(0, 0), y += a(1, 0)) {
+        const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);  // x, y >= 0: truncation floors
+        const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+        const float* p = img.ptr<float>(y0) + x0;
+        const float* q = p + img.step1();
+        out[j * side + i] = (1 - fy) * (p[0] + fx * (p[1] - p[0])) + fy * (q[0] + fx * (q[1] - q[0]));
+      }
+    }
+    return 1.0;
+  }
+  int inside = 0;
+  for (int j = 0; j < side; ++j)
+    for (int i = 0; i < side; ++i) {
+      const double u = i - r, v = j - r;
+      const double x = c.x + a(0, 0) * u + a(0, 1) * v, y = c.y + a(1, 0) * u + a(1, 1) * v;
+      const double xf = std::floor(x), yf = std::floor(y);
+      const float fx = static_cast<float>(x - xf), fy = static_cast<float>(y - yf);
+      int x0 = static_cast<int>(xf), y0 = static_cast<int>(yf);
+      if (x0 >= 0 && y0 >= 0 && x0 + 1 < img.cols && y0 + 1 < img.rows) {
+        ++inside;
+      } else {
+        x0 = std::clamp(x0, 0, img.cols - 2);
+        y0 = std::clamp(y0, 0, img.rows - 2);
+      }
+      const float* p = img.ptr<float>(y0) + x0;
+      const float* q = img.ptr<float>(y0 + 1) + x0;
+      out[j * side + i] = (1 - fx) * (1 - fy) * p[0] + fx * (1 - fy) * p[1] + (1 - fx) * fy * q[0] +
+                          fx * fy * q[1];
+    }
+  return static_cast<double>(inside) / (side * side);
+}
+
+bool IsIdentity(const cv::Matx22d& a) {
+  return std::abs(a(0, 0) - 1) < 1e-12 && std::abs(a(1, 1) - 1) < 1e-12 && std::abs(a(0, 1)) < 1e-12 &&
+         std::abs(a(1, 0)) < 1e-12;
+}
+
 }  // namespace
 
 double PatchModel::MinEigenPerPixel() const {
@@ -88,10 +140,11 @@ PatchModel MakePatchModel(const cv::Mat& img, cv::Point2d centre, int radius) {
 }
 
 PatchFit Linearise(const cv::Mat& img, cv::Point2d centre, const PatchModel& model, double clip,
-                   float* scratch) {
+                   const cv::Matx22d& warp, float* scratch) {
   PatchFit fit;
   const int n = model.n();
-  fit.inside = SampleGrid(img, centre, model.radius, scratch);
+  fit.inside = IsIdentity(warp) ? SampleGrid(img, centre, model.radius, scratch)
+                                : SampleWarpedGrid(img, centre, model.radius, warp, scratch);
   double mean = 0;
   for (int k = 0; k < n; ++k) mean += scratch[k];
   mean /= n;

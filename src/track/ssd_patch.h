@@ -41,11 +41,13 @@ struct PatchFit {
   double inside = 0;      // fraction of the patch inside the image (1 = wholly inside)
 };
 
-// Samples the image at `centre` + patch offsets (bilinear: a translation moves every sample
-// by the same sub-pixel fraction, so the four weights are shared) and linearises the SSD.
-// Residuals beyond ±clip gray levels are clipped (XVision's check_outliers, threshold 35).
-// `scratch` must hold n floats.
+// Samples the image at `centre` + warp · (patch offset) (bilinear; with the identity warp a
+// translation moves every sample by the same sub-pixel fraction, so the four weights are
+// shared) and linearises the SSD. `warp` is the head's rotation and scale since the template
+// frame, so the template turns and grows with the face; bx, by are then in template axes and
+// the image-space system is A⁻ᵀ H A⁻¹ δ = A⁻ᵀ b. Residuals beyond ±clip gray levels are clipped
+// (XVision's check_outliers, threshold 35). `scratch` must hold n floats.
 PatchFit Linearise(const cv::Mat& img, cv::Point2d centre, const PatchModel& model, double clip,
-                   float* scratch);
+                   const cv::Matx22d& warp, float* scratch);
 
 }  // namespace vox::track

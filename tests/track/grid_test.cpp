@@ -70,7 +70,13 @@ std::vector<double> RmsPerFrame(const std::string& clip, int frames, double fps)
 struct ClipFigures {
   double eye_jitter_median = 0;  // registered eye corners, px per frame
   double lip_r_speech = 0, lip_r_rms = 0;
-  double min_conf = 1, lost_fraction = 0;
+  double min_conf = 1, low_conf_fraction = 0;
+  // Largest registered displacement of any point between the first tracked frame and the last,
+  // over the inter-ocular distance. GRID sentences start and end in silence with the mouth at
+  // rest, so a point that stayed on its feature returns to where it began; a lost point (one
+  // that slid off onto the cheek or background) does not.
+  double return_error_iod = 0;
+  std::string worst_point;
 };
 
 ClipFigures Evaluate(const std::string& clip) {
@@ -90,16 +96,24 @@ ClipFigures Evaluate(const std::string& clip) {
   for (int t = 0; t < tr.frames(); ++t) open.push_back(tr.ry(t, lo) - tr.ry(t, up));
   f.lip_r_speech = Correlation(open, SpeechIndicator(clip, tr.frames()));
   f.lip_r_rms = Correlation(open, RmsPerFrame(clip, tr.frames(), tr.fps));
-  // Frames before the start (no face yet: every confidence 0) are not "lost".
-  int started = 0, low = 0;
+  // Frames before the start (no face yet: every confidence 0) are not counted.
+  int started = 0, low = 0, first = -1;
   f.min_conf = 1;
   for (int t = 0; t < tr.frames(); ++t) {
     if (tr.conf.row(t).maxCoeff() == 0) continue;
+    if (first < 0) first = t;
     ++started;
     f.min_conf = std::min(f.min_conf, tr.conf.row(t).minCoeff());
     low += static_cast<int>((tr.conf.row(t).array() < 0.05).count());
   }
-  f.lost_fraction = started ? static_cast<double>(low) / (started * tr.points()) : 1.0;
+  f.low_conf_fraction = started ? static_cast<double>(low) / (started * tr.points()) : 1.0;
+  const int el = face.Find("eye_l_outer"), er = face.Find("eye_r_outer");
+  const double iod = std::hypot(tr.rx(first, er) - tr.rx(first, el), tr.ry(first, er) - tr.ry(first, el));
+  const int last = tr.frames() - 1;
+  for (int k = 0; k < tr.points(); ++k) {
+    const double d = std::hypot(tr.rx(last, k) - tr.rx(first, k), tr.ry(last, k) - tr.ry(first, k)) / iod;
+    if (d > f.return_error_iod) f.return_error_iod = d, f.worst_point = tr.names[k];
+  }
   return f;
 }
 
@@ -114,6 +128,15 @@ TEST(TrackGridShared, InitialisesAutomaticallyOnEveryClip) {
       const double eyes = cv::norm(pts[face.Find("eye_r_outer")] - pts[face.Find("eye_l_outer")]);
       EXPECT_GT(eyes, 40) << c;
       EXPECT_LT(eyes, 200) << c;
+      // The mouth below the nose and the chin below the mouth, in proportion: on GRID s1 the
+      // nose tip to upper lip is 0.35-0.5 eye spans and lower lip to chin 0.25-0.45. A mouth
+      // refined onto the nostrils (0.1) or a chin on the collar (0.8) fails here.
+      const double nose_lip = (pts[face.Find("lip_upper_mid")].y - pts[face.Find("nose_tip")].y) / eyes;
+      const double lip_chin = (pts[face.Find("chin")].y - pts[face.Find("lip_lower_mid")].y) / eyes;
+      EXPECT_GT(nose_lip, 0.25) << c << ": mouth too close to the nose";
+      EXPECT_LT(nose_lip, 0.6) << c;
+      EXPECT_GT(lip_chin, 0.2) << c << ": chin too close to the mouth";
+      EXPECT_LT(lip_chin, 0.55) << c << ": chin too low";
       ++ok;
     } catch (const Error& e) {
       ADD_FAILURE() << DescribeException(e);
@@ -128,31 +151,36 @@ TEST(TrackGridShared, TracksStablyAndLipsFollowSpeech) {
   if (clips.empty()) GTEST_SKIP() << "../shared not present";
   const bool all = std::getenv("VOX_TRACK_GRID_ALL") != nullptr;
   if (!all) clips = {clips[0], clips[clips.size() / 2]};
-  std::vector<double> jit, rs, rr;
-  double lost = 0;
+  std::vector<double> jit, rs, rr, ret;
+  double low_conf = 0;
   for (const std::string& c : clips) {
     const ClipFigures f = Evaluate(c);
-    std::printf("%s: eye jitter median %.3f px, lip r (speech) %.2f, r (rms) %.2f, min conf %.2f, lost %.3f\n",
-                fs::path(c).stem().c_str(), f.eye_jitter_median, f.lip_r_speech, f.lip_r_rms, f.min_conf, f.lost_fraction);
+    std::printf("%s: eye jitter median %.3f px, lip r (speech) %.2f, r (rms) %.2f, min conf %.2f, "
+                "conf<0.05 %.3f, return error %.3f IOD (%s)\n",
+                fs::path(c).stem().c_str(), f.eye_jitter_median, f.lip_r_speech, f.lip_r_rms, f.min_conf,
+                f.low_conf_fraction, f.return_error_iod, f.worst_point.c_str());
     jit.push_back(f.eye_jitter_median);
     rs.push_back(f.lip_r_speech);
     rr.push_back(f.lip_r_rms);
-    lost = std::max(lost, f.lost_fraction);
+    ret.push_back(f.return_error_iod);
+    low_conf = std::max(low_conf, f.low_conf_fraction);
     EXPECT_LT(f.eye_jitter_median, 0.5) << c;
-    EXPECT_LT(f.lost_fraction, 0.02) << c << ": points lost";
+    // A tenth of the eye span (~6 px here): well beyond the rest-pose differences of a closed
+    // mouth, well below the distance to the next feature a lost point would have slid to.
+    EXPECT_LT(f.return_error_iod, 0.1) << c << ": " << f.worst_point << " did not return (lost)";
   }
   auto mean = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s / v.size(); };
-  std::printf("GRID over %zu clips: eye jitter median (mean of clips) %.3f px, lip r speech %.3f, lip r rms %.3f, worst lost fraction %.3f\n",
-              clips.size(), mean(jit), mean(rs), mean(rr), lost);
+  std::printf("GRID over %zu clips: eye jitter median (mean of clips) %.3f px, lip r speech %.3f, lip r rms %.3f, "
+              "return error mean %.3f max %.3f IOD, worst conf<0.05 fraction %.3f\n",
+              clips.size(), mean(jit), mean(rs), mean(rr), mean(ret), *std::max_element(ret.begin(), ret.end()),
+              low_conf);
   EXPECT_GT(mean(rs), 0.3);
   EXPECT_GT(mean(rr), 0.3);
 }
 
-// Known motion with a real face: frame 0 of a GRID clip, warped. The issue's target is mean
-// <= 0.5 px and max <= 2 px; the tracker measures 0.507 / 2.34 px here (the low-texture cheek and
-// jaw points dominate), so that target is NOT met yet. These bounds guard against regressions
-// from the measured figures until the tracker improves; tighten them to 0.5 / 2.0 then.
-TEST(KnownMotionShared, GridFaceTrackedWithinMeasuredBounds) {
+// Known motion with a real face: frame 0 of a GRID clip, warped by translation, ±5° rotation,
+// ±6 % scale and a mouth opening, plus noise (the issue's bounds: mean <= 0.5 px, max <= 2 px).
+TEST(KnownMotionShared, GridFaceTrackedWithinIssueBounds) {
   const std::string clip = testing::GridClip("bbaf2n");
   if (clip.empty()) GTEST_SKIP() << "../shared not present";
   VideoFileSource src(clip);
@@ -171,8 +199,8 @@ TEST(KnownMotionShared, GridFaceTrackedWithinMeasuredBounds) {
   const auto e0 = testing::Errors(tr0, km.truth);
   std::printf("known motion, GRID face: springs mean %.3f max %.3f px; no springs mean %.3f max %.3f px\n",
               e.mean, e.max, e0.mean, e0.max);
-  EXPECT_LE(e.mean, 0.55);
-  EXPECT_LE(e.max, 2.5);
+  EXPECT_LE(e.mean, 0.5);
+  EXPECT_LE(e.max, 2.0);
 }
 
 }  // namespace
