@@ -10,3 +10,11 @@ vox_stage(model  DEPS vox::core vox::hmm vox::face vox::audio)
 vox_stage(render DEPS vox::core vox::audio vox::video ${OpenCV_LIBS} PkgConfig::FFMPEG)
 vox_stage(eval   DEPS vox::core vox::hmm vox::synth vox::render)
 vox_stage(pipeline DEPS vox::core vox::audio vox::video vox::track vox::hmm vox::face vox::synth vox::model vox::render vox::eval)
+
+# The trajectory solver's per-frame kernels, built a second time for AVX2 + FMA and chosen at
+# run time (src/synth/block_frame_kernels.h): about 2x at D = 20 where the CPU has them.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/synth/block_frame_kernels_avx2.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast"
+               COMPILE_DEFINITIONS VOX_HAVE_AVX2_KERNELS)
+endif()

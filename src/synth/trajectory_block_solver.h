@@ -36,14 +36,16 @@ struct BlockSolverScratch {
   Eigen::MatrixXd s, prev, x, sub;
   Eigen::MatrixXd cols;  // D x T: z_t, then y_t, one contiguous column per frame
   Eigen::VectorXd c, v;
+  std::vector<double> work;  // the fixed-size kernels' workspace (block_frame_kernels.h)
 };
 
-// Which per-frame kernel runs. kAuto takes the fixed-size kernel (D a compile-time constant, so
-// every D-long column operation is unrolled and vectorised; ~4x faster at D = 20) for
-// D <= kMaxFixedBlockDim and Eigen's dynamic-size routines above it. kDynamic forces the latter
-// (tests compare the two).
-enum class BlockKernel { kAuto, kDynamic };
-inline constexpr int kMaxFixedBlockDim = 32;
+// Which per-frame kernel runs. kAuto takes the fixed-size kernels (D a compile-time constant, so
+// every D-long column operation is unrolled and vectorised; ~4x faster at D = 20), in their
+// AVX2 + FMA build where the CPU has it (~2x more), for D <= kMaxFixedBlockDim, and Eigen's
+// dynamic-size routines above it. kFixedBaseline forces the fixed-size kernels without AVX2,
+// kDynamic the dynamic path (tests compare all three).
+enum class BlockKernel { kAuto, kFixedBaseline, kDynamic };
+inline constexpr int kMaxFixedBlockDim = 32;  // = kernels::kMaxKernelDim
 
 // Solves A Y = b; Y is T x D (row t = y_t, glossary.h). Throws vox::Error naming the frame if a
 // pivot block S_t is not positive definite (then A is not SPD: a singular precision somewhere).

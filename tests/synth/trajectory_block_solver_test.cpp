@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "core/error.h"
+#include "synth/block_frame_kernels.h"
 #include "synth/trajectory_test_util.h"
 
 namespace vox::synth {
@@ -66,12 +68,14 @@ TEST(BlockTridiagonalSolver, FixedKernelMatchesDynamicAndDense) {
       std::mt19937_64 rng(static_cast<uint64_t>(d * 100 + frames));
       const StoredSystem system(frames, d, rng);
       BlockSolverScratch scratch;
-      MatrixXd fixed, dynamic;
-      SolveBlockTridiagonal(system, scratch, fixed);
+      MatrixXd fixed, baseline, dynamic;
+      SolveBlockTridiagonal(system, scratch, fixed);  // AVX2 + FMA where this CPU has them
+      SolveBlockTridiagonal(system, scratch, baseline, BlockKernel::kFixedBaseline);
       SolveBlockTridiagonal(system, scratch, dynamic, BlockKernel::kDynamic);
       ASSERT_EQ(fixed.rows(), frames);
       ASSERT_EQ(fixed.cols(), d);
       EXPECT_LT(testing::RelativeError(fixed, dynamic), 1e-12) << "D " << d << " T " << frames;
+      EXPECT_LT(testing::RelativeError(baseline, dynamic), 1e-12) << "D " << d << " T " << frames;
       if (frames * d <= 600) {
         EXPECT_LT(testing::RelativeError(fixed, system.DenseSolve()), 1e-10)
             << "D " << d << " T " << frames;
@@ -80,12 +84,12 @@ TEST(BlockTridiagonalSolver, FixedKernelMatchesDynamicAndDense) {
   }
 }
 
-TEST(BlockTridiagonalSolver, BothKernelsNameTheFrameThatIsNotPositiveDefinite) {
+TEST(BlockTridiagonalSolver, EveryKernelNamesTheFrameThatIsNotPositiveDefinite) {
   for (Index d : {3, 20, 40}) {
     std::mt19937_64 rng(static_cast<uint64_t>(d));
     StoredSystem system(6, d, rng);
     system.diag_[4] = -MatrixXd::Identity(d, d);
-    for (BlockKernel kernel : {BlockKernel::kAuto, BlockKernel::kDynamic}) {
+    for (BlockKernel kernel : {BlockKernel::kAuto, BlockKernel::kFixedBaseline, BlockKernel::kDynamic}) {
       BlockSolverScratch scratch;
       MatrixXd y;
       try {
@@ -96,6 +100,17 @@ TEST(BlockTridiagonalSolver, BothKernelsNameTheFrameThatIsNotPositiveDefinite) {
       }
     }
   }
+}
+
+TEST(BlockFrameKernels, BestIsTheAvx2BuildExactlyWhenTheCpuHasIt) {
+  for (int d : {1, 20, kernels::kMaxKernelDim}) {
+    const kernels::FrameKernels* avx2 = kernels::Avx2Kernels(d);
+    const kernels::FrameKernels& best = kernels::BestKernels(d);
+    EXPECT_EQ(&best, avx2 ? avx2 : &kernels::BaselineKernels(d));
+    EXPECT_STREQ(kernels::BaselineKernels(d).isa, "baseline");
+    if (avx2) EXPECT_STREQ(avx2->isa, "avx2+fma");
+  }
+  std::printf("trajectory kernels on this CPU: %s\n", kernels::BestKernels(20).isa);
 }
 
 }  // namespace

@@ -1,0 +1,223 @@
+// Template bodies of block_frame_kernels.h, included by exactly the two kernel builds with
+// VOX_KERNEL_ISA naming a namespace of their own (baseline, avx2), so the instantiations of the
+// two instruction sets never share a symbol. Every loop has a compile-time length (D and the
+// column index are template arguments) so the compiler unrolls and vectorises it.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "synth/block_frame_kernels.h"
+
+#ifndef VOX_KERNEL_ISA
+#error "define VOX_KERNEL_ISA before including block_frame_kernels_impl.h"
+#endif
+
+namespace vox::synth::kernels::VOX_KERNEL_ISA {
+
+// Four doubles as one value: an AVX register in the avx2 build, two SSE2 registers in the
+// baseline build (GCC vector extension; no Eigen types, see block_frame_kernels.h).
+typedef double V4 __attribute__((vector_size(32)));
+
+inline V4 Load(const double* p) {
+  V4 v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void Store(double* p, V4 v) { __builtin_memcpy(p, &v, sizeof v); }
+inline V4 Splat(double x) { return V4{x, x, x, x}; }
+inline double Sum(V4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+// Rows of a block padded to whole V4s: the working blocks are column-major with leading
+// dimension Padded(D) and zero pad rows, so every column operation is whole vectors.
+constexpr int Padded(int d) { return (d + 3) / 4 * 4; }
+
+template <int D, int J>
+constexpr int PackedOffset() {
+  return J * D - J * (J - 1) / 2;
+}
+
+// Σ a_i b_i over N contiguous doubles, unaligned.
+template <int N>
+inline double Dot(const double* __restrict a, const double* __restrict b) {
+  V4 acc = Splat(0.0);
+  int i = 0;
+#pragma GCC unroll 8
+  for (; i + 4 <= N; i += 4) acc += Load(a + i) * Load(b + i);
+  double s = Sum(acc);
+  for (; i < N; ++i) s += a[i] * b[i];
+  return s;
+}
+
+// y[0..N) −= a · x[0..N), unaligned.
+template <int N>
+inline void Axpy(double a, const double* __restrict x, double* __restrict y) {
+  int i = 0;
+  const V4 av = Splat(a);
+#pragma GCC unroll 8
+  for (; i + 4 <= N; i += 4) Store(y + i, Load(y + i) - av * Load(x + i));
+  for (; i < N; ++i) y[i] -= a * x[i];
+}
+
+// v := L⁻¹ v, L packed by columns: column axpys.
+template <int D, int... J>
+inline void SolveLowerImpl(const double* __restrict p, double* __restrict v, std::integer_sequence<int, J...>) {
+  const auto step = [p, v]<int kJ>(std::integral_constant<int, kJ>) {
+    const double* col = p + PackedOffset<D, kJ>();
+    const double vj = v[kJ] * col[0];
+    v[kJ] = vj;
+    Axpy<D - 1 - kJ>(vj, col + 1, v + kJ + 1);
+  };
+  (step(std::integral_constant<int, J>{}), ...);
+}
+
+// v := L⁻ᵀ v: column dots, last column first.
+template <int D, int... J>
+inline void SolveLowerTransposedImpl(const double* __restrict p, double* __restrict v,
+                                     std::integer_sequence<int, J...>) {
+  const auto step = [p, v]<int kJ>(std::integral_constant<int, kJ>) {
+    constexpr int kCol = D - 1 - kJ;
+    const double* col = p + PackedOffset<D, kCol>();
+    double sum = v[kCol];
+    if constexpr (kCol + 1 < D) sum -= Dot<D - 1 - kCol>(col + 1, v + kCol + 1);
+    v[kCol] = sum * col[0];
+  };
+  (step(std::integral_constant<int, J>{}), ...);
+}
+
+// Column J of the factor of S = A − X Xᵀ, left-looking, in place in the padded block s (A's
+// lower triangle and L's finished columns 0..J−1); 1/L(J,J) on the diagonal. The work starts at
+// the vector holding row J: the few rows above J in it are computed and dropped. False when the
+// pivot is not positive.
+template <int D, int J, bool kCoupled>
+inline bool FactorColumn(double* __restrict s, const double* __restrict x) {
+  constexpr int kP = Padded(D), kV0 = J / 4, kNv = kP / 4 - kV0;
+  V4 acc[kNv];
+  double* sj = s + J * kP + 4 * kV0;
+#pragma GCC unroll 8
+  for (int v = 0; v < kNv; ++v) acc[v] = Load(sj + 4 * v);
+  if constexpr (kCoupled)
+    for (int k = 0; k < D; ++k) {
+      const double* xk = x + k * kP + 4 * kV0;
+      const V4 f = Splat(x[k * kP + J]);
+#pragma GCC unroll 8
+      for (int v = 0; v < kNv; ++v) acc[v] -= f * Load(xk + 4 * v);
+    }
+  for (int k = 0; k < J; ++k) {
+    const double* lk = s + k * kP + 4 * kV0;
+    const V4 f = Splat(s[k * kP + J]);
+#pragma GCC unroll 8
+    for (int v = 0; v < kNv; ++v) acc[v] -= f * Load(lk + 4 * v);
+  }
+  const double pivot = acc[0][J % 4];
+  if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+  const double inv = 1.0 / std::sqrt(pivot);
+  double out[4 * kNv];
+#pragma GCC unroll 8
+  for (int v = 0; v < kNv; ++v) Store(out + 4 * v, acc[v] * Splat(inv));
+  out[J % 4] = inv;
+  // Rows J..P−1 only: rows above J in this column still hold A's upper triangle, unused.
+  __builtin_memcpy(sj + J % 4, out + J % 4, sizeof(double) * (4 * kNv - J % 4));
+  return true;
+}
+
+template <int D, bool kCoupled, int... J>
+inline bool FactorColumns(double* __restrict s, const double* __restrict x, std::integer_sequence<int, J...>) {
+  return (FactorColumn<D, J, kCoupled>(s, x) && ...);
+}
+
+// Packs the finished factor (padded, inverse diagonal) by columns.
+template <int D, int... J>
+inline void PackImpl(const double* __restrict s, double* __restrict out, std::integer_sequence<int, J...>) {
+  constexpr int kP = Padded(D);
+  ((__builtin_memcpy(out + PackedOffset<D, J>(), s + J * kP + J, sizeof(double) * (D - J))), ...);
+}
+
+// Copies a D x D column-major block into a padded one (pad rows zero).
+template <int D>
+inline void CopyPadded(const double* __restrict from, double* __restrict to) {
+  constexpr int kP = Padded(D);
+  for (int k = 0; k < D; ++k) {
+    __builtin_memcpy(to + k * kP, from + k * D, sizeof(double) * D);
+    for (int m = D; m < kP; ++m) to[k * kP + m] = 0.0;
+  }
+}
+
+template <int D>
+constexpr int WorkspaceSize() {
+  return 4 * Padded(D) * D;  // two factor blocks (this frame's, the previous), X, A_{t,t−1}
+}
+
+template <int D>
+bool Forward(long t, const double* __restrict diag, const double* __restrict sub,
+             const double* __restrict zprev, double* __restrict work, double* __restrict c,
+             double* __restrict packed) {
+  constexpr int kP = Padded(D), kNv = kP / 4;
+  double* s = work + (t & 1) * kP * D;
+  const double* prev = work + ((t + 1) & 1) * kP * D;
+  double* x = work + 2 * kP * D;
+  double* b = work + 3 * kP * D;
+  CopyPadded<D>(diag, s);
+  bool ok;
+  if (t > 0) {
+    CopyPadded<D>(sub, b);
+    // X = A_{t,t−1} L_{t−1}⁻ᵀ, column i from columns k < i.
+    for (int i = 0; i < D; ++i) {
+      V4 acc[kNv];
+#pragma GCC unroll 8
+      for (int v = 0; v < kNv; ++v) acc[v] = Load(b + i * kP + 4 * v);
+      for (int k = 0; k < i; ++k) {
+        const V4 f = Splat(prev[k * kP + i]);
+#pragma GCC unroll 8
+        for (int v = 0; v < kNv; ++v) acc[v] -= f * Load(x + k * kP + 4 * v);
+      }
+      const V4 inv = Splat(prev[i * kP + i]);
+#pragma GCC unroll 8
+      for (int v = 0; v < kNv; ++v) Store(x + i * kP + 4 * v, acc[v] * inv);
+    }
+    // c −= X z_{t−1}.
+    double cz[kP] = {};
+    __builtin_memcpy(cz, c, sizeof(double) * D);
+    V4 acc[kNv];
+#pragma GCC unroll 8
+    for (int v = 0; v < kNv; ++v) acc[v] = Load(cz + 4 * v);
+    for (int k = 0; k < D; ++k) {
+      const V4 f = Splat(zprev[k]);
+#pragma GCC unroll 8
+      for (int v = 0; v < kNv; ++v) acc[v] -= f * Load(x + k * kP + 4 * v);
+    }
+#pragma GCC unroll 8
+    for (int v = 0; v < kNv; ++v) Store(cz + 4 * v, acc[v]);
+    __builtin_memcpy(c, cz, sizeof(double) * D);
+    ok = FactorColumns<D, true>(s, x, std::make_integer_sequence<int, D>{});
+  } else {
+    ok = FactorColumns<D, false>(s, x, std::make_integer_sequence<int, D>{});
+  }
+  if (!ok) return false;
+  PackImpl<D>(s, packed, std::make_integer_sequence<int, D>{});
+  SolveLowerImpl<D>(packed, c, std::make_integer_sequence<int, D>{});
+  return true;
+}
+
+template <int D>
+void Backward(const double* __restrict packed, const double* __restrict sub_next,
+              const double* __restrict y_next, double* __restrict v, double* __restrict y) {
+  for (int j = 0; j < D; ++j) v[j] = Dot<D>(sub_next + j * D, y_next);  // A_{t+1,t}ᵀ y_{t+1}
+  SolveLowerImpl<D>(packed, v, std::make_integer_sequence<int, D>{});
+  for (int m = 0; m < D; ++m) y[m] -= v[m];
+  SolveLowerTransposedImpl<D>(packed, y, std::make_integer_sequence<int, D>{});
+}
+
+template <int D>
+void BackLast(const double* __restrict packed, double* __restrict y) {
+  SolveLowerTransposedImpl<D>(packed, y, std::make_integer_sequence<int, D>{});
+}
+
+template <int... Ds>
+constexpr auto MakeTable(const char* isa, std::integer_sequence<int, Ds...>) {
+  return std::array<FrameKernels, sizeof...(Ds)>{FrameKernels{
+      &Forward<Ds + 1>, &Backward<Ds + 1>, &BackLast<Ds + 1>, WorkspaceSize<Ds + 1>(), isa}...};
+}
+
+}  // namespace vox::synth::kernels::VOX_KERNEL_ISA
