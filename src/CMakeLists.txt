@@ -1,6 +1,10 @@
 # Pipeline stages, lowest first; each links only the stages below it that it uses.
 vox_stage(core   DEPS Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
-vox_stage(audio  DEPS vox::core PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::FFMPEG)
+vox_stage(audio  DEPS vox::core PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::FFMPEG PkgConfig::FFTW3)
+# Eigen's FFT front end on FFTW instead of its built-in kissfft: the spectrum is the largest
+# cost of `animate` (~3x faster here). PUBLIC, because Eigen::FFT sits in the audio scratch
+# structs, so every user of those headers must see the same backend.
+target_compile_definitions(vox_audio PUBLIC EIGEN_FFTW_DEFAULT)
 vox_stage(video  DEPS vox::core PkgConfig::FFMPEG ${OpenCV_LIBS})
 vox_stage(track  DEPS vox::core vox::video ${OpenCV_LIBS})
 vox_stage(hmm    DEPS vox::core Boost::headers)

@@ -1,7 +1,7 @@
 // Short-time power spectrum as rastamat powspec.m (algorithms.md §5.1 step 1): Hann window,
 // signal scaled to 16-bit units, zero-padded FFT of NFFT = next power of two, |X|^2 plus the
 // constant `window` "dither" floor in every bin, and log energy e = log(sum of the bins).
-// The FFT is Eigen's kissfft-based <unsupported/Eigen/FFT>.
+// The FFT is <unsupported/Eigen/FFT> on its FFTW backend (EIGEN_FFTW_DEFAULT, src/CMakeLists.txt).
 //
 // Two conventions, because MATLAB and GNU Octave disagree in the two functions powspec.m calls:
 //  * kOctave (default; what the shared/fixtures/rastaplp reference was produced with): Octave's
