@@ -22,11 +22,11 @@ struct FrameKernels {
   bool (*forward)(long t, const double* diag, const double* sub, const double* zprev, double* work,
                   double* c, double* packed);
   // Back substitution at frame t < T−1: y_t := L_t⁻ᵀ (y_t − L_t⁻¹ A_{t+1,t}ᵀ y_{t+1}), with
-  // y_t holding z_t on entry; `v` is D scratch.
-  void (*backward)(const double* packed, const double* sub_next, const double* y_next, double* v,
+  // y_t holding z_t on entry; `work` is the forward sweep's workspace.
+  void (*backward)(const double* packed, const double* sub_next, const double* y_next, double* work,
                    double* y);
   // The last frame: y_{T−1} := L_{T−1}⁻ᵀ z_{T−1}.
-  void (*back_last)(const double* packed, double* y);
+  void (*back_last)(const double* packed, double* work, double* y);
   int workspace_doubles;
   const char* isa;  // "baseline" or "avx2+fma", for benchmarks and logs
 };

@@ -50,42 +50,6 @@ inline double Dot(const double* __restrict a, const double* __restrict b) {
   return s;
 }
 
-// y[0..N) −= a · x[0..N), unaligned.
-template <int N>
-inline void Axpy(double a, const double* __restrict x, double* __restrict y) {
-  int i = 0;
-  const V4 av = Splat(a);
-#pragma GCC unroll 8
-  for (; i + 4 <= N; i += 4) Store(y + i, Load(y + i) - av * Load(x + i));
-  for (; i < N; ++i) y[i] -= a * x[i];
-}
-
-// v := L⁻¹ v, L packed by columns: column axpys.
-template <int D, int... J>
-inline void SolveLowerImpl(const double* __restrict p, double* __restrict v, std::integer_sequence<int, J...>) {
-  const auto step = [p, v]<int kJ>(std::integral_constant<int, kJ>) {
-    const double* col = p + PackedOffset<D, kJ>();
-    const double vj = v[kJ] * col[0];
-    v[kJ] = vj;
-    Axpy<D - 1 - kJ>(vj, col + 1, v + kJ + 1);
-  };
-  (step(std::integral_constant<int, J>{}), ...);
-}
-
-// v := L⁻ᵀ v: column dots, last column first.
-template <int D, int... J>
-inline void SolveLowerTransposedImpl(const double* __restrict p, double* __restrict v,
-                                     std::integer_sequence<int, J...>) {
-  const auto step = [p, v]<int kJ>(std::integral_constant<int, kJ>) {
-    constexpr int kCol = D - 1 - kJ;
-    const double* col = p + PackedOffset<D, kCol>();
-    double sum = v[kCol];
-    if constexpr (kCol + 1 < D) sum -= Dot<D - 1 - kCol>(col + 1, v + kCol + 1);
-    v[kCol] = sum * col[0];
-  };
-  (step(std::integral_constant<int, J>{}), ...);
-}
-
 // Column J of the factor of S = A − X Xᵀ, left-looking, in place in the padded block s (A's
 // lower triangle and L's finished columns 0..J−1); 1/L(J,J) on the diagonal. The work starts at
 // the vector holding row J: the few rows above J in it are computed and dropped. False when the
@@ -144,9 +108,78 @@ inline void CopyPadded(const double* __restrict from, double* __restrict to) {
   }
 }
 
+// Lane mask of vector B for column J: 1 on rows below J (4B + lane > J), else 0. Multiplying
+// by it lets a padded column be used whole although its rows at or above J are not L's.
+template <int B, int J>
+constexpr V4 Below() {
+  return V4{4 * B > J ? 1.0 : 0.0, 4 * B + 1 > J ? 1.0 : 0.0, 4 * B + 2 > J ? 1.0 : 0.0,
+            4 * B + 3 > J ? 1.0 : 0.0};
+}
+
+// v := L⁻¹ v with L padded (leading dimension Padded(D), 1/L(j,j) on the diagonal, entries above
+// it finite and ignored) and v as Padded(D)/4 aligned vectors: every store and the next step's
+// load cover the same vector, so store-to-load forwarding never stalls.
+template <int D, int... J>
+[[gnu::always_inline]] inline void PaddedSolveLower(const double* __restrict l, V4* __restrict v,
+                                                    std::integer_sequence<int, J...>) {
+  constexpr int kP = Padded(D), kNv = kP / 4;
+  const auto step = [&]<int kJ>(std::integral_constant<int, kJ>) __attribute__((always_inline)) {
+    constexpr int kB0 = kJ / 4;
+    const double* col = l + kJ * kP;
+    const double vj = v[kB0][kJ % 4] * col[kJ];
+    v[kB0][kJ % 4] = vj;
+    const V4 f = Splat(vj);
+    v[kB0] -= f * (Below<kB0, kJ>() * Load(col + 4 * kB0));
+#pragma GCC unroll 8
+    for (int b = kB0 + 1; b < kNv; ++b) v[b] -= f * Load(col + 4 * b);
+  };
+  (step(std::integral_constant<int, J>{}), ...);
+}
+
+// v := L⁻ᵀ v, same storage: column dots over the rows below the diagonal, last column first.
+template <int D, int... J>
+[[gnu::always_inline]] inline void PaddedSolveLowerTransposed(const double* __restrict l, V4* __restrict v,
+                                                              std::integer_sequence<int, J...>) {
+  constexpr int kP = Padded(D), kNv = kP / 4;
+  const auto step = [&]<int kJ>(std::integral_constant<int, kJ>) __attribute__((always_inline)) {
+    constexpr int kCol = D - 1 - kJ, kB0 = kCol / 4;
+    const double* col = l + kCol * kP;
+    V4 acc = Below<kB0, kCol>() * Load(col + 4 * kB0) * v[kB0];
+#pragma GCC unroll 8
+    for (int b = kB0 + 1; b < kNv; ++b) acc += Load(col + 4 * b) * v[b];
+    v[kB0][kCol % 4] = (v[kB0][kCol % 4] - Sum(acc)) * col[kCol];
+  };
+  (step(std::integral_constant<int, J>{}), ...);
+}
+
+// Packed factor -> padded block (rows at and below the diagonal; the rest keeps what it held).
+template <int D, int... J>
+[[gnu::always_inline]] inline void UnpackImpl(const double* __restrict packed, double* __restrict l,
+                                              std::integer_sequence<int, J...>) {
+  constexpr int kP = Padded(D);
+  ((__builtin_memcpy(l + J * kP + J, packed + PackedOffset<D, J>(), sizeof(double) * (D - J))), ...);
+}
+
+template <int D>
+[[gnu::always_inline]] inline void ToVectors(const double* __restrict x, V4* __restrict v) {
+  double pad[Padded(D)] = {};
+  __builtin_memcpy(pad, x, sizeof(double) * D);
+#pragma GCC unroll 8
+  for (int b = 0; b < Padded(D) / 4; ++b) v[b] = Load(pad + 4 * b);
+}
+
+template <int D>
+[[gnu::always_inline]] inline void FromVectors(const V4* __restrict v, double* __restrict x) {
+  double pad[Padded(D)];
+#pragma GCC unroll 8
+  for (int b = 0; b < Padded(D) / 4; ++b) Store(pad + 4 * b, v[b]);
+  __builtin_memcpy(x, pad, sizeof(double) * D);
+}
+
 template <int D>
 constexpr int WorkspaceSize() {
-  return 4 * Padded(D) * D;  // two factor blocks (this frame's, the previous), X, A_{t,t−1}
+  // Two factor blocks (this frame's, the previous), X, A_{t,t−1}, the back sweep's unpacked factor.
+  return 5 * Padded(D) * D;
 }
 
 template <int D>
@@ -196,22 +229,39 @@ bool Forward(long t, const double* __restrict diag, const double* __restrict sub
   }
   if (!ok) return false;
   PackImpl<D>(s, packed, std::make_integer_sequence<int, D>{});
-  SolveLowerImpl<D>(packed, c, std::make_integer_sequence<int, D>{});
+  V4 cv[kNv];
+  ToVectors<D>(c, cv);
+  PaddedSolveLower<D>(s, cv, std::make_integer_sequence<int, D>{});
+  FromVectors<D>(cv, c);
   return true;
 }
 
 template <int D>
 void Backward(const double* __restrict packed, const double* __restrict sub_next,
-              const double* __restrict y_next, double* __restrict v, double* __restrict y) {
+              const double* __restrict y_next, double* __restrict work, double* __restrict y) {
+  constexpr int kNv = Padded(D) / 4;
+  double* l = work + 4 * Padded(D) * D;
+  UnpackImpl<D>(packed, l, std::make_integer_sequence<int, D>{});
+  double v[D];
   for (int j = 0; j < D; ++j) v[j] = Dot<D>(sub_next + j * D, y_next);  // A_{t+1,t}ᵀ y_{t+1}
-  SolveLowerImpl<D>(packed, v, std::make_integer_sequence<int, D>{});
-  for (int m = 0; m < D; ++m) y[m] -= v[m];
-  SolveLowerTransposedImpl<D>(packed, y, std::make_integer_sequence<int, D>{});
+  V4 vv[kNv], yv[kNv];
+  ToVectors<D>(v, vv);
+  PaddedSolveLower<D>(l, vv, std::make_integer_sequence<int, D>{});
+  ToVectors<D>(y, yv);
+#pragma GCC unroll 8
+  for (int b = 0; b < kNv; ++b) yv[b] -= vv[b];
+  PaddedSolveLowerTransposed<D>(l, yv, std::make_integer_sequence<int, D>{});
+  FromVectors<D>(yv, y);
 }
 
 template <int D>
-void BackLast(const double* __restrict packed, double* __restrict y) {
-  SolveLowerTransposedImpl<D>(packed, y, std::make_integer_sequence<int, D>{});
+void BackLast(const double* __restrict packed, double* __restrict work, double* __restrict y) {
+  double* l = work + 4 * Padded(D) * D;
+  UnpackImpl<D>(packed, l, std::make_integer_sequence<int, D>{});
+  V4 yv[Padded(D) / 4];
+  ToVectors<D>(y, yv);
+  PaddedSolveLowerTransposed<D>(l, yv, std::make_integer_sequence<int, D>{});
+  FromVectors<D>(yv, y);
 }
 
 template <int... Ds>

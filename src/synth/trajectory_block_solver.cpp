@@ -47,7 +47,7 @@ void SolveLowerTransposed(const double* r, double* v, Index d) {
 
 // Sizes every buffer both kernels use; `packed` doubles of factor per frame.
 void Resize(BlockSolverScratch& sc, Index frames, Index d, Index packed) {
-  sc.factors.resize(static_cast<size_t>(frames * packed));
+  sc.factors.Resize(static_cast<size_t>(frames * packed));
   sc.s.resize(d, d);
   sc.prev.resize(d, d);
   sc.x.resize(d, d);
@@ -137,10 +137,10 @@ void SolveFixed(const BlockTridiagonalSystem& system, BlockSolverScratch& sc, Ei
     cols.col(t) = sc.c;
   }
   // Back substitution, as in SolveDynamic: y_t = L_t⁻ᵀ (z_t − L_t⁻¹ A_{t+1,t}ᵀ y_{t+1}).
-  k.back_last(sc.factors.data() + (frames - 1) * packed, cols.col(frames - 1).data());
+  k.back_last(sc.factors.data() + (frames - 1) * packed, sc.work.data(), cols.col(frames - 1).data());
   for (Index t = frames - 2; t >= 0; --t)
     k.backward(sc.factors.data() + t * packed, SubDiagonalData(system, t + 1, sc.sub),
-               cols.col(t + 1).data(), sc.v.data(), cols.col(t).data());
+               cols.col(t + 1).data(), sc.work.data(), cols.col(t).data());
   y = cols.transpose();
 }
 

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "synth/factor_buffer.h"
+
 namespace vox::synth {
 
 // The system A Y = b, given frame by frame. Implementations write blocks on demand so that the
@@ -32,7 +34,7 @@ class BlockTridiagonalSystem {
 
 // Caller-owned buffers; after the first solve of a given size nothing is allocated.
 struct BlockSolverScratch {
-  std::vector<double> factors;  // T packed lower-triangular R_t, D(D+1)/2 each (layout per kernel)
+  FactorBuffer factors;  // T packed lower-triangular R_t, D(D+1)/2 each (layout per kernel)
   Eigen::MatrixXd s, prev, x, sub;
   Eigen::MatrixXd cols;  // D x T: z_t, then y_t, one contiguous column per frame
   Eigen::VectorXd c, v;
