@@ -14,6 +14,13 @@
 #error "define VOX_KERNEL_ISA before including block_frame_kernels_impl.h"
 #endif
 
+// 32-byte vector values passed and returned by value: GCC notes (-Wpsabi) that the baseline
+// build's calling convention for them differs from an AVX build's. These functions are internal
+// to one ISA's namespace and inlined, never called across that boundary, so the note is moot.
+// (No push/pop: GCC reports it at the end of the translation unit; this header is included only
+// by the two kernel files, block_frame_kernels.cpp and block_frame_kernels_avx2.cpp.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace vox::synth::kernels::VOX_KERNEL_ISA {
 
 // Four doubles as one value: an AVX register in the avx2 build, two SSE2 registers in the
@@ -164,14 +171,12 @@ template <int D>
 [[gnu::always_inline]] inline void ToVectors(const double* __restrict x, V4* __restrict v) {
   double pad[Padded(D)] = {};
   __builtin_memcpy(pad, x, sizeof(double) * D);
-#pragma GCC unroll 8
   for (int b = 0; b < Padded(D) / 4; ++b) v[b] = Load(pad + 4 * b);
 }
 
 template <int D>
 [[gnu::always_inline]] inline void FromVectors(const V4* __restrict v, double* __restrict x) {
   double pad[Padded(D)];
-#pragma GCC unroll 8
   for (int b = 0; b < Padded(D) / 4; ++b) Store(pad + 4 * b, v[b]);
   __builtin_memcpy(x, pad, sizeof(double) * D);
 }
