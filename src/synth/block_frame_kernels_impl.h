@@ -34,7 +34,7 @@ inline V4 Load(const double* p) {
 }
 inline void Store(double* p, V4 v) { __builtin_memcpy(p, &v, sizeof v); }
 inline V4 Splat(double x) { return V4{x, x, x, x}; }
-inline double Sum(V4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+inline double Sum(const V4& v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
 // Rows of a block padded to whole V4s: the working blocks are column-major with leading
 // dimension Padded(D) and zero pad rows, so every column operation is whole vectors.
