@@ -32,7 +32,7 @@ inline V4 Load(const double* p) {
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-inline void Store(double* p, V4 v) { __builtin_memcpy(p, &v, sizeof v); }
+inline void Store(double* p, const V4& v) { __builtin_memcpy(p, &v, sizeof v); }
 inline V4 Splat(double x) { return V4{x, x, x, x}; }
 inline double Sum(const V4& v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
