@@ -13,14 +13,15 @@
 namespace vox::synth::kernels {
 
 struct FrameKernels {
-  // Forward sweep at frame t. `diag` is A_tt (D x D, column-major); for t > 0 `sub` is
+  // Forward sweep at frame t. A_tt (D x D, column-major) is `diag` + `diag_add` (the second may
+  // be null: the hard case's A_tt is the sum of two stored per-state blocks); for t > 0 `sub` is
   // A_{t,t−1} and `zprev` is z_{t−1} (both ignored at t = 0). `work` holds workspace_doubles
   // and carries L_{t−1} from the previous call: pass the same buffer for t = 0, 1, 2, ….
   // `c`: b_t on entry, z_t = L_t⁻¹ (b_t − X_t z_{t−1}) on exit, X_t = A_{t,t−1} L_{t−1}⁻ᵀ.
   // `packed`: receives L_t packed. Returns false when a pivot of S_t = A_tt − X_t X_tᵀ is not
   // positive (then A is not positive definite).
-  bool (*forward)(long t, const double* diag, const double* sub, const double* zprev, double* work,
-                  double* c, double* packed);
+  bool (*forward)(long t, const double* diag, const double* diag_add, const double* sub,
+                  const double* zprev, double* work, double* c, double* packed);
   // Back substitution at frame t < T−1: y_t := L_t⁻ᵀ (y_t − L_t⁻¹ A_{t+1,t}ᵀ y_{t+1}), with
   // y_t holding z_t on entry; `work` is the forward sweep's workspace.
   void (*backward)(const double* packed, const double* sub_next, const double* y_next, double* work,

@@ -105,6 +105,16 @@ inline void PackImpl(const double* __restrict s, double* __restrict out, std::in
   ((__builtin_memcpy(out + PackedOffset<D, J>(), s + J * kP + J, sizeof(double) * (D - J))), ...);
 }
 
+// to := from + add (add may be null), D x D column-major into padded, pad rows zero.
+template <int D>
+inline void SumPadded(const double* __restrict from, const double* __restrict add, double* __restrict to) {
+  constexpr int kP = Padded(D);
+  for (int k = 0; k < D; ++k) {
+    for (int m = 0; m < D; ++m) to[k * kP + m] = from[k * D + m] + add[k * D + m];
+    for (int m = D; m < kP; ++m) to[k * kP + m] = 0.0;
+  }
+}
+
 // Copies a D x D column-major block into a padded one (pad rows zero).
 template <int D>
 inline void CopyPadded(const double* __restrict from, double* __restrict to) {
@@ -188,15 +198,18 @@ constexpr int WorkspaceSize() {
 }
 
 template <int D>
-bool Forward(long t, const double* __restrict diag, const double* __restrict sub,
-             const double* __restrict zprev, double* __restrict work, double* __restrict c,
-             double* __restrict packed) {
+bool Forward(long t, const double* __restrict diag, const double* __restrict diag_add,
+             const double* __restrict sub, const double* __restrict zprev, double* __restrict work,
+             double* __restrict c, double* __restrict packed) {
   constexpr int kP = Padded(D), kNv = kP / 4;
   double* s = work + (t & 1) * kP * D;
   const double* prev = work + ((t + 1) & 1) * kP * D;
   double* x = work + 2 * kP * D;
   double* b = work + 3 * kP * D;
-  CopyPadded<D>(diag, s);
+  if (diag_add != nullptr)
+    SumPadded<D>(diag, diag_add, s);
+  else
+    CopyPadded<D>(diag, s);
   bool ok;
   if (t > 0) {
     CopyPadded<D>(sub, b);

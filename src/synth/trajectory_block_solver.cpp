@@ -128,11 +128,18 @@ void SolveFixed(const BlockTridiagonalSystem& system, BlockSolverScratch& sc, Ei
   // Forward sweep: X_t = A_{t,t-1} L_{t-1}⁻ᵀ, the factor of S_t = A_tt − X_t X_tᵀ by left-looking
   // columns (the rank-D update is never formed separately), z_t = L_t⁻¹ (b_t − X_t z_{t-1}).
   for (Index t = 0; t < frames; ++t) {
-    system.Diagonal(t, sc.s);
+    const Eigen::MatrixXd* first = nullptr;
+    const Eigen::MatrixXd* second = nullptr;
+    const double* diag = sc.s.data();
+    if (system.StoredDiagonal(t, &first, &second))
+      diag = first->data();
+    else
+      system.Diagonal(t, sc.s);
     system.Rhs(t, sc.c);
     const double* sub = t > 0 ? SubDiagonalData(system, t, sc.sub) : nullptr;
-    if (!k.forward(static_cast<long>(t), sc.s.data(), sub, t > 0 ? cols.col(t - 1).data() : nullptr,
-                   sc.work.data(), sc.c.data(), sc.factors.data() + t * packed))
+    if (!k.forward(static_cast<long>(t), diag, second != nullptr ? second->data() : nullptr, sub,
+                   t > 0 ? cols.col(t - 1).data() : nullptr, sc.work.data(), sc.c.data(),
+                   sc.factors.data() + t * packed))
       NotPositiveDefinite(t);
     cols.col(t) = sc.c;
   }

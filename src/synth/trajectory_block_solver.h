@@ -30,6 +30,12 @@ class BlockTridiagonalSystem {
   // hard case's per-state blocks), saving the copy SubDiagonal makes twice per frame; null when
   // blocks are formed on demand. Must equal what SubDiagonal writes.
   virtual const Eigen::MatrixXd* StoredSubDiagonal(Eigen::Index /*t*/) const { return nullptr; }
+  // Optional: A_{t,t} as the sum of one or two stored D x D matrices (`*second` may be set to
+  // null), read in place; false when blocks are formed on demand. Must equal what Diagonal writes.
+  virtual bool StoredDiagonal(Eigen::Index /*t*/, const Eigen::MatrixXd** /*first*/,
+                              const Eigen::MatrixXd** /*second*/) const {
+    return false;
+  }
 };
 
 // Caller-owned buffers; after the first solve of a given size nothing is allocated.

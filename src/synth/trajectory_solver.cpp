@@ -37,6 +37,12 @@ class HardSystem final : public BlockTridiagonalSystem {
   }
   void SubDiagonal(Index t, MatrixXd& out) const override { out = m_.blocks(s_[t]).sub; }
   const MatrixXd* StoredSubDiagonal(Index t) const override { return &m_.blocks(s_[t]).sub; }
+  bool StoredDiagonal(Index t, const MatrixXd** first, const MatrixXd** second) const override {
+    const StateBlocks& b = m_.blocks(s_[t]);
+    *first = t == 0 ? &b.first_diag : &b.diag;
+    *second = t + 1 < frames() ? &m_.blocks(s_[t + 1]).p22 : nullptr;
+    return true;
+  }
   void Rhs(Index t, VectorXd& out) const override {
     const StateBlocks& b = m_.blocks(s_[t]);
     out = t == 0 ? b.first_rhs : b.rhs;

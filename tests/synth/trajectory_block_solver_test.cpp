@@ -39,6 +39,25 @@ class StoredSystem final : public BlockTridiagonalSystem {
   Index frames() const override { return static_cast<Index>(diag_.size()); }
   Index dim() const override { return diag_.front().rows(); }
   void Diagonal(Index t, MatrixXd& out) const override { out = diag_[t]; }
+  // With split_ set, A_tt is also offered in place as diag_[t] − I plus I (even frames) or as
+  // diag_[t] alone (odd frames), so both branches of the kernels' stored-diagonal path run.
+  bool StoredDiagonal(Index t, const MatrixXd** first, const MatrixXd** second) const override {
+    if (!split_) return false;
+    if (t % 2 == 0) {
+      *first = &minus_identity_[t];
+      *second = &identity_;
+    } else {
+      *first = &diag_[t];
+      *second = nullptr;
+    }
+    return true;
+  }
+  void Split() {
+    split_ = true;
+    identity_ = MatrixXd::Identity(dim(), dim());
+    minus_identity_.clear();
+    for (const MatrixXd& a : diag_) minus_identity_.push_back(a - identity_);
+  }
   void SubDiagonal(Index t, MatrixXd& out) const override { out = sub_[t]; }
   void Rhs(Index t, VectorXd& out) const override { out = rhs_[t]; }
 
@@ -60,6 +79,9 @@ class StoredSystem final : public BlockTridiagonalSystem {
 
   std::vector<MatrixXd> diag_, sub_;
   std::vector<VectorXd> rhs_;
+  bool split_ = false;
+  MatrixXd identity_;
+  std::vector<MatrixXd> minus_identity_;
 };
 
 TEST(BlockTridiagonalSolver, FixedKernelMatchesDynamicAndDense) {
@@ -81,6 +103,21 @@ TEST(BlockTridiagonalSolver, FixedKernelMatchesDynamicAndDense) {
             << "D " << d << " T " << frames;
       }
     }
+  }
+}
+
+TEST(BlockTridiagonalSolver, StoredDiagonalSumsGiveTheSameSolution) {
+  for (Index d : {1, 3, 5, 20, 32}) {
+    std::mt19937_64 rng(static_cast<uint64_t>(d + 7));
+    StoredSystem system(9, d, rng);
+    BlockSolverScratch scratch;
+    MatrixXd plain, split_auto, split_baseline;
+    SolveBlockTridiagonal(system, scratch, plain, BlockKernel::kDynamic);
+    system.Split();
+    SolveBlockTridiagonal(system, scratch, split_auto);
+    SolveBlockTridiagonal(system, scratch, split_baseline, BlockKernel::kFixedBaseline);
+    EXPECT_LT(testing::RelativeError(split_auto, plain), 1e-12) << "D " << d;
+    EXPECT_LT(testing::RelativeError(split_baseline, plain), 1e-12) << "D " << d;
   }
 }
 
