@@ -60,7 +60,12 @@ Figure8Result RunFigure8Experiment(const Figure8ExperimentOptions& options,
   // trajectory itself uses only the state Gaussians, never the noisy test samples.
   const hmm::GaussianHmm& model = r.entropic.training.model;
   const Eigen::MatrixXd log_b = hmm::EmissionModel(model).LogLikelihoods(r.test.observations);
-  r.test_states = hmm::Viterbi(model.initial, model.transition, log_b).states;
+  // The test laps start at another phase than the training lap, so the learned initial
+  // distribution (where the one training sequence began; entropic training makes it one-hot)
+  // says nothing about them: decode from a uniform start.
+  const Eigen::VectorXd uniform =
+      Eigen::VectorXd::Constant(model.States(), 1.0 / static_cast<double>(model.States()));
+  r.test_states = hmm::Viterbi(uniform, model.transition, log_b).states;
 
   const synth::TrajectorySynthesizer synthesizer(PosVelStates(model));
   r.pos_vel = synthesizer.Run(r.test_states);

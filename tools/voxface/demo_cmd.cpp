@@ -1,5 +1,6 @@
-// `voxface demo figure8 [--seed S] [--out DIR]`: TR-98-20 Figure 4 (entropic vs conventional HMM
+// `voxface demo figure8 [--seed S] [--out DIR] [--states N] [--period F]`: TR-98-20 Figure 4 (entropic vs conventional HMM
 // on a noisy figure-eight, and three trajectory syntheses). Writes DIR/report.json, DIR/figure8.png.
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@ struct Figure8Flags {
   unsigned long long seed = 1;
   std::string out = "out/figure8";
   int states = 24;
+  double period = 60;  // frames per lap, training and test (Figure8ExperimentOptions' default)
 };
 
 void RunFigure8(const Figure8Flags& flags) {
@@ -27,6 +29,11 @@ void RunFigure8(const Figure8Flags& flags) {
   // Data seeds follow the run seed so --seed varies everything, deterministically.
   options.train.seed = flags.seed;
   options.test.seed = flags.seed + 1;
+  // Five training laps' worth of frames is kept at 300 (TR-98-20 §3's size); the test run is
+  // three laps at the same speed.
+  options.train.period_frames = flags.period;
+  options.test.period_frames = flags.period;
+  options.test.frames = static_cast<int>(std::lround(3 * flags.period));
   const std::filesystem::path dir(flags.out);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -62,6 +69,11 @@ RunFunction Setup(CLI::App* app) {
   fig->add_option("--states", flags->states, "Initial number of states for both estimators")
       ->capture_default_str()
       ->check(CLI::Range(2, 200));
+  fig->add_option("--period", flags->period,
+                  "Frames per lap of the figure-eight (20 with --states 32: one frame per state, "
+                  "docs/hmm.md)")
+      ->capture_default_str()
+      ->check(CLI::Range(4.0, 1000.0));
   return [flags, fig] {
     if (fig->parsed()) RunFigure8(*flags);
   };
