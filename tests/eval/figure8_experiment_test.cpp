@@ -41,6 +41,25 @@ TEST(Figure8Experiment, BothEstimatorsStartFromTheSameStateCount) {
   EXPECT_LE(r.entropic.training.model.States(), 24);
 }
 
+// One frame per state (20 frames per lap, 32 initial states, README): the regime where a Viterbi
+// path can carry most of the mass. The entropic model gets there and the conventional one does
+// not; eq. 3 then returns the state means, so it only ties the position-only synthesis.
+TEST(Figure8Experiment, OneFramePerStateEntropicIsNearlyDeterministic) {
+  Figure8ExperimentOptions options;
+  options.train.period_frames = 20;
+  options.test.period_frames = 20;
+  options.test.frames = 60;
+  options.training.states = 32;
+  const Figure8Result r = RunFigure8Experiment(options);
+  const auto& e = r.entropic.diagnostics;
+  const auto& c = r.conventional.diagnostics;
+  EXPECT_GE(e.viterbi_posterior_mass, 0.9);
+  EXPECT_LT(c.viterbi_posterior_mass, 0.9);
+  EXPECT_LE(e.entropy_rate_bits, 0.1 * c.entropy_rate_bits);
+  EXPECT_NEAR(r.pos_vel_rms, r.pos_only_rms, 0.05 * r.pos_only_rms);
+  EXPECT_LT(r.pos_vel_rms, r.pos_smooth_rms);
+}
+
 TEST(Figure8Experiment, SameSeedSameReport) {
   Figure8ExperimentOptions options;
   options.train.frames = 240;
