@@ -145,7 +145,9 @@ TEST(BlockFrameKernels, BestIsTheAvx2BuildExactlyWhenTheCpuHasIt) {
     const kernels::FrameKernels& best = kernels::BestKernels(d);
     EXPECT_EQ(&best, avx2 ? avx2 : &kernels::BaselineKernels(d));
     EXPECT_STREQ(kernels::BaselineKernels(d).isa, "baseline");
-    if (avx2) EXPECT_STREQ(avx2->isa, "avx2+fma");
+    if (avx2) {
+      EXPECT_STREQ(avx2->isa, "avx2+fma");
+    }
   }
   std::printf("trajectory kernels on this CPU: %s\n", kernels::BestKernels(20).isa);
 }
