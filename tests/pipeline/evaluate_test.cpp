@@ -192,6 +192,19 @@ TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
   for (const auto& [row, metrics] : j["rows"].items())
     for (const auto& [name, v] : metrics.items()) EXPECT_TRUE(v.is_number()) << row << " " << name;
   EXPECT_TRUE(j["entropy_rate_bits"]["conventional"].is_number());
+
+  // --soft scores the vocal rows with the posterior-weighted trajectory: same table, and the
+  // model-free rows (state sequence, action units) unchanged.
+  const fs::path soft_report = Dir() / "report_soft.json";
+  const auto [rc3, out3] = Shell(cli + " eval --soft --no-baselines --model " + model.string() + " " +
+                                 Grid(kTest) + " --report " + soft_report.string());
+  ASSERT_EQ(rc3, 0) << out3;
+  std::ifstream soft_in(soft_report);
+  const nlohmann::json js = nlohmann::json::parse(soft_in);
+  EXPECT_EQ(js["rows"].size(), 3u);
+  EXPECT_DOUBLE_EQ(js["rows"]["state_sequence"]["err"].get<double>(),
+                   j["rows"]["state_sequence"]["err"].get<double>());
+  EXPECT_TRUE(js["rows"]["vocal"]["err"].is_number());
 }
 
 TEST(Evaluate, MetricPointsFollowThePointSet) {

@@ -1,4 +1,4 @@
-// `voxface eval --model MODEL VIDEO... [--report r.json] [--no-baselines]`: TR-98-20 §3.1's
+// `voxface eval --model MODEL VIDEO... [--report r.json] [--no-baselines] [--soft]`: TR-98-20 §3.1's
 // reconstruction table on held-out clips (state sequence, vocal, action units) with the
 // conventional-HMM and ridge baselines, as a table on stdout and optionally JSON
 // (docs/train-eval.md).
@@ -21,6 +21,7 @@ struct EvalArgs {
   std::vector<std::string> tracks;
   std::string report;
   bool no_baselines = false;
+  bool soft = false;
 };
 
 void RunEval(const EvalArgs& a) {
@@ -31,6 +32,7 @@ void RunEval(const EvalArgs& a) {
   pipeline::EvaluateOptions options;
   options.metrics = pipeline::MetricsFor(model.face_space.point_names());
   options.baselines = !a.no_baselines;
+  options.animate.soft = a.soft;  // the vocal rows synthesised as `voxface animate --soft` does
   std::vector<pipeline::ClipInput> inputs;
   for (size_t i = 0; i < a.videos.size(); ++i)
     inputs.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
@@ -47,6 +49,8 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--report", a->report, "Also write the table as JSON");
   app->add_flag("--no-baselines", a->no_baselines,
                 "Skip vocal_conventional and ridge (they re-track the model's training clips)");
+  app->add_flag("--soft", a->soft,
+                "Score the vocal rows with the posterior-weighted trajectory (animate --soft)");
   return [a] { RunEval(*a); };
 }
 
