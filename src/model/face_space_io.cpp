@@ -7,15 +7,8 @@
 namespace vox::model {
 
 void PutFaceSpace(ModelWriter& writer, const std::string& prefix, const face::FaceSpace& space) {
-  std::string joined;
-  for (const auto& name : space.point_names()) {
-    if (name.find('\n') != std::string::npos)
-      Fail("model section '{}.points': point name contains a newline", prefix);
-    if (!joined.empty()) joined += '\n';
-    joined += name;
-  }
   const face::Pca& pca = space.pca();
-  writer.Put(prefix + ".points", joined);
+  writer.PutLines(prefix + ".points", space.point_names());
   writer.Put(prefix + ".pca.mean", Eigen::MatrixXd(pca.mean()));
   writer.Put(prefix + ".pca.basis", pca.basis());
   writer.Put(prefix + ".pca.variances", Eigen::MatrixXd(pca.variances()));
@@ -23,15 +16,7 @@ void PutFaceSpace(ModelWriter& writer, const std::string& prefix, const face::Fa
 }
 
 face::FaceSpace GetFaceSpace(const ModelReader& reader, const std::string& prefix) {
-  const std::string joined = reader.GetString(prefix + ".points");
-  std::vector<std::string> names;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = joined.find('\n', start);
-    names.push_back(joined.substr(start, end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
+  std::vector<std::string> names = reader.GetLines(prefix + ".points");
   const Eigen::MatrixXd mean = reader.GetMatrix(prefix + ".pca.mean");
   const Eigen::MatrixXd variances = reader.GetMatrix(prefix + ".pca.variances");
   const Eigen::MatrixXd total = reader.GetMatrix(prefix + ".pca.total");

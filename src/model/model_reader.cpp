@@ -139,6 +139,20 @@ std::string ModelReader::GetString(const std::string& name) const {
   return std::string(Payload(name, SectionType::kString));
 }
 
+std::vector<std::string> ModelReader::GetLines(const std::string& name) const {
+  const std::string joined = GetString(name);
+  std::vector<std::string> lines;
+  if (joined.empty()) return lines;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = joined.find('\n', start);
+    lines.push_back(joined.substr(start, end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return lines;
+}
+
 nlohmann::json ModelReader::GetJson(const std::string& name) const {
   return nlohmann::json::parse(Payload(name, SectionType::kJson));
 }

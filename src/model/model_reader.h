@@ -34,6 +34,8 @@ class ModelReader {
   // "<file>: section '<name>' is <type>, expected <type>".
   Eigen::MatrixXd GetMatrix(const std::string& name) const;
   std::string GetString(const std::string& name) const;
+  // A string section written by ModelWriter::PutLines, split at '\n' (empty: no lines).
+  std::vector<std::string> GetLines(const std::string& name) const;
   nlohmann::json GetJson(const std::string& name) const;
   std::vector<std::uint8_t> GetBytes(const std::string& name) const;
   std::vector<std::int64_t> GetInts(const std::string& name) const;

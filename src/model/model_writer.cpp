@@ -48,6 +48,17 @@ void ModelWriter::Put(const std::string& name, const std::string& text) {
   Add(name, SectionType::kString, text);
 }
 
+void ModelWriter::PutLines(const std::string& name, const std::vector<std::string>& lines) {
+  std::string joined;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find('\n') != std::string::npos)
+      Fail("model section '{}': entry '{}' contains a newline", name, lines[i]);
+    if (i > 0) joined += '\n';
+    joined += lines[i];
+  }
+  Put(name, joined);
+}
+
 void ModelWriter::PutJson(const std::string& name, const nlohmann::json& value) {
   RequireFiniteJson(value, name);
   Add(name, SectionType::kJson, value.dump());

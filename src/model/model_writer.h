@@ -26,6 +26,8 @@ class ModelWriter {
   void PutJson(const std::string& name, const nlohmann::json& value);
   void PutBytes(const std::string& name, const std::vector<std::uint8_t>& bytes);
   void PutInts(const std::string& name, const std::vector<std::int64_t>& values);
+  // A list of names as one string section, joined by '\n'; a name holding '\n' is refused.
+  void PutLines(const std::string& name, const std::vector<std::string>& lines);
 
   // The complete file image: header, sections, CRC-32 trailer.
   std::string Serialize() const;

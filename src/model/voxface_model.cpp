@@ -33,29 +33,6 @@ constexpr std::int64_t kSchema = 1;
 // PNG signature: a reference image that does not start with it would only fail at render time.
 constexpr std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
 
-std::string JoinLines(const std::vector<std::string>& names, const std::string& what) {
-  std::string joined;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i].find('\n') != std::string::npos) Fail("{} '{}' contains a newline", what, names[i]);
-    if (i > 0) joined += '\n';
-    joined += names[i];
-  }
-  return joined;
-}
-
-std::vector<std::string> SplitLines(const std::string& joined) {
-  std::vector<std::string> names;
-  if (joined.empty()) return names;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = joined.find('\n', start);
-    names.push_back(joined.substr(start, end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return names;
-}
-
 void PutHmm(ModelWriter& w, const std::string& prefix, const hmm::GaussianHmm& m) {
   const int n = m.States(), d = m.Dims();
   Eigen::MatrixXd means(n, d), covariances(static_cast<Eigen::Index>(n) * d, d);
@@ -159,7 +136,7 @@ void SaveModel(const VoxfaceModel& model, const std::filesystem::path& path) {
     w.PutInts("mesh.edges", edges);
     PutFaceSpace(w, "face", model.face_space);
     w.PutJson("audio.config", model.feature_config);
-    w.Put("audio.columns", JoinLines(model.feature_columns, "feature column"));
+    w.PutLines("audio.columns", model.feature_columns);
     PutHmm(w, "hmm.facial", model.facial);
     PutHmm(w, "hmm.vocal", model.vocal);
     w.Put("hmm.remap", model.remap);
@@ -195,7 +172,7 @@ VoxfaceModel LoadModel(const std::filesystem::path& path) {
   }
   m.face_space = GetFaceSpace(r, "face");
   m.feature_config = r.GetJson("audio.config");
-  m.feature_columns = SplitLines(r.GetString("audio.columns"));
+  m.feature_columns = r.GetLines("audio.columns");
   m.facial = GetHmm(r, "hmm.facial");
   m.vocal = GetHmm(r, "hmm.vocal");
   m.remap = r.GetString("hmm.remap");
