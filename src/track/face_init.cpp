@@ -43,9 +43,9 @@ std::vector<cv::Rect> Detect(const std::string& file, const cv::Mat& img, cv::Si
 }
 
 // Moves the mouth points onto the darkest row between the lips and the corners to where that
-// dark line ends; any estimate outside a plausible range keeps the template's value.
-void RefineMouth(const cv::Mat& eq, const FaceTemplate& face, double box_w, double box_h,
-                 std::vector<cv::Point2d>* pts) {
+// dark line ends; any estimate outside a plausible range keeps the template's value. `blur` is
+// the equalised frame smoothed 5x5 (shared with RefineChin).
+void RefineMouth(const cv::Mat& blur, const FaceTemplate& face, double box_h, std::vector<cv::Point2d>* pts) {
   auto& p = *pts;
   const int ml = face.Find("mouth_l"), mr = face.Find("mouth_r");
   const cv::Point2d c = 0.5 * (p[ml] + p[mr]);
@@ -57,9 +57,7 @@ void RefineMouth(const cv::Mat& eq, const FaceTemplate& face, double box_w, doub
   const double nostrils = std::max(p[face.Find("nostril_l")].y, p[face.Find("nostril_r")].y);
   const int y0 = static_cast<int>(std::max(c.y - 0.07 * box_h, nostrils + 0.1 * box_h));
   const int y1 = static_cast<int>(std::max(c.y + 0.07 * box_h, y0 + 0.14 * box_h));
-  if (x0 < 1 || y0 < 1 || x1 >= eq.cols - 1 || y1 >= eq.rows - 1 || x1 - x0 < 4) return;
-  cv::Mat blur;
-  cv::GaussianBlur(eq, blur, cv::Size(5, 5), 0);
+  if (x0 < 1 || y0 < 1 || x1 >= blur.cols - 1 || y1 >= blur.rows - 1 || x1 - x0 < 4) return;
   int best_y = -1;
   double best = 1e9;
   for (int y = y0; y <= y1; ++y) {
@@ -76,21 +74,20 @@ void RefineMouth(const cv::Mat& eq, const FaceTemplate& face, double box_w, doub
   const auto row = blur.ptr<uchar>(best_y);
   auto walk = [&](int step) {
     int x = static_cast<int>(c.x);
-    while (x > 0 && x < eq.cols - 1 && std::abs(x - c.x) < 1.4 * half && row[x] < thresh) x += step;
+    while (x > 0 && x < blur.cols - 1 && std::abs(x - c.x) < 1.4 * half && row[x] < thresh) x += step;
     return x;
   };
   const double l = walk(-1), r = walk(+1);
   if (std::abs(c.x - l) > 0.7 * half && std::abs(c.x - l) < 1.35 * half) p[ml].x = l;
   if (std::abs(r - c.x) > 0.7 * half && std::abs(r - c.x) < 1.35 * half) p[mr].x = r;
   p[ml].y = p[mr].y = best_y;
-  (void)box_w;
 }
 
 // Moves the chin onto the chin's lower contour: the strongest bright-above/dark-below edge on
 // the mouth's centre line between 0.14 and 0.33 face heights below the lower lip (the skin of
 // the chin over its own shadow or the neck). The cascade's box ends near the chin crease, so
 // the template's guess sits too high on most faces. The jaw points follow half-way down.
-void RefineChin(const cv::Mat& eq, const FaceTemplate& face, double box_h, std::vector<cv::Point2d>* pts) {
+void RefineChin(const cv::Mat& blur, const FaceTemplate& face, double box_h, std::vector<cv::Point2d>* pts) {
   auto& p = *pts;
   const int lo = face.Find("lip_lower_mid"), chin = face.Find("chin");
   const int ml = face.Find("mouth_l"), mr = face.Find("mouth_r");
@@ -98,10 +95,8 @@ void RefineChin(const cv::Mat& eq, const FaceTemplate& face, double box_h, std::
   const int x0 = static_cast<int>(p[lo].x - 0.3 * half), x1 = static_cast<int>(p[lo].x + 0.3 * half);
   const int d = std::max(2, static_cast<int>(0.02 * box_h));
   const int y0 = static_cast<int>(p[lo].y + 0.14 * box_h);
-  const int y1 = std::min(static_cast<int>(p[lo].y + 0.33 * box_h), eq.rows - 1 - d);
-  if (x0 < 0 || x1 >= eq.cols || x1 - x0 < 2 || y0 - d < 0 || y1 < y0) return;
-  cv::Mat blur;
-  cv::GaussianBlur(eq, blur, cv::Size(5, 5), 0);
+  const int y1 = std::min(static_cast<int>(p[lo].y + 0.33 * box_h), blur.rows - 1 - d);
+  if (x0 < 0 || x1 >= blur.cols || x1 - x0 < 2 || y0 - d < 0 || y1 < y0) return;
   auto row_mean = [&](int y) { return cv::mean(blur(cv::Rect(x0, y, x1 - x0, 1)))[0]; };
   int best_y = -1;
   double best = 0;
@@ -154,8 +149,12 @@ std::vector<cv::Point2d> DetectFacePoints(const cv::Mat& gray, const FaceTemplat
   }
   LogDebug("track init: face {}x{} at ({}, {}), eyes {}", box.width, box.height, box.x, box.y,
            el && er ? "found" : "from the face box");
-  if (o.refine_mouth) RefineMouth(eq, face, box.width, box.height, &pts);
-  if (o.refine_chin) RefineChin(eq, face, box.height, &pts);
+  if (o.refine_mouth || o.refine_chin) {
+    cv::Mat blur;
+    cv::GaussianBlur(eq, blur, cv::Size(5, 5), 0);
+    if (o.refine_mouth) RefineMouth(blur, face, box.height, &pts);
+    if (o.refine_chin) RefineChin(blur, face, box.height, &pts);
+  }
   return pts;
 }
 
