@@ -199,9 +199,10 @@ class Pass {
   void Confidence() {
     const int k = face_.size();
     conf_.assign(k, 0.0);
+    const cv::Matx22d warp = Warp();
     for (int i = 0; i < k; ++i) {
       const PatchFit fit =
-          Linearise(pyr_.levels[0], p_[i], models_[i][0], o_.residual_clip, Warp(), scratch_.data());
+          Linearise(pyr_.levels[0], p_[i], models_[i][0], o_.residual_clip, warp, scratch_.data());
       conf_[i] = NccWeight(fit.ncc) * texture_[i] * fit.inside * fit.inside;
       weight_[i] = fit.inside < 1.0 ? 0.0 : NccWeight(fit.ncc);
     }
