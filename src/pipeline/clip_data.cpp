@@ -174,6 +174,12 @@ void AlignToFace(const Eigen::RowVectorXd& reference, ClipData* clip) {
     }
 }
 
+void RecentreOnFace(const Eigen::RowVectorXd& reference, ClipData* clip) {
+  VOX_ASSERT(reference.size() == clip->points.cols());
+  const Eigen::RowVectorXd shift = reference - MeanFace(*clip);
+  clip->points.rowwise() += shift;
+}
+
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
                                 const ClipProgress& progress) {
   if (inputs.empty()) Fail("no clips given");
@@ -194,7 +200,10 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
     if (progress) progress(i, inputs.size(), c);
   }
   const Eigen::RowVectorXd reference = MeanFace(clips.front());
-  for (size_t i = 1; i < clips.size(); ++i) AlignToFace(reference, &clips[i]);
+  for (size_t i = 1; i < clips.size(); ++i) {
+    AlignToFace(reference, &clips[i]);
+    RecentreOnFace(reference, &clips[i]);
+  }
   return clips;
 }
 

@@ -80,7 +80,9 @@ using ClipProgress = std::function<void(size_t index, size_t count, const ClipDa
 // feature columns (vox::Error naming the first clip that differs). Every clip is then brought
 // into the first clip's head-fixed frame (AlignToFace on its mean face): each clip's registered
 // points are relative to its own frame-0 head pose, and a head that sits a few pixels elsewhere
-// in another recording would otherwise dominate the face space with between-clip offsets.
+// in another recording would otherwise dominate the face space with between-clip offsets. Then
+// every clip is re-centred on the first clip's mean face (RecentreOnFace), for the offsets that
+// no head pose explains.
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
                                 const ClipProgress& progress = {});
 
@@ -90,6 +92,15 @@ Eigen::RowVectorXd MeanFace(const ClipData& clip);
 // takes its mean face's head-stable points (eye corners, nose: the template's `stable` points or
 // the iBUG-68 ones; all points when neither is present) onto those of `reference` (1 x 2P).
 void AlignToFace(const Eigen::RowVectorXd& reference, ClipData* clip);
+// Shifts every frame of the clip's registered points by one constant so that its mean face is
+// `reference` (1 x 2P): the model learns each clip's motion about its own rest face. Why: the
+// tracker places a clip's points from that clip's first frame, so a point's rest position lands
+// 1-3 px apart from clip to clip (GRID s1, after AlignToFace: 31.8 px^2 summed variance of the
+// clip means against 2.95 px^2 of motion within the clips). Left in, those offsets are most of
+// the face space: the PCA, the HMM's states and Err all follow clip identity, which audio cannot
+// predict, instead of speech. The price is each clip's true mean expression, a fraction of a
+// pixel between clips of similar speech.
+void RecentreOnFace(const Eigen::RowVectorXd& reference, ClipData* clip);
 
 // Reads a tracks file in one of the tracker's import formats, chosen by content: an OpenFace 2.0
 // CSV (has `success` and `x_0` columns) or a plain / voxface points CSV (track/tracks_import.h).

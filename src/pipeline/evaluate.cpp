@@ -89,8 +89,10 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
   for (ClipData& c : test) {
     if (c.point_names != names) Fail("clip {}: its points are not the model's", c.name);
     if (c.feature_columns != m.feature_columns) Fail("clip {}: its audio features are not the model's", c.name);
-    // The truth in the model's face frame, as the training clips were put (LoadClips).
+    // The truth in the model's face frame and about its rest face, as the training clips were
+    // put (LoadClips): the metrics score motion, not where the tracker started the clip's points.
     AlignToFace(m.face_space.mean_face(), &c);
+    RecentreOnFace(m.face_space.mean_face(), &c);
   }
   EvaluationReport r;
   std::vector<Eigen::MatrixXd> truth;

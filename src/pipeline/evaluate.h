@@ -73,7 +73,7 @@ struct EvaluationReport {
 };
 
 // Evaluates `model` on the test clips (loaded with the model's feature configuration; each is
-// aligned to the model's mean face, AlignToFace). `train`
+// aligned to the model's mean face and re-centred on it, AlignToFace and RecentreOnFace). `train`
 // holds the model's training clips for the baselines (ignored when options.baselines is false).
 EvaluationReport EvaluateModel(const model::VoxfaceModel& model, const std::vector<ClipData>& test,
                                const std::vector<ClipData>& train, const EvaluateOptions& options);

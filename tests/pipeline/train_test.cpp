@@ -56,7 +56,8 @@ TEST(ClipData, VideoWithoutAudioIsAnErrorNamingTheClip) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
   const fs::path video = SilentTestPattern();
   ASSERT_TRUE(fs::exists(video));
-  const std::string msg = ErrorOf([&] { LoadClip({video.string(), ""}, ClipDataOptions{}); });
+  const ClipDataOptions options;
+  const std::string msg = ErrorOf([&] { LoadClip({video.string(), ""}, options); });
   EXPECT_NE(msg.find(video.string()), std::string::npos) << msg;
   EXPECT_NE(msg.find("no audio"), std::string::npos) << msg;
 }
@@ -65,7 +66,8 @@ TEST(ClipData, VideoWithoutAFaceIsAnErrorNamingTheClip) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
   const fs::path video = ToneTestPattern();
   ASSERT_TRUE(fs::exists(video));
-  const std::string msg = ErrorOf([&] { LoadClip({video.string(), ""}, ClipDataOptions{}); });
+  const ClipDataOptions options;
+  const std::string msg = ErrorOf([&] { LoadClip({video.string(), ""}, options); });
   EXPECT_NE(msg.find("clip " + video.string()), std::string::npos) << msg;
   EXPECT_NE(msg.find("face"), std::string::npos) << msg;
 }
@@ -145,6 +147,24 @@ TEST(ClipData, RegisteredPointsInterleaveXAndY) {
   EXPECT_EQ(p(2, 1), 120);
   EXPECT_EQ(p(2, 2), 21);
   EXPECT_EQ(p(2, 3), 121);
+}
+
+TEST(ClipData, RecentreOnFaceMovesTheMeanAndKeepsTheMotion) {
+  ClipData c;
+  c.points.resize(4, 4);
+  c.points << 0, 0, 10, 0,  //
+      1, 0, 11, 2,          //
+      2, 0, 12, 0,          //
+      1, 0, 11, -2;
+  const Eigen::MatrixXd before = c.points;
+  Eigen::RowVectorXd reference(4);
+  reference << 5, 5, 20, 5;
+  RecentreOnFace(reference, &c);
+  EXPECT_NEAR((MeanFace(c) - reference).norm(), 0, 1e-12);
+  // Frame-to-frame motion (what the HMM's velocities see) is untouched.
+  for (Eigen::Index t = 1; t < 4; ++t)
+    EXPECT_NEAR(((c.points.row(t) - c.points.row(t - 1)) - (before.row(t) - before.row(t - 1))).norm(), 0,
+                1e-12);
 }
 
 TEST(ClipData, ReadTracksFileTellsOpenFaceFromPlainCsv) {
