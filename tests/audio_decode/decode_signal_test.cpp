@@ -122,7 +122,10 @@ TEST(DecodeSignal, SixChannelsAreAveraged) {
 TEST(DecodeSignal, DurationPreservedAcrossRates) {
   TempDir dir;
   for (int rate : {11025, 22050, 32000, 44100, 48000, 88200, 192000}) {
-    const std::string path = dir.File("d" + std::to_string(rate) + ".wav");
+    // Not "d" + std::to_string(rate): GCC 12 warns a false -Wrestrict on that (PR 105651).
+    std::string name = std::to_string(rate);
+    name += ".wav";
+    const std::string path = dir.File(name);
     const double seconds = 1.3;
     WriteSndfile(path, SF_FORMAT_WAV | SF_FORMAT_PCM_16, rate, 1, Sine(440.0, rate, seconds, 0.5));
     const auto decoded = DecodeFile(path);
