@@ -26,7 +26,10 @@ audio::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
 
 }  // namespace
 
-void AnimateOptions::Validate() const { trajectory.Validate(); }
+void AnimateOptions::Validate() const {
+  trajectory.Validate();
+  if (!(gain > 0.0 && gain <= 10.0)) Fail("animate: gain {} is outside (0, 10]", gain);
+}
 
 std::vector<synth::PosVelGaussian> PosVelStates(const hmm::GaussianHmm& facial) {
   std::vector<synth::PosVelGaussian> states;
@@ -130,6 +133,8 @@ Animation Animator::Decode(AnimateScratch& s) const {
     synthesizer_.RunSoft(s.posteriors.gamma, s.trajectory, s.positions);
   else
     synthesizer_.Run(a.states, s.trajectory, s.positions);
+  // PCA coefficients are deviations from the mean face: scaling them scales the motion about it.
+  if (options_.gain != 1.0) s.positions *= options_.gain;
   a.points = model_.face_space.ToPoints(s.positions);
   if (!a.points.allFinite() || !a.confidence.allFinite())
     Fail("the synthesised trajectory is not finite (ill-conditioned facial covariances)");

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -66,6 +67,27 @@ TEST(Animate, ATonePassageOpensTheMouth) {
   const Animation soft = Animate(Recording({0.8, 1.2, 0.8}, 190), true);
   EXPECT_EQ(soft.states, a.states);
   EXPECT_NEAR(LipGap(soft.points.row(35)), LipGap(a.points.row(35)), 0.5);
+}
+
+TEST(Animate, GainScalesTheMotionAboutTheRestFace) {
+  const model::VoxfaceModel& m = TrainedModel();
+  const std::vector<float> audio = Recording({0.8, 1.2, 0.8}, 190);
+  AnimateOptions twice;
+  twice.gain = 2.0;
+  const Animator plain(m, {}), doubled(m, twice);
+  auto s1 = MemorySource(audio), s2 = MemorySource(audio);
+  const Animation a = plain.Run(*s1), b = doubled.Run(*s2);
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.confidence, b.confidence);
+  const Eigen::RowVectorXd& rest = m.face_space.mean_face();
+  for (int t = 0; t < a.frames(); ++t)
+    EXPECT_LT(((b.points.row(t) - rest) - 2.0 * (a.points.row(t) - rest)).cwiseAbs().maxCoeff(), 1e-9)
+        << t;
+  for (double bad : {0.0, -1.0, 11.0, std::nan("")}) {
+    AnimateOptions o;
+    o.gain = bad;
+    EXPECT_THROW(Animator(m, o), Error) << bad;
+  }
 }
 
 TEST(Animate, AudioShorterThanOneFrameIsAnError) {

@@ -1,5 +1,5 @@
-// `voxface animate AUDIO [--model MODEL] [--soft] -o OUT.json|OUT.csv|OUT.mp4`: synthesised facial
-// motion for new audio (TR-98-20 §2.3) as point tracks, or as the model's reference face warped
+// `voxface animate AUDIO [--model MODEL] [--soft] [--gain G] -o OUT.json|OUT.csv|OUT.mp4`:
+// synthesised facial motion for new audio (TR-98-20 §2.3) as point tracks, or as the model's reference face warped
 // per frame with the audio muxed in. Thin shell over pipeline/animate.h (docs/animate.md).
 #include <algorithm>
 #include <cctype>
@@ -21,6 +21,7 @@ namespace {
 struct AnimateArgs {
   std::string input, output, model;
   bool soft = false;
+  double gain = 1.0;
 };
 
 std::string DefaultModelPath() {
@@ -48,6 +49,7 @@ void RunAnimate(const AnimateArgs& args) {
   const model::VoxfaceModel model = model::LoadModel(model_path);
   pipeline::AnimateOptions options;
   options.soft = args.soft;
+  options.gain = args.gain;
   const pipeline::Animator animator(model, options);
   const pipeline::Animation animation = [&] {
     auto source = audio::OpenAudio(args.input, animator.open_options());
@@ -71,6 +73,9 @@ RunFunction Setup(CLI::App* app) {
                   "Model from voxface train (default: models/default.vxf of the source tree)");
   app->add_flag("--soft", args->soft,
                 "Posterior-weighted trajectory (Voice Puppetry) instead of the Viterbi path");
+  app->add_option("--gain", args->gain,
+                  "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
+      ->capture_default_str();
   return [args] { RunAnimate(*args); };
 }
 
