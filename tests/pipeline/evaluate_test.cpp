@@ -81,6 +81,13 @@ TEST(PipelineShared, ClipsHaveTracksAndFeaturesOnOneFrameGrid) {
   }
   // Deltas double the default 22 columns (DefaultVocalFeatures).
   EXPECT_EQ(c->train[0].features.cols(), 44);
+  // Every clip sits on the first clip's mean face (AlignToFace, then RecentreOnFace), and keeps
+  // its own motion: the lips still move within each clip.
+  const Eigen::RowVectorXd reference = MeanFace(c->train[0]);
+  for (const ClipData& clip : c->train) {
+    EXPECT_LT((MeanFace(clip) - reference).cwiseAbs().maxCoeff(), 1e-9) << clip.name;
+    EXPECT_GT((clip.points.rowwise() - reference).cwiseAbs().maxCoeff(), 0.5) << clip.name;
+  }
 }
 
 TEST(PipelineShared, TrainSaveLoadEvaluate) {
