@@ -80,7 +80,8 @@ model::VoxfaceModel MakeModel() {
   std::normal_distribution<double> g(0, 1);
   model::VoxfaceModel m;
   std::vector<std::string> names;
-  for (int p = 0; p < 25; ++p) names.push_back("p" + std::to_string(p));
+  // Not "p" + std::to_string(p): GCC 12 warns a false -Wrestrict on that (PR 105651).
+  for (int p = 0; p < 25; ++p) names.push_back(std::string(1, 'p').append(std::to_string(p)));
   Eigen::MatrixXd clip(500, 50);
   for (Eigen::Index t = 0; t < clip.rows(); ++t)
     for (Eigen::Index c = 0; c < 50; ++c) clip(t, c) = 100 + c + g(rng) * (1 + (c % 7));

@@ -34,12 +34,11 @@ double LogSpaceForward(const Eigen::VectorXd& initial, const Eigen::MatrixXd& tr
   const Eigen::VectorXd log_pi = SafeLog(initial);
   log_alpha.resize(t_len, n);
   log_alpha.row(0) = (log_pi + log_b.row(0).transpose()).transpose();
-  Eigen::VectorXd terms(n);
+  // The sum stays an expression (no temporary vector): LogSumExp reads it twice, n terms each.
+  // (A `terms` vector here also drew a false -Wuse-after-free from GCC 12 inside Eigen.)
   for (Eigen::Index t = 1; t < t_len; ++t)
-    for (Eigen::Index j = 0; j < n; ++j) {
-      terms = log_alpha.row(t - 1).transpose() + log_a.col(j);
-      log_alpha(t, j) = LogSumExp(terms) + log_b(t, j);
-    }
+    for (Eigen::Index j = 0; j < n; ++j)
+      log_alpha(t, j) = LogSumExp(log_alpha.row(t - 1).transpose() + log_a.col(j)) + log_b(t, j);
   return LogSumExp(log_alpha.row(t_len - 1));
 }
 

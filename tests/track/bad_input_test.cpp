@@ -146,7 +146,9 @@ TEST(TrackBadInput, FaceLeavingTheFrameIsFlaggedLowConfidence) {
         ++inside;
         if (err < 1.0) ++inside_ok;
       }
-      if (tr.conf(t, k) > 0.5) EXPECT_LT(err, 2.0) << "confident but wrong: " << tr.names[k] << " frame " << t;
+      if (tr.conf(t, k) > 0.5) {
+        EXPECT_LT(err, 2.0) << "confident but wrong: " << tr.names[k] << " frame " << t;
+      }
     }
   EXPECT_GT(flagged, 40);
   EXPECT_GT(inside_ok, 0.95 * inside) << "points well inside keep tracking";
