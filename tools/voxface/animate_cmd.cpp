@@ -1,6 +1,7 @@
 // `voxface animate AUDIO [--model MODEL] [--soft] [--gain G] -o OUT.json|OUT.csv|OUT.mp4`:
-// synthesised facial motion for new audio (TR-98-20 §2.3) as point tracks, or as the model's reference face warped
-// per frame with the audio muxed in. Thin shell over pipeline/animate.h (docs/animate.md).
+// synthesised facial motion for new audio (TR-98-20 §2.3) as point tracks, or as the model's
+// reference face warped per frame with the audio muxed in. Thin shell over pipeline/animate.h
+// (docs/animate.md).
 #include <algorithm>
 #include <cctype>
 #include <filesystem>

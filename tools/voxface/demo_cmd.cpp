@@ -1,5 +1,6 @@
-// `voxface demo figure8 [--seed S] [--out DIR] [--states N] [--period F]`: TR-98-20 Figure 4 (entropic vs conventional HMM
-// on a noisy figure-eight, and three trajectory syntheses). Writes DIR/report.json, DIR/figure8.png.
+// `voxface demo figure8 [--seed S] [--out DIR] [--states N] [--period F]`: TR-98-20 Figure 4
+// (entropic vs conventional HMM on a noisy figure-eight, and three trajectory syntheses). Writes
+// DIR/report.json, DIR/figure8.png.
 #include <cmath>
 #include <filesystem>
 
