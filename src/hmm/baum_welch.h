@@ -23,8 +23,9 @@ struct TrainResult {
   TrainingReport report;
 };
 
-// Trains from the seeded k-means++ initial model (InitialHmm), so the entropic and the ML
-// estimator start identical for the same options.seed. data: one T_s x D matrix per sequence.
+// Trains from the seeded initial model InitialHmm (k-means++ by default, or the random start of
+// options.initialisation), so the entropic and the ML estimator start identical for the same
+// options.seed and initialisation. data: one T_s x D matrix per sequence.
 // Throws vox::Error on bad data (empty/NaN sequences, fewer frames than states) or options.
 TrainResult TrainHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options,
                      const ProgressCallback& progress = {});

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "hmm/random_init.h"
 
 namespace vox::hmm {
 namespace {
@@ -106,7 +107,7 @@ KMeansResult KMeans(const Eigen::MatrixXd& x, int k, int iterations, unsigned lo
   return out;
 }
 
-GaussianHmm InitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options) {
+GaussianHmm KMeansInitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options) {
   options.Validate();
   ValidateSequences(data);
   const Eigen::MatrixXd x = StackFrames(data);
@@ -136,6 +137,12 @@ GaussianHmm InitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOpti
   for (int i = 0; i < n; ++i)
     model.transition.row(i) = JitteredDistribution(n, options.init_jitter, rng).transpose();
   return model;
+}
+
+GaussianHmm InitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options) {
+  options.Validate();
+  return options.initialisation == Initialisation::kRandom ? RandomInitialHmm(data, options)
+                                                           : KMeansInitialHmm(data, options);
 }
 
 }  // namespace vox::hmm

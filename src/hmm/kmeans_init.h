@@ -1,5 +1,5 @@
 // Seeded, deterministic initial model shared by the entropic and the ML trainer, so both start
-// from the identical model (TR-98-20 compares the two): k-means++ (Arthur & Vassilvitskii 2007)
+// from the identical model (TR-98-20 §3.1 compares the two): k-means++ (Arthur & Vassilvitskii 2007)
 // on all training frames, a few Lloyd iterations, per-cluster covariances, near-uniform
 // transitions.
 #pragma once
@@ -29,9 +29,13 @@ Eigen::MatrixXd StackFrames(const std::vector<Eigen::MatrixXd>& data);
 // the stacked frames (or times 1 if every dimension is constant).
 double AbsoluteVarianceFloor(const Eigen::MatrixXd& frames, double relative_floor);
 
-// The initial HMM for `data` (validated: non-empty, finite, >= options.states frames in total).
-// Covariance of each cluster is its ML scatter, floored; clusters with < 2 frames get the
+// The k-means initial HMM for `data` (validated: non-empty, finite, >= options.states frames in
+// total). Covariance of each cluster is its ML scatter, floored; clusters with < 2 frames get the
 // global covariance. Throws vox::Error on bad data.
+GaussianHmm KMeansInitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options);
+
+// The initial HMM TrainHmm starts from: KMeansInitialHmm for options.initialisation = kKMeans
+// (the default), RandomInitialHmm (random_init.h) for kRandom.
 GaussianHmm InitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options);
 
 }  // namespace vox::hmm

@@ -16,6 +16,16 @@ const char* EstimatorName(Estimator e) {
   return e == Estimator::kEntropic ? "entropic" : "ml";
 }
 
+Initialisation ParseInitialisation(const std::string& name) {
+  if (name == "kmeans") return Initialisation::kKMeans;
+  if (name == "random") return Initialisation::kRandom;
+  Fail("unknown initialisation '{}' (expected 'kmeans' or 'random')", name);
+}
+
+const char* InitialisationName(Initialisation i) {
+  return i == Initialisation::kKMeans ? "kmeans" : "random";
+}
+
 void TrainOptions::Validate() const {
   if (states < 1) Fail("training: states must be >= 1 (got {})", states);
   if (max_iterations < 0) Fail("training: max_iterations must be >= 0 (got {})", max_iterations);
@@ -24,6 +34,9 @@ void TrainOptions::Validate() const {
   if (trim_interval < 1) Fail("training: trim_interval must be >= 1 (got {})", trim_interval);
   if (!(variance_floor > 0) || !std::isfinite(variance_floor))
     Fail("training: variance_floor must be positive and finite (got {})", variance_floor);
+  if (initialisation != Initialisation::kKMeans && initialisation != Initialisation::kRandom)
+    Fail("training: initialisation must be kKMeans or kRandom (got {})",
+         static_cast<int>(initialisation));
   if (kmeans_iterations < 0)
     Fail("training: kmeans_iterations must be >= 0 (got {})", kmeans_iterations);
   if (!(init_jitter >= 0) || !std::isfinite(init_jitter))

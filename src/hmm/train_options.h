@@ -18,6 +18,16 @@ enum class Estimator {
 Estimator ParseEstimator(const std::string& name);
 const char* EstimatorName(Estimator e);
 
+// How the starting model is drawn (kmeans_init.h, random_init.h). Both are seeded.
+enum class Initialisation {
+  kKMeans,  // k-means++ clusters of the training frames, near-uniform A and pi (InitialHmm)
+  kRandom,  // random frames as means, global covariance, Dirichlet(1) A and pi (RandomInitialHmm)
+};
+
+// Parses "kmeans" / "random"; throws vox::Error otherwise.
+Initialisation ParseInitialisation(const std::string& name);
+const char* InitialisationName(Initialisation i);
+
 struct TrainOptions {
   // Initial (over-complete) state count; entropic training trims it down. 24 is a typical
   // facial-HMM size for a few minutes of video (Voice Puppetry trains from an over-complete model).
@@ -41,12 +51,20 @@ struct TrainOptions {
   // frames (so it is unit-free). 1e-4 keeps zero-variance dimensions and tiny states usable
   // without visibly smoothing real structure (1% of a typical standard deviation).
   double variance_floor = 1e-4;
+  // The starting model. k-means++ by default: a data-driven start that both estimators share,
+  // as TR-98-20 §3.1 compares entropic and conventional training "from the same initialization",
+  // so any difference is the estimator's. kRandom is the textbook Baum-Welch start (random means,
+  // fully connected random A and pi; Rabiner 1989 §V.C), the likelier start of §3's conventional
+  // model, whose start the TR does not state (entropy rate 1.03 bits); eval trains it as its
+  // vocal_conventional_random row. kmeans_iterations and init_jitter apply to kKMeans only.
+  Initialisation initialisation = Initialisation::kKMeans;
   // Lloyd iterations after k-means++ seeding; 10 gets the centres close, EM does the rest.
   int kmeans_iterations = 10;
   // Initial transitions/initial probs are 1 + jitter * U(0,1), normalised: near-uniform, with a
   // little seeded asymmetry so no two states start exactly alike.
   double init_jitter = 0.1;
-  // Seed of all randomness (k-means++ and jitter): same seed and data -> identical model.
+  // Seed of all randomness (k-means++ and jitter, or the random start): same seed and data ->
+  // identical model.
   unsigned long long seed = 1;
 
   // Throws vox::Error naming the first bad field.
