@@ -1,4 +1,5 @@
-// TR-98-20 §3.1 reconstruction table on held-out clips, with conventional-HMM and ridge baselines.
+// TR-98-20 §3.1 reconstruction table on held-out clips, with conventional-HMM (k-means and random
+// start) and ridge baselines.
 #include "pipeline/evaluate.h"
 
 #include <fmt/format.h>
@@ -54,14 +55,17 @@ std::vector<Eigen::MatrixXd> Animate(const model::VoxfaceModel& m, const Animate
   return out;
 }
 
-// The conventional model: ML Baum-Welch from the identical k-means start (same seed, states,
-// data and face space), remapped to audio the same way.
-model::VoxfaceModel ConventionalModel(const model::VoxfaceModel& m, const std::vector<ClipData>& train) {
+// A conventional model: ML Baum-Welch (Z = 0, so never trimmed) with the model's seed, states,
+// training clips and face space, from the k-means start the entropic model had (`init` kKMeans,
+// §3.1's "same initialization") or from a random fully connected one (kRandom), remapped to audio
+// the same way. `obs` are the training clips' facial observations in m's face space.
+model::VoxfaceModel ConventionalModel(const model::VoxfaceModel& m, const std::vector<ClipData>& train,
+                                      const std::vector<Eigen::MatrixXd>& obs, hmm::Initialisation init) {
   TrainModelOptions o = OptionsFromProvenance(m.provenance);
   o.hmm.estimator = hmm::Estimator::kMaximumLikelihood;
-  const std::vector<Eigen::MatrixXd> obs = FacialObservations(m.face_space, train);
-  LogInfo("eval: training the conventional (ML) facial HMM, {} states, on {} clips", o.hmm.states,
-          train.size());
+  o.hmm.initialisation = init;
+  LogInfo("eval: training the conventional (ML, {} start) facial HMM, {} states, on {} clips",
+          hmm::InitialisationName(init), o.hmm.states, train.size());
   model::VoxfaceModel c = m;
   c.facial = TrainFacialHmm(obs, o.hmm).model;
   c.vocal = synth::RemapVocalHmm(c.facial, obs, ClipFeatures(train), o.remap, ClipNames(train)).vocal;
@@ -125,12 +129,19 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
 
   if (options.baselines) {
     if (train.empty()) Fail("eval: the baselines need the model's training clips");
-    const model::VoxfaceModel conventional = ConventionalModel(m, train);
+    const std::vector<Eigen::MatrixXd> obs = FacialObservations(m.face_space, train);
+    const model::VoxfaceModel conventional = ConventionalModel(m, train, obs, hmm::Initialisation::kKMeans);
     add_row("vocal_conventional", Animate(conventional, options.animate, test));
     r.has_conventional = true;
     r.entropy_rate_conventional_bits = VocalEntropyRate(conventional.vocal, test);
     r.perplexity_conventional = hmm::DiagnoseMarkovChain(conventional.facial.transition).perplexity;
     r.states_conventional = conventional.facial.States();
+
+    const model::VoxfaceModel random = ConventionalModel(m, train, obs, hmm::Initialisation::kRandom);
+    add_row("vocal_conventional_random", Animate(random, options.animate, test));
+    r.entropy_rate_conventional_random_bits = VocalEntropyRate(random.vocal, test);
+    r.perplexity_conventional_random = hmm::DiagnoseMarkovChain(random.facial.transition).perplexity;
+    r.states_conventional_random = random.facial.States();
 
     LogInfo("eval: fitting the ridge baseline on {} clips", train.size());
     std::vector<Eigen::MatrixXd> targets;
@@ -169,7 +180,10 @@ nlohmann::json EvaluationReport::ToJson() const {
   nlohmann::json rows_json = nlohmann::json::object();
   for (const EvaluationRow& row : rows) rows_json[row.name] = MetricsJson(row.metrics);
   nlohmann::json entropy = {{"entropic", entropy_rate_entropic_bits}};
-  if (has_conventional) entropy["conventional"] = entropy_rate_conventional_bits;
+  if (has_conventional) {
+    entropy["conventional"] = entropy_rate_conventional_bits;
+    entropy["conventional_random"] = entropy_rate_conventional_random_bits;
+  }
   nlohmann::json j = {{"rows", rows_json},
                       {"entropy_rate_bits", entropy},
                       {"perplexity", perplexity},
@@ -179,25 +193,33 @@ nlohmann::json EvaluationReport::ToJson() const {
   if (has_conventional) {
     j["perplexity_conventional"] = perplexity_conventional;
     j["states_conventional"] = states_conventional;
+    j["perplexity_conventional_random"] = perplexity_conventional_random;
+    j["states_conventional_random"] = states_conventional_random;
     j["ridge"] = {{"context", ridge_context}, {"lambda", ridge_lambda}};
   }
   return j;
 }
 
 std::string EvaluationReport::Table() const {
-  std::string s = fmt::format("{:<20} {:>8} {:>9} {:>9} {:>12} {:>8}\n", "row", "err", "rmse_px",
+  // 25 characters: the longest row name, vocal_conventional_random.
+  std::string s = fmt::format("{:<25} {:>8} {:>9} {:>9} {:>12} {:>8}\n", "row", "err", "rmse_px",
                               "rmse_iod", "vel_rmse_px", "mouth_r");
   for (const EvaluationRow& row : rows) {
     const eval::TrajectoryMetrics& t = row.metrics;
-    s += fmt::format("{:<20} {:>8.4f} {:>9.3f} {:>9.4f} {:>12.3f} {:>8.3f}\n", row.name, t.err, t.rmse_px,
+    s += fmt::format("{:<25} {:>8.4f} {:>9.3f} {:>9.4f} {:>12.3f} {:>8.3f}\n", row.name, t.err, t.rmse_px,
                      t.rmse_iod, t.vel_rmse_px, t.mouth_r);
   }
-  s += fmt::format("entropy rate H(S|audio)/T: entropic {:.4f} bits/frame", entropy_rate_entropic_bits);
-  if (has_conventional) s += fmt::format(", conventional {:.4f} bits/frame", entropy_rate_conventional_bits);
+  s += fmt::format("entropy rate H(S|audio)/T: entropic {:.4f}", entropy_rate_entropic_bits);
+  if (has_conventional)
+    s += fmt::format(", conventional {:.4f}, conventional_random {:.4f}", entropy_rate_conventional_bits,
+                     entropy_rate_conventional_random_bits);
+  s += " bits/frame";
   s += fmt::format("\nfacial perplexity: {:.3f} ({} states)", perplexity, states);
   if (has_conventional)
-    s += fmt::format(", conventional {:.3f} ({} states); ridge k = {}, lambda = {:g}", perplexity_conventional,
-                     states_conventional, ridge_context, ridge_lambda);
+    s += fmt::format(", conventional {:.3f} ({} states), conventional_random {:.3f} ({} states); "
+                     "ridge k = {}, lambda = {:g}",
+                     perplexity_conventional, states_conventional, perplexity_conventional_random,
+                     states_conventional_random, ridge_context, ridge_lambda);
   s += fmt::format("\n{} test clips, {} frames\n", clips.size(), frames);
   return s;
 }

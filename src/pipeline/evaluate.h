@@ -1,15 +1,20 @@
 // `voxface eval`: how well a model reconstructs the tracked facial motion of held-out clips,
-// TR-98-20 §3.1's table plus two baselines. Rows (all end as registered points, T x 2P):
+// TR-98-20 §3.1's table plus three baselines. Rows (all end as registered points, T x 2P):
 //   state_sequence      facial Viterbi path of the TRUE motion's [y, dy] -> eq. 3 -> points
 //                       ("most probable state sequence of the ground truth motion")
 //   vocal               the animate pipeline from the clip's audio ("the vocal track")
 //   action_units        least-squares action-unit coding of the true motion, reconstructed
 //                       ("a minimum squared error coding ... via action unit activations")
 //   vocal_conventional  the vocal pipeline with an ML-trained (conventional Baum-Welch) facial
-//                       HMM from the same start, clips, face space and remap (§3's comparison)
+//                       HMM from the same start, clips, face space and remap (§3.1's comparison,
+//                       "conventionally trained from the same initialization")
+//   vocal_conventional_random
+//                       the same with ML Baum-Welch from a random, fully connected start
+//                       (hmm::Initialisation::kRandom, same states and seed, no trimming): the
+//                       textbook conventional HMM, the likelier kind behind §3's 1.03 bits
 //   ridge               frame-wise ridge regression, audio features with +-k frames of context
 //                       -> PCA face vector, tuned by leave-clips-out CV on the training clips
-// The two baselines are trained here from the training clips the model's provenance lists
+// The three baselines are trained here from the training clips the model's provenance lists
 // (re-tracked with the recorded options), so the model file carries only the model itself.
 #pragma once
 
@@ -34,7 +39,7 @@ struct EvaluateOptions {
   // The ridge baseline's CV grid (eval/ridge.h defaults: k in 0..8, lambda 1e-4..1e3, 5 folds).
   eval::RidgeOptions ridge;
   // false: only the rows that need no training clips (state_sequence, vocal, action_units), for
-  // a model whose training clips are not at hand.
+  // a model whose training clips are not at hand; true adds the three baselines.
   bool baselines = true;
   void Validate() const;  // throws vox::Error
 };
@@ -53,19 +58,23 @@ struct EvaluationReport {
   long frames = 0;
   std::vector<EvaluationRow> rows;  // in the order of the header comment
   // H(S | audio) / T of the vocal HMM on the test audio (algorithms.md §4.1, TR-98-20 §3's
-  // "entropy rate" of the predicted state sequence), entropic model and conventional baseline.
+  // "entropy rate" of the predicted state sequence), entropic model and conventional baselines
+  // (k-means start, random start).
   double entropy_rate_entropic_bits = 0;
   double entropy_rate_conventional_bits = 0;
-  bool has_conventional = false;
+  double entropy_rate_conventional_random_bits = 0;
+  bool has_conventional = false;  // both conventional baselines (and ridge) were run
   // Branching factor of the facial state machine (algorithms.md §4.2, TR-98-20 §3.1's 2.19),
-  // and the same for the conventional model.
+  // and the same for the conventional models.
   double perplexity = 0;
   double perplexity_conventional = 0;
-  int states = 0, states_conventional = 0;
+  double perplexity_conventional_random = 0;
+  int states = 0, states_conventional = 0, states_conventional_random = 0;
   int ridge_context = 0;
   double ridge_lambda = 0;
 
-  // {"rows": {ROW: {METRIC: value}}, "entropy_rate_bits": {"entropic", "conventional"},
+  // {"rows": {ROW: {METRIC: value}},
+  //  "entropy_rate_bits": {"entropic", "conventional", "conventional_random"},
   //  "perplexity": p, ...extras (clips, frames, states, ridge choice)}.
   nlohmann::json ToJson() const;
   // The same numbers as a fixed-width table for the terminal.

@@ -2,6 +2,7 @@
 // save and reload it, evaluate one held-out clip with every row of TR-98-20 §3.1 plus the
 // baselines, through the library and through `voxface train` / `voxface eval`. Also the report's
 // JSON layout and the metric point choice, which need no data.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -118,8 +119,9 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
   eo.ridge.contexts = {0, 2};
   eo.ridge.folds = 2;
   const EvaluationReport r = EvaluateModel(loaded, c->test, c->train, eo);
-  ASSERT_EQ(r.rows.size(), 5u);
-  const std::vector<std::string> names = {"state_sequence", "vocal", "action_units", "vocal_conventional", "ridge"};
+  ASSERT_EQ(r.rows.size(), 6u);
+  const std::vector<std::string> names = {"state_sequence", "vocal", "action_units",
+                                          "vocal_conventional", "vocal_conventional_random", "ridge"};
   for (size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(r.rows[i].name, names[i]);
     EXPECT_TRUE(Finite(r.rows[i].metrics)) << names[i];
@@ -132,8 +134,14 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
   EXPECT_LT(r.rows[0].metrics.err, 1.0);
   EXPECT_TRUE(std::isfinite(r.entropy_rate_entropic_bits));
   EXPECT_TRUE(std::isfinite(r.entropy_rate_conventional_bits));
+  EXPECT_TRUE(std::isfinite(r.entropy_rate_conventional_random_bits));
+  EXPECT_GE(r.entropy_rate_conventional_random_bits, 0.0);
   EXPECT_GE(r.perplexity, 1.0);
+  EXPECT_GE(r.perplexity_conventional_random, 1.0);
   EXPECT_EQ(r.states_conventional, 6);  // ML training never trims
+  EXPECT_EQ(r.states_conventional_random, 6);
+  // A different start gives a different model: the two conventional rows are not one row twice.
+  EXPECT_NE(r.rows[3].metrics.err, r.rows[4].metrics.err);
 
   const nlohmann::json j = r.ToJson();
   for (const std::string& n : names)
@@ -141,8 +149,14 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
       EXPECT_TRUE(j["rows"][n][metric].is_number()) << n << " " << metric;
   EXPECT_TRUE(j["entropy_rate_bits"]["entropic"].is_number());
   EXPECT_TRUE(j["entropy_rate_bits"]["conventional"].is_number());
+  EXPECT_DOUBLE_EQ(j["entropy_rate_bits"]["conventional_random"].get<double>(),
+                   r.entropy_rate_conventional_random_bits);
   EXPECT_TRUE(j["perplexity"].is_number());
-  EXPECT_NE(r.Table().find("vocal_conventional"), std::string::npos);
+  EXPECT_EQ(j["states_conventional_random"].get<int>(), 6);
+  EXPECT_NE(r.Table().find("vocal_conventional_random"), std::string::npos);
+  EXPECT_NE(r.Table().find(fmt::format("conventional_random {:.4f}", r.entropy_rate_conventional_random_bits)),
+            std::string::npos)
+      << r.Table();
 }
 
 TEST(PipelineShared, TrainingIsDeterministicForASeed) {
@@ -195,10 +209,13 @@ TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
   EXPECT_NE(out2.find("state_sequence"), std::string::npos) << out2;
   std::ifstream in(report);
   const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["rows"].size(), 5u);
+  EXPECT_EQ(j["rows"].size(), 6u);
+  EXPECT_TRUE(j["rows"].contains("vocal_conventional_random"));
   for (const auto& [row, metrics] : j["rows"].items())
     for (const auto& [name, v] : metrics.items()) EXPECT_TRUE(v.is_number()) << row << " " << name;
   EXPECT_TRUE(j["entropy_rate_bits"]["conventional"].is_number());
+  EXPECT_TRUE(j["entropy_rate_bits"]["conventional_random"].is_number());
+  EXPECT_NE(out2.find("conventional_random"), std::string::npos) << out2;
 
   // --soft scores the vocal rows with the posterior-weighted trajectory: same table, and the
   // model-free rows (state sequence, action units) unchanged.
@@ -240,8 +257,42 @@ TEST(Evaluate, ReportJsonHasTheIssueLayout) {
   EXPECT_DOUBLE_EQ(j["rows"]["state_sequence"]["mouth_r"].get<double>(), 0.7);
   EXPECT_DOUBLE_EQ(j["entropy_rate_bits"]["entropic"].get<double>(), 0.01);
   EXPECT_FALSE(j["entropy_rate_bits"].contains("conventional"));  // none computed
+  EXPECT_FALSE(j["entropy_rate_bits"].contains("conventional_random"));
+  EXPECT_EQ(r.Table().find("conventional_random"), std::string::npos);
   EXPECT_DOUBLE_EQ(j["perplexity"].get<double>(), 2.19);
   EXPECT_NE(r.Table().find("0.2500"), std::string::npos);
+}
+
+// With the baselines, JSON and table carry all three entropy rates, perplexities and state
+// counts, and the longest row name keeps the table's columns aligned.
+TEST(Evaluate, ReportWithBaselinesGivesEveryEntropyRate) {
+  EvaluationReport r;
+  r.clips = {"a.mpg"};
+  r.frames = 10;
+  eval::TrajectoryMetrics m;
+  m.err = 0.25, m.rmse_px = 1.5, m.rmse_iod = 0.02, m.vel_rmse_px = 0.5, m.mouth_r = 0.7;
+  r.rows = {{"vocal", m}, {"vocal_conventional_random", m}};
+  r.has_conventional = true;
+  r.entropy_rate_entropic_bits = 0.125;
+  r.entropy_rate_conventional_bits = 0.25;
+  r.entropy_rate_conventional_random_bits = 0.875;
+  r.perplexity = 1.5, r.perplexity_conventional = 2.5, r.perplexity_conventional_random = 7.25;
+  r.states = 20, r.states_conventional = 24, r.states_conventional_random = 24;
+  const nlohmann::json j = r.ToJson();
+  EXPECT_DOUBLE_EQ(j["entropy_rate_bits"]["entropic"].get<double>(), 0.125);
+  EXPECT_DOUBLE_EQ(j["entropy_rate_bits"]["conventional"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(j["entropy_rate_bits"]["conventional_random"].get<double>(), 0.875);
+  EXPECT_DOUBLE_EQ(j["perplexity_conventional_random"].get<double>(), 7.25);
+  EXPECT_EQ(j["states_conventional_random"].get<int>(), 24);
+  const std::string t = r.Table();
+  EXPECT_NE(t.find("entropic 0.1250, conventional 0.2500, conventional_random 0.8750 bits/frame"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("conventional_random 7.250 (24 states)"), std::string::npos) << t;
+  // Both rows' err column ends at the same offset in their lines.
+  const size_t a = t.find("\nvocal "), b = t.find("\nvocal_conventional_random ");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(t.find("0.2500", a) - a, t.find("0.2500", b) - b) << t;
 }
 
 }  // namespace
