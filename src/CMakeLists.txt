@@ -6,7 +6,7 @@ vox_stage(audio  DEPS vox::core PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::FF
 # structs, so every user of those headers must see the same backend.
 target_compile_definitions(vox_audio PUBLIC EIGEN_FFTW_DEFAULT)
 vox_stage(video  DEPS vox::core PkgConfig::FFMPEG ${OpenCV_LIBS})
-vox_stage(track  DEPS vox::core vox::video ${OpenCV_LIBS})
+vox_stage(track  DEPS vox::core vox::video ${OpenCV_LIBS} dlib::dlib)
 vox_stage(hmm    DEPS vox::core Boost::headers)
 vox_stage(face   DEPS vox::core vox::track)
 vox_stage(synth  DEPS vox::core vox::hmm)

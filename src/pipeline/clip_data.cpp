@@ -12,6 +12,8 @@
 #include "core/error.h"
 #include "track/face_template.h"
 #include "track/registration.h"
+#include "track/ibug68.h"
+#include "track/tracker.h"
 #include "track/tracks_import.h"
 #include "video/video_reader.h"
 
@@ -48,23 +50,6 @@ Eigen::MatrixXd ImagePoints(const track::Tracks& tr) {
   return out;
 }
 
-track::Tracks ReadTracksFile(const std::filesystem::path& path, double fps) {
-  std::ifstream in(path);
-  if (!in) Fail("{}: cannot open tracks file", path.string());
-  std::string header;
-  std::getline(in, header);
-  // OpenFace headers carry spaces after the commas (" success", " x_0").
-  std::string squeezed;
-  for (char c : header)
-    if (c != ' ' && c != '\r') squeezed += c;
-  squeezed = "," + squeezed + ",";
-  const bool openface = squeezed.find(",success,") != std::string::npos &&
-                        squeezed.find(",x_0,") != std::string::npos;
-  track::ImportOptions options;
-  options.fps = fps;
-  return openface ? track::ReadOpenFaceCsv(path, options) : track::ReadPointsCsv(path, options);
-}
-
 namespace {
 
 // The template's springs when an imported file names exactly the template's points (a voxface
@@ -92,6 +77,13 @@ audio::FeatureTable ExtractClipFeatures(const std::string& video, const audio::F
 
 ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options) {
   options.Validate();
+  const std::unique_ptr<track::Tracker> tracker = input.tracks.empty() ? track::MakeTracker(options.track) : nullptr;
+  return LoadClip(input, options, tracker.get());
+}
+
+ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker) {
+  options.Validate();
+  if (input.tracks.empty() && !tracker) Fail("clip {}: no tracker and no tracks file", input.video);
   return WithContext("clip " + input.video, [&] {
     ClipData clip;
     clip.name = input.video;
@@ -104,8 +96,8 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options) {
 
     track::Tracks tracks =
         input.tracks.empty()
-            ? track::TrackVideo(input.video, options.track)
-            : WithContext("tracks " + input.tracks, [&] { return ReadTracksFile(input.tracks, info.fps.value()); });
+            ? tracker->Track(input.video)
+            : WithContext("tracks " + input.tracks, [&] { return track::ReadTracksFile(input.tracks, info.fps.value()); });
     if (tracks.frames() < 1) Fail("no tracked frames");
     clip.point_names = tracks.names;
     clip.mesh_edges = EdgesFor(tracks);
@@ -139,16 +131,12 @@ Eigen::RowVectorXd MeanFace(const ClipData& clip) { return clip.points.colwise()
 namespace {
 
 std::vector<int> StablePoints(const std::vector<std::string>& names) {
+  if (track::ibug68::IsIbug68(names)) return track::ibug68::StableIndices();
   std::vector<int> out;
   for (const track::TemplatePoint& p : track::DefaultFaceTemplate().points)
     if (p.stable)
       for (size_t k = 0; k < names.size(); ++k)
         if (names[k] == p.name) out.push_back(static_cast<int>(k));
-  if (out.size() >= 2) return out;
-  out.clear();
-  for (int i : {36, 39, 42, 45, 30, 31, 32, 33, 34, 35})
-    for (size_t k = 0; k < names.size(); ++k)
-      if (names[k] == "lm_" + std::to_string(i)) out.push_back(static_cast<int>(k));
   if (out.size() >= 2) return out;
   out.clear();
   for (size_t k = 0; k < names.size(); ++k) out.push_back(static_cast<int>(k));
@@ -183,10 +171,15 @@ void RecentreOnFace(const Eigen::RowVectorXd& reference, ClipData* clip) {
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
                                 const ClipProgress& progress) {
   if (inputs.empty()) Fail("no clips given");
+  options.Validate();
+  // One tracker for every clip: the landmark backends load their model (~1 s) once.
+  std::unique_ptr<track::Tracker> tracker;
+  for (const ClipInput& in : inputs)
+    if (in.tracks.empty() && !tracker) tracker = track::MakeTracker(options.track);
   std::vector<ClipData> clips;
   clips.reserve(inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
-    clips.push_back(LoadClip(inputs[i], options));
+    clips.push_back(LoadClip(inputs[i], options, tracker.get()));
     const ClipData& c = clips.back();
     const ClipData& first = clips.front();
     if (c.point_names != first.point_names)

@@ -20,6 +20,7 @@
 
 #include "audio/feature_pipeline.h"
 #include "track/track_video.h"
+#include "track/tracker.h"
 #include "track/tracks.h"
 
 namespace vox::pipeline {
@@ -45,7 +46,7 @@ struct ClipDataOptions {
 audio::FeaturePipelineOptions DefaultVocalFeatures();
 
 // What to read for one clip: the video (sound and, unless `tracks` is given, the face) and an
-// optional tracks file made earlier or by another tool (ReadTracksFile's formats).
+// optional tracks file made earlier or by another tool (track::ReadTracksFile's formats).
 struct ClipInput {
   std::string video;
   std::string tracks;
@@ -72,6 +73,8 @@ struct ClipData {
 // without an audio track, audio too short to analyse, no face found, a tracks file of another
 // length, audio and video more than max_frame_mismatch frames apart.
 ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options);
+// The same with a tracker built once by the caller (used when input.tracks is empty).
+ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker);
 
 // Called after each clip with its index and data, e.g. for progress lines.
 using ClipProgress = std::function<void(size_t index, size_t count, const ClipData& clip)>;
@@ -90,7 +93,8 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
 Eigen::RowVectorXd MeanFace(const ClipData& clip);
 // Maps the clip's registered points by the least-squares similarity (track::FitSimilarity) that
 // takes its mean face's head-stable points (eye corners, nose: the template's `stable` points or
-// the iBUG-68 ones; all points when neither is present) onto those of `reference` (1 x 2P).
+// ibug68::StableIndices of a 68-point set; all points when neither is present) onto those of
+// `reference` (1 x 2P).
 void AlignToFace(const Eigen::RowVectorXd& reference, ClipData* clip);
 // Shifts every frame of the clip's registered points by one constant so that its mean face is
 // `reference` (1 x 2P): the model learns each clip's motion about its own rest face. Why: the
@@ -101,11 +105,6 @@ void AlignToFace(const Eigen::RowVectorXd& reference, ClipData* clip);
 // predict, instead of speech. The price is each clip's true mean expression, a fraction of a
 // pixel between clips of similar speech.
 void RecentreOnFace(const Eigen::RowVectorXd& reference, ClipData* clip);
-
-// Reads a tracks file in one of the tracker's import formats, chosen by content: an OpenFace 2.0
-// CSV (has `success` and `x_0` columns) or a plain / voxface points CSV (track/tracks_import.h).
-// `fps` is used by formats without timestamps.
-track::Tracks ReadTracksFile(const std::filesystem::path& path, double fps);
 
 // Registered coordinates as one T x 2P face-vector matrix [rx_0, ry_0, rx_1, ry_1, ...].
 Eigen::MatrixXd RegisteredPoints(const track::Tracks& tracks);

@@ -13,6 +13,7 @@
 #include "hmm/viterbi.h"
 #include "pipeline/train.h"
 #include "synth/vocal_hmm.h"
+#include "track/ibug68.h"
 
 namespace vox::pipeline {
 
@@ -24,10 +25,12 @@ void EvaluateOptions::Validate() const {
 
 eval::MetricsOptions MetricsFor(const std::vector<std::string>& names) {
   eval::MetricsOptions o;
-  if (face::FindPoint(names, o.left_eye) >= 0) return o;
-  if (face::FindPoint(names, "lm_36") >= 0) {
-    // iBUG 68: 36 / 45 outer eye corners, 51 / 57 outer lip mid-points.
-    o.left_eye = "lm_36", o.right_eye = "lm_45", o.upper_lip = "lm_51", o.lower_lip = "lm_57";
+  // A 68-point set has the inner lip mid-points: their gap is the mouth's real opening (the
+  // outer mid-points also move with the lips' thickness as they purse or stretch).
+  if (face::FindPoint(names, track::ibug68::kInnerUpperName) >= 0 &&
+      face::FindPoint(names, track::ibug68::kInnerLowerName) >= 0) {
+    o.upper_lip = track::ibug68::kInnerUpperName;
+    o.lower_lip = track::ibug68::kInnerLowerName;
   }
   return o;
 }

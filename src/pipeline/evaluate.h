@@ -44,8 +44,9 @@ struct EvaluateOptions {
   void Validate() const;  // throws vox::Error
 };
 
-// Metric options naming the eye corners and lip mid-points of this point set: voxface's
-// template names, or the iBUG-68 indices of an OpenFace import (lm_36, lm_45, lm_51, lm_57).
+// Metric options naming the eye corners and lip mid-points of this point set: the template's
+// names (which the 68-point set shares for the eye corners), and for a 68-point set the inner
+// lip mid-points (62, 66) as the mouth opening.
 eval::MetricsOptions MetricsFor(const std::vector<std::string>& point_names);
 
 struct EvaluationRow {

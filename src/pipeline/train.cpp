@@ -164,7 +164,11 @@ nlohmann::json TrainingProvenance(const std::vector<ClipData>& clips, const Trai
       {"remap_variance_floor", o.remap.variance_floor},
       {"pca_variance", o.pca.variance_fraction},
       {"pca_max_components", o.pca.max_components},
+      {"tracker", o.clips.track.tracker},
       {"track_passes", o.clips.track.track.passes},
+      {"track_smooth", o.clips.track.smooth},
+      {"landmark_subpixel", o.clips.track.landmarks.subpixel},
+      {"hybrid_prior_sd_iod", o.clips.track.hybrid.prior_sd_iod},
       {"max_frame_mismatch", o.clips.max_frame_mismatch}};
   const hmm::IterationRecord& last = trained.report.history.back();
   nlohmann::json out = {
@@ -213,6 +217,11 @@ TrainModelOptions OptionsFromProvenance(const nlohmann::json& p) {
       o.pca.max_components = get("pca_max_components").get<int>();
       o.clips.track.track.passes = get("track_passes").get<int>();
       o.clips.max_frame_mismatch = get("max_frame_mismatch").get<int>();
+      // Models from before the tracker choice were all tracked by the mesh.
+      o.clips.track.tracker = j.value("tracker", std::string("mesh"));
+      o.clips.track.smooth = j.value("track_smooth", true);
+      o.clips.track.landmarks.subpixel = j.value("landmark_subpixel", o.clips.track.landmarks.subpixel);
+      o.clips.track.hybrid.prior_sd_iod = j.value("hybrid_prior_sd_iod", o.clips.track.hybrid.prior_sd_iod);
     } catch (const nlohmann::json::exception& e) {
       Fail("options have a value of the wrong type ({})", e.what());
     }

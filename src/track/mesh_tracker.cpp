@@ -40,8 +40,8 @@ struct EdgeStats {
 class Pass {
  public:
   Pass(const FaceTemplate& face, const TrackOptions& o, const Springs& springs,
-       const std::vector<cv::Point2d>& initial)
-      : face_(face), o_(o), springs_(springs), initial_(initial), stable_(face.StableIndices()) {
+       const std::vector<cv::Point2d>& initial, const PointPrior* prior)
+      : face_(face), o_(o), springs_(springs), initial_(initial), prior_(prior), stable_(face.StableIndices()) {
     const int k = face.size();
     const int dim = 2 * k;
     spring_matrix_.setZero(dim, dim);
@@ -81,7 +81,8 @@ class Pass {
         if (t == start) {
           InitTemplates();
         } else {
-          TrackFrame();
+          if (prior_ && t >= prior_->x.rows()) Fail("{}: the landmark prior has no frame {}", source.name(), t);
+          TrackFrame(t);
         }
         Confidence();
       }
@@ -127,7 +128,7 @@ class Pass {
     return std::clamp((ncc - o_.ncc_zero) / (o_.ncc_full - o_.ncc_zero), 0.0, 1.0);
   }
 
-  void TrackFrame() {
+  void TrackFrame(int t) {
     const int k = face_.size();
     // Per-pixel residual variance σ², summed over the n pixels of a patch.
     const double info = 1.0 / (models_[0][0].n() * o_.intensity_sigma * o_.intensity_sigma);
@@ -161,6 +162,15 @@ class Pass {
             rhs_(2 * a + 1) -= f.y;
             rhs_(2 * b) += f.x;
             rhs_(2 * b + 1) += f.y;
+          }
+        if (prior_)
+          for (int i = 0; i < k; ++i) {
+            const double lam = prior_->weight(t, i);
+            if (!(lam > 0)) continue;
+            a_(2 * i, 2 * i) += lam;
+            a_(2 * i + 1, 2 * i + 1) += lam;
+            rhs_(2 * i) += lam * (prior_->x(t, i) - p_[i].x);
+            rhs_(2 * i + 1) += lam * (prior_->y(t, i) - p_[i].y);
           }
         llt_.compute(a_);
         const Eigen::VectorXd delta = llt_.solve(rhs_);
@@ -225,6 +235,7 @@ class Pass {
   const TrackOptions& o_;
   const Springs& springs_;
   const std::vector<cv::Point2d>& initial_;
+  const PointPrior* prior_;
   const std::vector<int> stable_;
   Pyramid pyr_;
   std::vector<std::vector<PatchModel>> models_;
@@ -244,9 +255,13 @@ MeshTracker::MeshTracker(FaceTemplate face, TrackOptions options)
   options_.Validate();
 }
 
-Tracks MeshTracker::Track(FrameSource& source, const std::vector<cv::Point2d>& initial,
-                          int start) const {
+Tracks MeshTracker::Track(FrameSource& source, const std::vector<cv::Point2d>& initial, int start,
+                          const PointPrior* prior) const {
   VOX_ASSERT(static_cast<int>(initial.size()) == face_.size());
+  if (prior)
+    VOX_ASSERT(prior->x.cols() == face_.size() && prior->y.cols() == face_.size() &&
+               prior->weight.cols() == face_.size() && prior->y.rows() == prior->x.rows() &&
+               prior->weight.rows() == prior->x.rows());
   Springs springs;
   for (const auto& [a, b] : face_.edges) {
     springs.rest.push_back(initial[a] - initial[b]);
@@ -257,7 +272,7 @@ Tracks MeshTracker::Track(FrameSource& source, const std::vector<cv::Point2d>& i
   const double min_var = options_.min_spring_sd * options_.min_spring_sd;
   for (int pass = 0; pass < options_.passes; ++pass) {
     EdgeStats stats(face_.edges.size());
-    Pass(face_, options_, springs, initial).Run(source, start, &out, &stats);
+    Pass(face_, options_, springs, initial, prior).Run(source, start, &out, &stats);
     LogDebug("track: {} pass {}: mean confidence {:.3f}", source.name(), pass + 1, out.conf.mean());
     // TR-98-20 §2.1: "record the mean and variance of the distance between pairs of trackers,
     // and use this to revise the spring properties".

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "track/face_template.h"
@@ -56,13 +57,22 @@ struct TrackOptions {
   void Validate() const;
 };
 
+// A data term from outside the mesh (the hybrid backend's landmark fits): each frame's energy
+// gains Σ_k λ_tk ‖p_k − m_tk‖² / 2, pulling point k toward m_tk = (x(t, k), y(t, k)) with
+// information λ_tk = weight(t, k) in 1/px² (0: no pull). All three are T x K.
+struct PointPrior {
+  Eigen::MatrixXd x, y, weight;
+};
+
 class MeshTracker {
  public:
   MeshTracker(FaceTemplate face, TrackOptions options);
   // Tracks every frame of `source`; `initial` holds the points (template order) on frame
   // `start`, where the templates are taken. Frames before `start` (a damaged or blank opening)
   // keep the start positions with confidence 0. Throws vox::Error when there is no frame `start`.
-  Tracks Track(FrameSource& source, const std::vector<cv::Point2d>& initial, int start = 0) const;
+  // `prior` (optional) adds its data term on every tracked frame; it must cover every frame.
+  Tracks Track(FrameSource& source, const std::vector<cv::Point2d>& initial, int start = 0,
+               const PointPrior* prior = nullptr) const;
   const TrackOptions& options() const { return options_; }
   const FaceTemplate& face() const { return face_; }
 

@@ -1,51 +1,31 @@
-// Video file -> tracks: initialisation on frame 0, then the multi-pass spring mesh.
+// Video file -> tracks through the chosen backend; the mesh's initial points.
 #include "track/track_video.h"
 
 #include "core/error.h"
-#include "core/log.h"
+#include "track/tracker.h"
 
 namespace vox::track {
 
-namespace {
-
-StartPoints Initialise(VideoFileSource& src, const TrackVideoOptions& o) {
-  cv::Mat gray;
-  double time = 0;
-  if (!src.Next(&gray, &time)) Fail("{}: video has no frames", src.name());
-  const FaceTemplate& face = DefaultFaceTemplate();
-  if (!o.init_points.empty()) return {0, PointsFromJson(o.init_points, gray, face, o.init)};
-  return WithContext(src.name() + ": initialising on frame 0", [&] {
-    for (int t = 0;; ++t) {
-      try {
-        return StartPoints{t, DetectFacePoints(gray, face, o.init)};
-      } catch (const Error&) {
-        // Frame 0 decides the message; later frames are only a second chance.
-        if (t + 1 >= o.init.search_frames || !src.Next(&gray, &time)) {
-          if (t == 0) throw;
-          Fail("no face found in frames 0-{}; give the points with --init points.json", t);
-        }
-      }
-    }
-  });
+void HybridOptions::Validate() const {
+  if (!(prior_sd_iod > 0) || !(prior_sd_iod < 1)) Fail("hybrid tracker: prior s.d. must be in (0, 1) IOD");
 }
 
-}  // namespace
-
-StartPoints InitialPoints(const std::string& path, const TrackVideoOptions& o) {
-  VideoFileSource src(path);
-  return Initialise(src, o);
+void TrackVideoOptions::Validate() const {
+  track.Validate();
+  landmarks.Validate();
+  follow.Validate();
+  smoother.Validate();
+  hybrid.Validate();
+  const auto& names = TrackerNames();
+  if (std::find(names.begin(), names.end(), tracker) == names.end())
+    Fail("unknown tracker '{}' (use mesh, dlib, hybrid or import)", tracker);
+  if (tracker == "import" && import_file.empty()) Fail("the import tracker needs a tracks file");
+  if (!init_points.empty() && tracker != "mesh")
+    Fail("--init points.json places the mesh tracker's template; the {} tracker finds the face itself", tracker);
 }
 
-Tracks TrackVideo(const std::string& path, const TrackVideoOptions& o) {
-  o.track.Validate();
-  VideoFileSource src(path);
-  const StartPoints init = Initialise(src, o);
-  if (init.frame > 0) LogInfo("track: {}: no face on frames 0-{}, starting at frame {}", path, init.frame - 1, init.frame);
-  const MeshTracker tracker(DefaultFaceTemplate(), o.track);
-  Tracks tr = tracker.Track(src, init.points, init.frame);
-  LogInfo("track: {}: {} frames, {} points, mean confidence {:.2f}", path, tr.frames(), tr.points(),
-          tr.conf.mean());
-  return tr;
+Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options) {
+  return MakeTracker(options)->Track(path);
 }
 
 }  // namespace vox::track

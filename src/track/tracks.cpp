@@ -21,9 +21,20 @@ void RegisterTracks(const std::vector<int>& stable, Tracks* tr) {
   std::vector<int> idx = stable;
   if (idx.empty())
     for (int k = 0; k < k_count; ++k) idx.push_back(k);
+  // The reference pose is the first frame with any confidence on the stable points (frames
+  // before the face was found carry none).
+  int ref = 0;
+  for (int t = 0; t < t_count; ++t) {
+    bool any = false;
+    for (int i : idx) any = any || tr->conf(t, i) > 0;
+    if (any) {
+      ref = t;
+      break;
+    }
+  }
   std::vector<cv::Point2d> from(idx.size()), to(idx.size());
   std::vector<double> w(idx.size());
-  for (size_t i = 0; i < idx.size(); ++i) from[i] = {tr->x(0, idx[i]), tr->y(0, idx[i])};
+  for (size_t i = 0; i < idx.size(); ++i) from[i] = {tr->x(ref, idx[i]), tr->y(ref, idx[i])};
   tr->head.assign(t_count, Similarity{});
   tr->rx.resize(t_count, k_count);
   tr->ry.resize(t_count, k_count);
@@ -31,8 +42,8 @@ void RegisterTracks(const std::vector<int>& stable, Tracks* tr) {
   for (int t = 0; t < t_count; ++t) {
     for (size_t i = 0; i < idx.size(); ++i) {
       to[i] = {tr->x(t, idx[i]), tr->y(t, idx[i])};
-      // Both ends must be trusted: a point lost at frame 0 says nothing about the pose.
-      w[i] = std::min(tr->conf(0, idx[i]), tr->conf(t, idx[i]));
+      // Both ends must be trusted: a point lost at the reference says nothing about the pose.
+      w[i] = std::min(tr->conf(ref, idx[i]), tr->conf(t, idx[i]));
     }
     last = FitSimilarity(from, to, w, last);
     tr->head[t] = last;

@@ -31,7 +31,9 @@ struct Tracks {
 };
 
 // Fills `head`, `rx`, `ry` from x, y: per frame, a confidence-weighted similarity taking the
-// `stable` points of frame 0 onto frame t (an empty `stable` uses every point).
+// `stable` points of the reference frame onto frame t (an empty `stable` uses every point). The
+// reference is frame 0, or the first frame with confidence on a stable point when the face was
+// found later; frames without confidence keep the last pose.
 void RegisterTracks(const std::vector<int>& stable, Tracks* tracks);
 
 // Writers, atomic (vox::AtomicFile). CSV: frame,time,NAME_x,NAME_y,NAME_rx,NAME_ry,NAME_conf...

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "track/face_template.h"
+#include "track/ibug68.h"
 
 namespace vox::track {
 
@@ -56,7 +58,9 @@ double Field(const std::vector<std::string>& row, int col, const std::filesystem
   return *v;
 }
 
+// The head-stable points of a named point set: the template's or the iBUG 68's.
 std::vector<int> StableByName(const Tracks& tr) {
+  if (ibug68::IsIbug68(tr.names)) return ibug68::StableIndices();
   std::vector<int> out;
   for (const TemplatePoint& p : DefaultFaceTemplate().points)
     if (p.stable)
@@ -89,7 +93,8 @@ Tracks ReadOpenFaceCsv(const std::filesystem::path& path, const ImportOptions&) 
     if (c_face < 0 || Field(rows[r], c_face, path, r + 1) == keep_face) use.push_back(r);
   if (use.empty()) Fail("{}: no frames", path.string());
   Tracks tr;
-  for (int k = 0; k < 68; ++k) tr.names.push_back(fmt::format("lm_{}", k));
+  tr.names = ibug68::Names();
+  tr.edges = ibug68::Edges();
   tr.Resize(static_cast<int>(use.size()), 68);
   for (size_t t = 0; t < use.size(); ++t) {
     const auto& row = rows[use[t]];
@@ -107,7 +112,7 @@ Tracks ReadOpenFaceCsv(const std::filesystem::path& path, const ImportOptions&) 
   for (size_t t = 1; t < tr.time_s.size(); ++t) steps.push_back(tr.time_s[t] - tr.time_s[t - 1]);
   std::sort(steps.begin(), steps.end());
   tr.fps = steps.empty() || !(steps[steps.size() / 2] > 0) ? ImportOptions{}.fps : 1.0 / steps[steps.size() / 2];
-  RegisterTracks({36, 39, 42, 45, 30, 31, 32, 33, 34, 35}, &tr);
+  RegisterTracks(ibug68::StableIndices(), &tr);
   return tr;
 }
 
@@ -159,6 +164,23 @@ Tracks ReadPointsCsv(const std::filesystem::path& path, const ImportOptions& opt
   }
   RegisterTracks(StableByName(tr), &tr);
   return tr;
+}
+
+Tracks ReadTracksFile(const std::filesystem::path& path, double fps) {
+  std::ifstream in(path);
+  if (!in) Fail("{}: cannot open tracks file", path.string());
+  std::string header;
+  std::getline(in, header);
+  // OpenFace headers carry spaces after the commas (" success", " x_0").
+  std::string squeezed;
+  for (char c : header)
+    if (c != ' ' && c != '\r') squeezed += c;
+  squeezed = "," + squeezed + ",";
+  const bool openface = squeezed.find(",success,") != std::string::npos &&
+                        squeezed.find(",x_0,") != std::string::npos;
+  ImportOptions options;
+  options.fps = fps;
+  return openface ? ReadOpenFaceCsv(path, options) : ReadPointsCsv(path, options);
 }
 
 }  // namespace vox::track

@@ -14,15 +14,19 @@ struct ImportOptions {
 };
 
 // OpenFace 2.0 CSV: columns frame, timestamp, confidence, success, x_0..x_67, y_0..y_67 (header
-// names may have leading spaces; other columns are ignored). Points are named lm_0..lm_67 (the
-// iBUG 68-point order); a frame with success = 0 gets confidence 0. When the file holds several
-// faces (face_id), the lowest id is kept. Registration uses the eye corners and nose (36, 39,
-// 42, 45, 30-35).
+// names may have leading spaces; other columns are ignored). Points are the iBUG 68 in order,
+// named as the dlib backend names them (track/ibug68.h); a frame with success = 0 gets
+// confidence 0. When the file holds several faces (face_id), the lowest id is kept.
+// Registration uses ibug68::StableIndices (eye corners, nose bridge and tip, nostrils).
 Tracks ReadOpenFaceCsv(const std::filesystem::path& path, const ImportOptions& options = {});
 
 // Plain CSV: the first column is the frame, then x, y per point. With a header, points are named
 // by the NAME_x / NAME_y columns and optional `time` and NAME_conf columns are used (so our own
 // tracks.csv reads back); without one, points are p0, p1, ... and confidence is 1.
 Tracks ReadPointsCsv(const std::filesystem::path& path, const ImportOptions& options = {});
+
+// A tracks file in either format, chosen by content: an OpenFace 2.0 CSV (has `success` and
+// `x_0` columns) or a plain / voxface points CSV. `fps` is used by formats without timestamps.
+Tracks ReadTracksFile(const std::filesystem::path& path, double fps);
 
 }  // namespace vox::track

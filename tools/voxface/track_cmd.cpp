@@ -1,6 +1,6 @@
-// `voxface track VIDEO -o tracks.csv|tracks.json [--init points.json] [--passes 3]
-// [--overlay overlay.mp4]`: the TR-98-20 §2.1 tracker (a spring mesh of SSD trackers) on a
-// video; the overlay is the input with the mesh drawn and its sound kept.
+// `voxface track VIDEO -o tracks.csv|tracks.json [--tracker dlib|mesh|hybrid] [--init points.json]
+// [--passes 3] [--overlay overlay.mp4]`: a face tracker backend (track/tracker.h) on a video; the
+// overlay is the input with the tracked points and mesh drawn and its sound kept.
 #include <array>
 #include <string>
 #include <vector>
@@ -13,6 +13,7 @@
 #include "render/mesh_overlay.h"
 #include "render/video_writer.h"
 #include "track/track_video.h"
+#include "tracker_flags.h"
 #include "video/video_reader.h"
 
 namespace vox::cli {
@@ -50,7 +51,7 @@ void WriteOverlay(const std::string& video_path, const track::Tracks& tr, const 
   std::vector<cv::Point2f> pts(tr.points());
   std::vector<float> conf(tr.points());
   render::MeshOverlayOptions mo;
-  mo.draw_labels = false;  // 26 names over a 120-px face hide the features being checked
+  mo.draw_labels = false;  // 26 or 68 names over a 120-px face hide the features being checked
   video::VideoFrame frame;
   cv::Mat canvas;
   for (int t = 0; reader->Next(&frame) && t < tr.frames(); ++t) {
@@ -70,13 +71,10 @@ RunFunction Setup(CLI::App* app) {
   auto args = std::make_shared<TrackArgs>();
   app->add_option("video", args->video, "Input video (anything FFmpeg decodes)")->required();
   app->add_option("-o,--output", args->output, "Tracks to write: .csv or .json")->required();
+  AddTrackerFlags(app, &args->options);
   app->add_option("--init", args->init,
-                  "points.json giving frame-0 pixel positions by name; missing names are fitted");
-  app->add_option("--passes", args->options.track.passes,
-                  "Passes with spring re-estimation (TR-98-20 §2.1)")->capture_default_str();
-  app->add_option("--overlay", args->overlay, "Also write the video with the mesh drawn (MP4)");
-  app->add_option("--cascades", args->options.init.cascade_dir,
-                  "Folder of OpenCV cascade XML files (default: the opencv-data install)");
+                  "mesh: points.json giving frame-0 pixel positions by name; missing names are fitted");
+  app->add_option("--overlay", args->overlay, "Also write the video with the points drawn (MP4)");
   return [args] {
     const std::string ext = std::filesystem::path(args->output).extension().string();
     if (ext != ".csv" && ext != ".json") Fail("{}: output must end in .csv or .json", args->output);
@@ -88,7 +86,7 @@ RunFunction Setup(CLI::App* app) {
   };
 }
 
-const CommandRegistrar kRegistrar({"track", "Track facial points in a video (spring mesh of SSD trackers)", Setup});
+const CommandRegistrar kRegistrar({"track", "Track facial points in a video (dlib landmarks, or TR-98-20's spring mesh)", Setup});
 
 }  // namespace
 }  // namespace vox::cli

@@ -1,4 +1,4 @@
-// `voxface train VIDEO... [--tracks FILE ...] -o MODEL [--states 24] [--estimator entropic|ml]
+// `voxface train VIDEO... [--tracks FILE ...] [--tracker dlib|mesh|hybrid] -o MODEL [--states 24] [--estimator entropic|ml]
 // [--remap hard|soft] [--pca-variance 0.98] [--seed S]`: TR-98-20 §2 learning (Figure 1) from
 // synchronised speech video to a model for `voxface animate` (docs/train-eval.md).
 #include <chrono>
@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "pipeline/train.h"
+#include "tracker_flags.h"
 
 namespace vox::cli {
 namespace {
@@ -65,6 +66,7 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--tracks", a->tracks,
                   "Tracks file per video, in order (OpenFace or points CSV; '-' = track it)");
   app->add_option("-o,--output", a->output, "Model file to write (.vxf)")->required();
+  AddTrackerFlags(app, &a->options.clips.track);
   app->add_option("--states", a->options.hmm.states, "Initial facial HMM states")->capture_default_str();
   app->add_option("--estimator", a->estimator, "entropic or ml (conventional Baum-Welch)")
       ->capture_default_str();

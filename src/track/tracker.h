@@ -1,0 +1,37 @@
+// The tracker backend seam: one interface from a video to Tracks, with the backends behind it:
+//   mesh    TR-98-20 §2.1's spring-coupled mesh of SSD trackers on 26 template points
+//   dlib    dlib's 68-point shape predictor, detection only when needed, RTS-smoothed
+//   hybrid  the spring mesh on the 68 points, pulled toward the dlib fits
+//   import  a tracks file from another tool (OpenFace 2.0 CSV, points CSV) for the video
+// A backend is built once and may track many videos (training loads its models once).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "track/track_video.h"
+#include "track/tracks.h"
+
+namespace vox::track {
+
+class Tracker {
+ public:
+  virtual ~Tracker() = default;
+  virtual const char* name() const = 0;
+  // Tracks every frame of the video; errors name it.
+  virtual Tracks Track(const std::string& video) const = 0;
+};
+
+// The backend names, in the order above.
+const std::vector<std::string>& TrackerNames();
+// Throws vox::Error listing the names when `options.tracker` is none of them.
+std::unique_ptr<Tracker> MakeTracker(const TrackVideoOptions& options);
+
+// The backends (tracker_*.cpp), for MakeTracker and for tests that want one directly.
+std::unique_ptr<Tracker> MakeMeshTracker(const TrackVideoOptions& options);
+std::unique_ptr<Tracker> MakeDlibTracker(const TrackVideoOptions& options);
+std::unique_ptr<Tracker> MakeHybridTracker(const TrackVideoOptions& options);
+std::unique_ptr<Tracker> MakeImportTracker(const TrackVideoOptions& options);
+
+}  // namespace vox::track

@@ -1,0 +1,31 @@
+// The `dlib` backend: FitLandmarks (detect rarely, follow the box) then LandmarkTracks (RTS).
+#include "core/error.h"
+#include "track/landmark_tracks.h"
+#include "track/tracker.h"
+
+namespace vox::track {
+
+namespace {
+
+class DlibBackend : public Tracker {
+ public:
+  explicit DlibBackend(TrackVideoOptions o) : o_(std::move(o)), model_(SharedLandmarkModel(o_.landmarks)) {}
+  const char* name() const override { return "dlib"; }
+  Tracks Track(const std::string& path) const override {
+    VideoFileSource src(path);
+    const RawLandmarks raw = FitLandmarks(src, *model_, o_.follow);
+    return LandmarkTracks(raw, o_.smoother, o_.smooth, path);
+  }
+
+ private:
+  TrackVideoOptions o_;
+  std::shared_ptr<const LandmarkModel> model_;
+};
+
+}  // namespace
+
+std::unique_ptr<Tracker> MakeDlibTracker(const TrackVideoOptions& options) {
+  return std::make_unique<DlibBackend>(options);
+}
+
+}  // namespace vox::track
