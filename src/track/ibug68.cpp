@@ -80,10 +80,11 @@ const std::vector<std::pair<int, int>>& Edges() {
 
 Group GroupOf(int k) {
   VOX_ASSERT(k >= 0 && k < kPoints);
+  const std::vector<int>& stable = StableIndices();
+  if (std::find(stable.begin(), stable.end(), k) != stable.end()) return kSkull;
   if (k <= 16) return kContour;
   if (k <= 26) return kBrows;
   if (k <= 35) return kNose;
-  if (k == kEyeLeftOuter || k == kEyeLeftInner || k == kEyeRightInner || k == kEyeRightOuter) return kEyeCorners;
   if (k <= 47) return kEyelids;
   if (k <= 59) return kOuterLips;
   return kInnerLips;

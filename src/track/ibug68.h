@@ -54,9 +54,10 @@ const std::vector<int>& StableIndices();
 // corners to the jaw) for overlays and for springs.
 const std::vector<std::pair<int, int>>& Edges();
 
-// Parts of the face, for per-part settings (the smoother's noise levels): contour, brows, nose,
-// eye corners (rigid with the skull), eyelids (blink), outer lips, inner lips.
-enum Group { kContour = 0, kBrows, kNose, kEyeCorners, kEyelids, kOuterLips, kInnerLips, kGroups };
+// Parts of the face, for per-part settings (the smoother's noise levels): contour, brows, the
+// skull-fixed registration points (StableIndices), the rest of the nose, eyelids (blink),
+// outer lips, inner lips.
+enum Group { kContour = 0, kBrows, kSkull, kNose, kEyelids, kOuterLips, kInnerLips, kGroups };
 Group GroupOf(int index);
 std::vector<int> Groups();  // GroupOf for every index
 

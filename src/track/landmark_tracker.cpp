@@ -20,6 +20,7 @@ void LandmarkTrackOptions::Validate() const {
   if (verify_interval < 1) Fail("dlib tracker: verify interval must be at least 1 frame");
   if (!(verify_iou > 0 && verify_iou < 1)) Fail("dlib tracker: verify IoU must be in (0, 1)");
   if (!(max_shape_residual > 0) || !(cut_threshold > 0)) Fail("dlib tracker: thresholds must be positive");
+  if (!(box_gain > 0 && box_gain <= 1)) Fail("dlib tracker: box gain must be in (0, 1]");
   if (threads < 1 || threads > 64) Fail("dlib tracker: threads {} not in [1, 64]", threads);
   if (chunk_frames < 25 || chunk_frames > 100000) Fail("dlib tracker: chunk of {} frames not in [25, 100000]", chunk_frames);
 }
@@ -194,7 +195,13 @@ class Follower {
     if (!(s.scale > 0) || !std::isfinite(s.scale) || !std::isfinite(s.tx) || !std::isfinite(s.ty)) return;
     const double aspect = ref_box_.height / ref_box_.width;
     const cv::Point2d centre = s.Apply({0.5, 0.5 * aspect});
-    box_ = cv::Rect2d(centre.x - 0.5 * s.scale, centre.y - 0.5 * s.scale * aspect, s.scale, s.scale * aspect);
+    const cv::Rect2d target(centre.x - 0.5 * s.scale, centre.y - 0.5 * s.scale * aspect, s.scale, s.scale * aspect);
+    // The fit depends on the box and the box on the fit: fed back at full gain, an ambiguous face
+    // (a wide-open mouth) makes the pair alternate between two fits frame after frame. The box
+    // moves only part way to where the fit puts it (o_.box_gain), which damps that loop.
+    const double g = o_.box_gain;
+    box_ = cv::Rect2d(box_.x + g * (target.x - box_.x), box_.y + g * (target.y - box_.y),
+                      box_.width + g * (target.width - box_.width), box_.height + g * (target.height - box_.height));
   }
 
   const LandmarkModel& model_;

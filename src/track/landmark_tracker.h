@@ -27,6 +27,11 @@ struct LandmarkTrackOptions {
   // the mouth by ~0.03 box widths RMS over the 68 points; a fit on a non-face or a face half
   // out of frame goes well beyond 0.1.
   double max_shape_residual = 0.1;
+  // How far the carried box moves each frame toward where the last fit puts it (1 = all the way).
+  // Full gain lets box and fit feed on each other's noise (on an ambiguous face they alternate
+  // between two fits); 0.3 lags a head moving 1 px/frame by ~2 px, which the predictor, trained
+  // on detector boxes ~10 % off, does not notice.
+  double box_gain = 0.3;
   // Mean absolute gray-level change over the face box (frame at 1/4 size) above which the
   // picture has cut (a join of two clips, a camera switch): detect again. Talking moves it by
   // ~2-5 levels at 25 fps.

@@ -97,10 +97,10 @@ Tracks LandmarkTracks(const RawLandmarks& raw, const SmootherOptions& options, b
   if (smooth) {
     PoseSeries pose = ToSeries(poses, centre, iod);
     Eigen::MatrixXd unused;
-    SmoothTracks({0, 1}, raw.found, raw.segment_start, iod, options, &pose.a, &pose.b, &unused);
+    SmoothTracks({0, 1}, {}, raw.found, raw.segment_start, iod, options, &pose.a, &pose.b, &unused);
     for (int t = 0; t < t_count; ++t) poses[t] = FromSeries(pose, t, centre, iod);
     const std::vector<SeriesModel> models =
-        SmoothTracks(ibug68::Groups(), raw.found, raw.segment_start, iod, options, &tr.rx, &tr.ry, &tr.conf);
+        SmoothTracks(ibug68::Groups(), {ibug68::kSkull}, raw.found, raw.segment_start, iod, options, &tr.rx, &tr.ry, &tr.conf);
     for (size_t g = 0; g < models.size(); ++g)
       LogDebug("track: {}: group {} noise s.d. {:.3f} px, acceleration s.d. {:.3f} px/frame²", video, g,
                std::sqrt(models[g].r), std::sqrt(models[g].q));

@@ -16,6 +16,7 @@ void SmootherOptions::Validate() const {
     if (!(v > 0)) Fail("smoother: measurement noise levels must be positive");
   for (double v : accel_sd_iod)
     if (!(v > 0)) Fail("smoother: acceleration noise levels must be positive");
+  if (!(rigid_accel_sd_iod > 0)) Fail("smoother: the rigid acceleration noise must be positive");
   if (robust_iterations < 0 || robust_iterations > 10) Fail("smoother: robust iterations not in [0, 10]");
   if (!(huber_k > 0) || !(confidence_k > 0)) Fail("smoother: huber_k and confidence_k must be positive");
 }
@@ -110,7 +111,8 @@ double SmoothColumn(const Column& c, const std::vector<Run>& runs, const SeriesM
 
 }  // namespace
 
-std::vector<SeriesModel> SmoothTracks(const std::vector<int>& groups, const std::vector<uint8_t>& found,
+std::vector<SeriesModel> SmoothTracks(const std::vector<int>& groups, const std::vector<int>& rigid,
+                                      const std::vector<uint8_t>& found,
                                       const std::vector<uint8_t>& segment_start, double iod,
                                       const SmootherOptions& o, Eigen::MatrixXd* x, Eigen::MatrixXd* y,
                                       Eigen::MatrixXd* confidence) {
@@ -135,8 +137,10 @@ std::vector<SeriesModel> SmoothTracks(const std::vector<int>& groups, const std:
     // inflate the measurement noise); later passes only refine the weights.
     if (it <= 1)
       for (int g = 0; g < g_count; ++g) {
+        const bool fixed = std::find(rigid.begin(), rigid.end(), g) != rigid.end();
+        auto accel = [&](size_t ia) { return (fixed ? o.rigid_accel_sd_iod : o.accel_sd_iod[ia]) * iod; };
         auto ll_of = [&](size_t im, size_t ia) {
-          const double sm = o.measurement_sd_iod[im] * iod, sa = o.accel_sd_iod[ia] * iod;
+          const double sm = o.measurement_sd_iod[im] * iod, sa = accel(ia);
           double ll = 0;
           for (int k = 0; k < k_count; ++k)
             if (groups[k] == g)
@@ -150,11 +154,11 @@ std::vector<SeriesModel> SmoothTracks(const std::vector<int>& groups, const std:
           for (size_t j = 0; j < o.measurement_sd_iod.size(); ++j)
             if (j != im)
               if (const double ll = ll_of(j, ia); ll > best) best = ll, im = j, moved = true;
-          for (size_t j = 0; j < o.accel_sd_iod.size(); ++j)
+          for (size_t j = 0; j < o.accel_sd_iod.size() && !fixed; ++j)
             if (j != ia)
               if (const double ll = ll_of(im, j); ll > best) best = ll, ia = j, moved = true;
         }
-        const double sm = o.measurement_sd_iod[im] * iod, sa = o.accel_sd_iod[ia] * iod;
+        const double sm = o.measurement_sd_iod[im] * iod, sa = accel(ia);
         models[g] = {sm * sm, sa * sa};
       }
     for (int k = 0; k < k_count; ++k)

@@ -28,6 +28,12 @@ struct SmootherOptions {
   // Candidate acceleration noise s.d. per frame², in IODs: from a point fixed to the skull, seen
   // in the head's frame (0.01 px) to lips opening at speech rate (8 px/frame² at 25 fps).
   std::vector<double> accel_sd_iod = {0.00015, 0.0003, 0.0006, 0.00125, 0.0025, 0.005, 0.01, 0.02, 0.04, 0.08, 0.16};
+  // Acceleration noise of a point fixed to the skull, seen in the head's frame (the registration
+  // points): fixed rather than learnt. Their head-fixed positions cannot move by definition, yet
+  // dlib's errors drift with the face's appearance and the likelihood reads that drift as
+  // acceleration (0.08 px/frame² on GRID, making the registered eye corners wander 0.06
+  // px/frame). 0.00015 IOD (0.01 px/frame²) is the grid's floor: a slow drift only.
+  double rigid_accel_sd_iod = 0.00015;
   // Huber re-weighting: fits further than huber_k measurement s.d. from the smoothed track get
   // weight (huber_k sd / residual)², and the track is smoothed again, this many times.
   int robust_iterations = 2;
@@ -50,11 +56,13 @@ double SmoothSeries(const double* z, const double* w, int frames, const SeriesMo
                     std::vector<double>* scratch);
 
 // Smooths T x K point tracks (x, y) in place. `groups` gives each point's group id (0..G-1):
-// one ML noise model per group. `found` marks frames with measurements, `segment_start` frames
+// one ML noise model per group; groups listed in `rigid` (ids) keep rigid_accel_sd_iod and learn
+// only their measurement noise. `found` marks frames with measurements, `segment_start` frames
 // the motion restarts at; each run of found frames is smoothed on its own and frames without a
 // fit hold the nearest smoothed position (extrapolating a velocity through a gap would drift). `iod` scales the candidate noise levels. `confidence` receives T x K
 // agreement confidences (0 on frames without a fit). Returns each group's chosen model.
-std::vector<SeriesModel> SmoothTracks(const std::vector<int>& groups, const std::vector<uint8_t>& found,
+std::vector<SeriesModel> SmoothTracks(const std::vector<int>& groups, const std::vector<int>& rigid,
+                                      const std::vector<uint8_t>& found,
                                       const std::vector<uint8_t>& segment_start, double iod,
                                       const SmootherOptions& options, Eigen::MatrixXd* x, Eigen::MatrixXd* y,
                                       Eigen::MatrixXd* confidence);

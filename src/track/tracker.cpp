@@ -5,6 +5,11 @@
 
 namespace vox::track {
 
+Tracks Tracker::Track(const std::string& video) const {
+  VideoFileSource source(video);
+  return Track(source);
+}
+
 const std::vector<std::string>& TrackerNames() {
   static const std::vector<std::string> names = {"mesh", "dlib", "hybrid", "import"};
   return names;

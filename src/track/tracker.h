@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "track/frame_source.h"
 #include "track/track_video.h"
 #include "track/tracks.h"
 
@@ -19,8 +20,11 @@ class Tracker {
  public:
   virtual ~Tracker() = default;
   virtual const char* name() const = 0;
-  // Tracks every frame of the video; errors name it.
-  virtual Tracks Track(const std::string& video) const = 0;
+  // Tracks every frame of the video; errors name it. By default: Track(VideoFileSource(video)).
+  virtual Tracks Track(const std::string& video) const;
+  // Tracks every frame of `frames` (from its start; it may be rewound). The import backend has
+  // no frames to track and throws vox::Error.
+  virtual Tracks Track(FrameSource& frames) const = 0;
 };
 
 // The backend names, in the order above.

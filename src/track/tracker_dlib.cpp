@@ -11,10 +11,10 @@ class DlibBackend : public Tracker {
  public:
   explicit DlibBackend(TrackVideoOptions o) : o_(std::move(o)), model_(SharedLandmarkModel(o_.landmarks)) {}
   const char* name() const override { return "dlib"; }
-  Tracks Track(const std::string& path) const override {
-    VideoFileSource src(path);
-    const RawLandmarks raw = FitLandmarks(src, *model_, o_.follow);
-    return LandmarkTracks(raw, o_.smoother, o_.smooth, path);
+  using Tracker::Track;
+  Tracks Track(FrameSource& frames) const override {
+    const RawLandmarks raw = FitLandmarks(frames, *model_, o_.follow);
+    return LandmarkTracks(raw, o_.smoother, o_.smooth, frames.name());
   }
 
  private:

@@ -17,8 +17,9 @@ class HybridBackend : public Tracker {
  public:
   explicit HybridBackend(TrackVideoOptions o) : o_(std::move(o)), model_(SharedLandmarkModel(o_.landmarks)) {}
   const char* name() const override { return "hybrid"; }
-  Tracks Track(const std::string& path) const override {
-    VideoFileSource src(path);
+  using Tracker::Track;
+  Tracks Track(FrameSource& src) const override {
+    const std::string& path = src.name();
     const RawLandmarks raw = FitLandmarks(src, *model_, o_.follow);
     const Tracks fits = LandmarkTracks(raw, o_.smoother, o_.hybrid.smoothed_prior, path);
     const int start = static_cast<int>(std::find(raw.found.begin(), raw.found.end(), 1) - raw.found.begin());

@@ -17,6 +17,9 @@ class ImportBackend : public Tracker {
     const double fps = video::OpenVideo(video)->info().fps.value();
     return WithContext("tracks " + file_.string(), [&] { return ReadTracksFile(file_, fps); });
   }
+  Tracks Track(FrameSource& frames) const override {
+    Fail("{}: the import tracker reads a tracks file for a video, not frames", frames.name());
+  }
 
  private:
   std::filesystem::path file_;

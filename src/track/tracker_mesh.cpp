@@ -8,7 +8,8 @@ namespace vox::track {
 
 namespace {
 
-StartPoints Initialise(VideoFileSource& src, const TrackVideoOptions& o) {
+StartPoints Initialise(FrameSource& src, const TrackVideoOptions& o) {
+  src.Rewind();
   cv::Mat gray;
   double time = 0;
   if (!src.Next(&gray, &time)) Fail("{}: video has no frames", src.name());
@@ -33,8 +34,9 @@ class MeshBackend : public Tracker {
  public:
   explicit MeshBackend(TrackVideoOptions o) : o_(std::move(o)) {}
   const char* name() const override { return "mesh"; }
-  Tracks Track(const std::string& path) const override {
-    VideoFileSource src(path);
+  using Tracker::Track;
+  Tracks Track(FrameSource& src) const override {
+    const std::string& path = src.name();
     const StartPoints init = Initialise(src, o_);
     if (init.frame > 0)
       LogInfo("track: {}: no face on frames 0-{}, starting at frame {}", path, init.frame - 1, init.frame);

@@ -33,9 +33,9 @@ using testutil::Shell;
 using testutil::HaveFfmpeg;
 
 // Expects the track CLI to fail with exit 1 and a message containing each of `parts`.
-void ExpectCliError(const fs::path& video, const std::vector<std::string>& parts) {
+void ExpectCliError(const fs::path& video, const std::vector<std::string>& parts, const std::string& flags = "") {
   const auto [rc, out] = Shell(std::string(VOX_CLI_PATH) + " track " + video.string() + " -o " +
-                             (Dir() / "out.csv").string());
+                             (Dir() / "out.csv").string() + flags);
   EXPECT_EQ(rc, 1) << out;
   EXPECT_NE(out.find("voxface: error:"), std::string::npos) << out;
   for (const auto& p : parts) EXPECT_NE(out.find(p), std::string::npos) << "'" << p << "' not in: " << out;
@@ -48,7 +48,7 @@ TEST(TrackBadInput, CorruptFileIsAnErrorNamingIt) {
   std::ofstream f(p, std::ios::binary);
   for (int i = 0; i < 20000; ++i) f.put(static_cast<char>(rng()));
   f.close();
-  EXPECT_THROW(TrackVideo(p.string(), {}), Error);
+  EXPECT_THROW(TrackVideo(p.string(), testing::DefaultOptions()), Error);
   ExpectCliError(p, {p.string()});
 }
 
@@ -82,13 +82,13 @@ TEST(TrackBadInput, ContainerWithoutFramesAndAudioOnlyFile) {
   const fs::path zero = Dir() / "zero.mp4", tone = Dir() / "tone.m4a";
   ASSERT_EQ(Shell("ffmpeg -y -loglevel error -f lavfi -i color=c=gray:s=160x120:r=25 -frames:v 0 " + zero.string()).first, 0);
   ASSERT_EQ(Shell("ffmpeg -y -loglevel error -f lavfi -i sine=f=440:d=1 " + tone.string()).first, 0);
-  EXPECT_THROW(TrackVideo(zero.string(), {}), Error);
-  EXPECT_THROW(TrackVideo(tone.string(), {}), Error);
+  EXPECT_THROW(TrackVideo(zero.string(), testing::DefaultOptions()), Error);
+  EXPECT_THROW(TrackVideo(tone.string(), testing::DefaultOptions()), Error);
   ExpectCliError(zero, {"zero.mp4"});
   ExpectCliError(tone, {"tone.m4a"});
 }
 
-TEST(TrackBadInput, NoFaceSuggestsInit) {
+TEST(TrackBadInput, NoFaceIsAnErrorNamingTheVideo) {
   const cv::Mat blank(288, 360, CV_8UC1, cv::Scalar(128));
   try {
     DetectFacePoints(blank, DefaultFaceTemplate(), {});
@@ -99,7 +99,9 @@ TEST(TrackBadInput, NoFaceSuggestsInit) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
   const fs::path blank_video = Dir() / "blank.mp4";
   ASSERT_EQ(Shell("ffmpeg -y -loglevel error -f lavfi -i color=c=gray:s=320x240:r=25 -t 0.4 -pix_fmt yuv420p " + blank_video.string()).first, 0);
-  ExpectCliError(blank_video, {"blank.mp4", "no face", "--init"});
+  ExpectCliError(blank_video, {"blank.mp4", "no face", "--init"}, " --tracker mesh");
+  // The landmark backend searches every frame itself: no --init to suggest.
+  ExpectCliError(blank_video, {"blank.mp4", "no face found in any of its 10 frames"});
 }
 
 TEST(TrackBadInput, MissingCascadeFolderSaysInstallOpencvData) {

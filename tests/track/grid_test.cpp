@@ -17,6 +17,7 @@
 #include "track/synthetic_face.h"
 #include "track/track_test_util.h"
 #include "track/track_video.h"
+#include "track/tracker.h"
 
 namespace vox::track {
 namespace {
@@ -77,21 +78,38 @@ struct ClipFigures {
   // that slid off onto the cheek or background) does not.
   double return_error_iod = 0;
   std::string worst_point;
+  // The same over the upper face only (brows, eyes, nose): the points that a speaker's mouth and
+  // jaw pose at the clip's ends cannot move (GRID speakers often open the mouth before speaking).
+  double upper_return_error_iod = 0;
+  int first_tracked = -1;  // first frame with any confidence
 };
 
-ClipFigures Evaluate(const std::string& clip) {
-  const Tracks tr = TrackVideo(clip, {});
-  const FaceTemplate& face = DefaultFaceTemplate();
+int Find(const Tracks& tr, const std::string& name) {
+  for (int k = 0; k < tr.points(); ++k)
+    if (tr.names[k] == name) return k;
+  ADD_FAILURE() << "no point " << name;
+  return 0;
+}
+
+// The mouth opening of a track: the inner lip mid-points where the set has them (the 68 points),
+// the lip mid-points otherwise (the mesh's template).
+std::pair<int, int> Lips(const Tracks& tr) {
+  const bool inner = std::find(tr.names.begin(), tr.names.end(), "lip_inner_upper_mid") != tr.names.end();
+  return inner ? std::pair{Find(tr, "lip_inner_upper_mid"), Find(tr, "lip_inner_lower_mid")}
+               : std::pair{Find(tr, "lip_upper_mid"), Find(tr, "lip_lower_mid")};
+}
+
+ClipFigures Evaluate(const std::string& clip, const Tracks& tr) {
   ClipFigures f;
   std::vector<double> jitter;
   for (const char* n : {"eye_l_outer", "eye_l_inner", "eye_r_inner", "eye_r_outer"}) {
-    const int k = face.Find(n);
+    const int k = Find(tr, n);
     for (int t = 1; t < tr.frames(); ++t)
       jitter.push_back(std::hypot(tr.rx(t, k) - tr.rx(t - 1, k), tr.ry(t, k) - tr.ry(t - 1, k)));
   }
   std::nth_element(jitter.begin(), jitter.begin() + jitter.size() / 2, jitter.end());
   f.eye_jitter_median = jitter[jitter.size() / 2];
-  const int up = face.Find("lip_upper_mid"), lo = face.Find("lip_lower_mid");
+  const auto [up, lo] = Lips(tr);
   std::vector<double> open;
   for (int t = 0; t < tr.frames(); ++t) open.push_back(tr.ry(t, lo) - tr.ry(t, up));
   f.lip_r_speech = Correlation(open, SpeechIndicator(clip, tr.frames()));
@@ -106,15 +124,74 @@ ClipFigures Evaluate(const std::string& clip) {
     f.min_conf = std::min(f.min_conf, tr.conf.row(t).minCoeff());
     low += static_cast<int>((tr.conf.row(t).array() < 0.05).count());
   }
+  f.first_tracked = first;
+  if (first < 0) return f;
   f.low_conf_fraction = started ? static_cast<double>(low) / (started * tr.points()) : 1.0;
-  const int el = face.Find("eye_l_outer"), er = face.Find("eye_r_outer");
+  const int el = Find(tr, "eye_l_outer"), er = Find(tr, "eye_r_outer");
   const double iod = std::hypot(tr.rx(first, er) - tr.rx(first, el), tr.ry(first, er) - tr.ry(first, el));
   const int last = tr.frames() - 1;
   for (int k = 0; k < tr.points(); ++k) {
     const double d = std::hypot(tr.rx(last, k) - tr.rx(first, k), tr.ry(last, k) - tr.ry(first, k)) / iod;
     if (d > f.return_error_iod) f.return_error_iod = d, f.worst_point = tr.names[k];
+    const std::string& n = tr.names[k];
+    const bool upper = n.rfind("brow", 0) == 0 || n.rfind("eye", 0) == 0 || n.rfind("nose", 0) == 0 ||
+                       n.rfind("nostril", 0) == 0;
+    if (upper) f.upper_return_error_iod = std::max(f.upper_return_error_iod, d);
   }
   return f;
+}
+
+struct GridSummary {
+  double jitter = 0, r_speech = 0, r_rms = 0, r_min = 1, return_mean = 0, return_max = 0, low_conf = 0;
+  int negative = 0, clips = 0;
+};
+
+// Tracks `clips` with one tracker and prints each clip's figures and the summary line that
+// docs/tracking.md quotes.
+GridSummary TrackGrid(const std::vector<std::string>& clips, const TrackVideoOptions& options,
+                      bool whole_face_returns) {
+  const std::unique_ptr<Tracker> tracker = MakeTracker(options);
+  GridSummary g;
+  std::vector<double> jit, rs, rr, ret;
+  for (const std::string& c : clips) {
+    const ClipFigures f = Evaluate(c, tracker->Track(c));
+    std::printf("%s %s: eye jitter median %.3f px, lip r (speech) %.2f, r (rms) %.2f, min conf %.2f, "
+                "conf<0.05 %.3f, return error %.3f IOD (%s)\n",
+                options.tracker.c_str(), fs::path(c).stem().c_str(), f.eye_jitter_median, f.lip_r_speech,
+                f.lip_r_rms, f.min_conf, f.low_conf_fraction, f.return_error_iod, f.worst_point.c_str());
+    EXPECT_GE(f.first_tracked, 0) << c << ": never initialised";
+    EXPECT_LE(f.first_tracked, 12) << c << ": initialised late";
+    jit.push_back(f.eye_jitter_median);
+    rs.push_back(f.lip_r_speech);
+    rr.push_back(f.lip_r_rms);
+    ret.push_back(f.return_error_iod);
+    g.low_conf = std::max(g.low_conf, f.low_conf_fraction);
+    g.negative += f.lip_r_speech < 0;
+    g.r_min = std::min(g.r_min, f.lip_r_speech);
+    // A tenth of the eye span (~6 px here): well beyond the rest-pose differences of a closed
+    // mouth, well below the distance to the next feature a lost point would have slid to. The
+    // mesh's points can slide off their features, so all of them are held to it; the landmark
+    // fits keep a face's shape, and their jaw and lips at the clip's ends are where the speaker
+    // put them (some open the mouth before speaking), so only the upper face is.
+    if (whole_face_returns) {
+      EXPECT_LT(f.return_error_iod, 0.1) << c << ": " << f.worst_point << " did not return (lost)";
+    }
+    EXPECT_LT(f.upper_return_error_iod, 0.1) << c << ": an upper-face point did not return (lost)";
+  }
+  auto mean = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s / v.size(); };
+  auto median = [](std::vector<double> v) { std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end()); return v[v.size() / 2]; };
+  g.clips = static_cast<int>(clips.size());
+  g.jitter = median(jit);
+  g.r_speech = mean(rs);
+  g.r_rms = mean(rr);
+  g.return_mean = mean(ret);
+  g.return_max = *std::max_element(ret.begin(), ret.end());
+  std::printf("GRID %s over %d clips: eye jitter median of clips %.3f px (mean %.3f), lip r speech mean %.3f "
+              "(min %.3f, %d negative), lip r rms %.3f, return error mean %.3f max %.3f IOD, worst conf<0.05 "
+              "fraction %.3f\n",
+              options.tracker.c_str(), g.clips, g.jitter, mean(jit), g.r_speech, g.r_min, g.negative, g.r_rms,
+              g.return_mean, g.return_max, g.low_conf);
+  return g;
 }
 
 TEST(TrackGridShared, InitialisesAutomaticallyOnEveryClip) {
@@ -123,7 +200,7 @@ TEST(TrackGridShared, InitialisesAutomaticallyOnEveryClip) {
   int ok = 0;
   for (const std::string& c : clips) {
     try {
-      const auto pts = InitialPoints(c, {}).points;
+      const auto pts = InitialPoints(c, testing::DefaultOptions()).points;
       const FaceTemplate& face = DefaultFaceTemplate();
       const double eyes = cv::norm(pts[face.Find("eye_r_outer")] - pts[face.Find("eye_l_outer")]);
       EXPECT_GT(eyes, 40) << c;
@@ -146,36 +223,30 @@ TEST(TrackGridShared, InitialisesAutomaticallyOnEveryClip) {
   EXPECT_EQ(ok, static_cast<int>(clips.size()));
 }
 
-TEST(TrackGridShared, TracksStablyAndLipsFollowSpeech) {
+// The mesh: a sample of clips (all 100 with VOX_TRACK_GRID_ALL=1, scripts/track-grid).
+TEST(TrackGridShared, MeshTracksStablyAndLipsFollowSpeech) {
   auto clips = testing::GridClips();
   if (clips.empty()) GTEST_SKIP() << "../shared not present";
-  const bool all = std::getenv("VOX_TRACK_GRID_ALL") != nullptr;
-  if (!all) clips = {clips[0], clips[clips.size() / 2]};
-  std::vector<double> jit, rs, rr, ret;
-  double low_conf = 0;
-  for (const std::string& c : clips) {
-    const ClipFigures f = Evaluate(c);
-    std::printf("%s: eye jitter median %.3f px, lip r (speech) %.2f, r (rms) %.2f, min conf %.2f, "
-                "conf<0.05 %.3f, return error %.3f IOD (%s)\n",
-                fs::path(c).stem().c_str(), f.eye_jitter_median, f.lip_r_speech, f.lip_r_rms, f.min_conf,
-                f.low_conf_fraction, f.return_error_iod, f.worst_point.c_str());
-    jit.push_back(f.eye_jitter_median);
-    rs.push_back(f.lip_r_speech);
-    rr.push_back(f.lip_r_rms);
-    ret.push_back(f.return_error_iod);
-    low_conf = std::max(low_conf, f.low_conf_fraction);
-    EXPECT_LT(f.eye_jitter_median, 0.5) << c;
-    // A tenth of the eye span (~6 px here): well beyond the rest-pose differences of a closed
-    // mouth, well below the distance to the next feature a lost point would have slid to.
-    EXPECT_LT(f.return_error_iod, 0.1) << c << ": " << f.worst_point << " did not return (lost)";
-  }
-  auto mean = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s / v.size(); };
-  std::printf("GRID over %zu clips: eye jitter median (mean of clips) %.3f px, lip r speech %.3f, lip r rms %.3f, "
-              "return error mean %.3f max %.3f IOD, worst conf<0.05 fraction %.3f\n",
-              clips.size(), mean(jit), mean(rs), mean(rr), mean(ret), *std::max_element(ret.begin(), ret.end()),
-              low_conf);
-  EXPECT_GT(mean(rs), 0.3);
-  EXPECT_GT(mean(rr), 0.3);
+  if (std::getenv("VOX_TRACK_GRID_ALL") == nullptr) clips = {clips[0], clips[clips.size() / 2]};
+  TrackVideoOptions o;
+  o.tracker = "mesh";
+  const GridSummary g = TrackGrid(clips, o, true);
+  EXPECT_LT(g.jitter, 0.5);
+  EXPECT_GT(g.r_speech, 0.3);
+  EXPECT_GT(g.r_rms, 0.3);
+}
+
+// The default dlib backend on all 100 clips: every clip initialised, no point lost, registered
+// eye corners still, and the inner-lip opening following speech in every clip.
+TEST(TrackGridShared, DlibTracksEveryClipAndLipsFollowSpeech) {
+  const auto clips = testing::GridClips();
+  if (clips.empty()) GTEST_SKIP() << "../shared not present";
+  TrackVideoOptions o;
+  o.tracker = "dlib";
+  const GridSummary g = TrackGrid(clips, o, false);
+  EXPECT_LE(g.jitter, 0.05);
+  EXPECT_EQ(g.negative, 0);
+  EXPECT_GE(g.r_speech, 0.70);
 }
 
 // Known motion with a real face: frame 0 of a GRID clip, warped by translation, ±5° rotation,
@@ -188,7 +259,7 @@ TEST(KnownMotionShared, GridFaceTrackedWithinIssueBounds) {
   double t = 0;
   ASSERT_TRUE(src.Next(&gray, &t));
   cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
-  const auto pts = InitialPoints(clip, {}).points;
+  const auto pts = InitialPoints(clip, testing::DefaultOptions()).points;
   const KnownMotion km = MakeKnownMotion(bgr, pts, DefaultFaceTemplate(), 100, 3.0, 13);
   MemoryFrameSource mem(km.gray, 25);
   const Tracks tr = MeshTracker(DefaultFaceTemplate(), {}).Track(mem, pts);

@@ -26,6 +26,11 @@ PointErrors Errors(const Tracks& tr, const std::vector<std::vector<cv::Point2d>>
   return e;
 }
 
+const TrackVideoOptions& DefaultOptions() {
+  static const TrackVideoOptions o;
+  return o;
+}
+
 std::string GridClip(const std::string& stem) {
   const std::filesystem::path p = std::filesystem::path(VOX_SHARED_DIR) / "data/grid-s1/video" / (stem + ".mpg");
   return std::filesystem::exists(p) ? p.string() : "";

@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "track/track_video.h"
 #include "track/tracks.h"
 
 namespace vox::track::testing {
@@ -19,6 +20,10 @@ struct PointErrors {
 // points (all points when `which` is empty).
 PointErrors Errors(const Tracks& tracks, const std::vector<std::vector<cv::Point2d>>& truth,
                    const std::vector<int>& which = {}, int first = 0, int last = -1);
+
+// The tracker options' defaults, as one object (a temporary TrackVideoOptions{} in a call trips
+// GCC 12's -Wmaybe-uninitialized on its strings).
+const TrackVideoOptions& DefaultOptions();
 
 // Path of a GRID s1 clip under VOX_SHARED_DIR, or "" when ../shared is absent.
 std::string GridClip(const std::string& stem);

@@ -1,0 +1,162 @@
+// Known lip parting on real faces (Shared): a frame of each of 13 GRID clips where the mouth is
+// part open, warped so that everything below the middle of the dark gap between the lips drops
+// by d = 2, 4, 6 px over a speech-like ramp, with sensor noise: the mouth's dark interior grows
+// by d, as when the jaw drops. The tracked mouth opening must change by d: the default dlib
+// backend within 15 % (the bound); the mesh's and the hybrid's figures are printed
+// (docs/tracking.md). A closed mouth cannot be opened this way: stretching the line between
+// closed lips makes a thicker lip, not an interior, and no tracker should read that as opening.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/log.h"
+#include "track/frame_source.h"
+#include "track/synthetic_face.h"
+#include "track/track_test_util.h"
+#include "track/track_video.h"
+#include "track/tracker.h"
+
+namespace vox::track {
+namespace {
+
+constexpr int kFrames = 30;
+// Opening profile: rest, a raised-cosine ramp over 4 frames (a syllable's opening takes ~3-5
+// frames at 25 fps), held, back down, rest.
+double Profile(int t) {
+  auto ramp = [](double u) { return 0.5 * (1 - std::cos(std::numbers::pi * std::clamp(u, 0.0, 1.0))); };
+  return t < 20 ? ramp((t - 8) / 4.0) : 1 - ramp((t - 20) / 4.0);
+}
+bool Held(int t) { return t >= 13 && t < 20; }
+bool Rest(int t) { return t < 7 || t >= 26; }
+
+// A part-open frame of `clip` and the line through its mouth's interior: among the frames whose
+// inner-lip gap (dlib's raw fits) is 2.5-4 px, the one with the darkest interior row across the
+// mouth's middle fifth, and that row as the line. Only the choice of frame and the search range
+// come from a tracker; the judged change is the warp's.
+struct Scene {
+  int frame = 0;
+  double darkest = 1e9;
+  cv::Mat gray;
+  MouthField field;
+};
+
+Scene OpenMouthScene(const std::string& clip) {
+  TrackVideoOptions o;
+  o.smooth = false;
+  const Tracks tr = MakeTracker(o)->Track(clip);
+  VideoFileSource video(clip);
+  Scene s;
+  double time = 0;
+  cv::Mat gray, blur;
+  for (int t = 0; video.Next(&gray, &time); ++t) {
+    const double gap = tr.y(t, 66) - tr.y(t, 62);
+    if (gap < 2.5 || gap > 4) continue;
+    const double left = tr.x(t, 60), right = tr.x(t, 64), centre = 0.5 * (left + right);
+    cv::GaussianBlur(gray, blur, {3, 3}, 0);
+    const int x0 = static_cast<int>(centre - 0.1 * (right - left));
+    const int w = std::max(2, static_cast<int>(0.2 * (right - left)));
+    for (int y = static_cast<int>(std::ceil(tr.y(t, 62))); y <= static_cast<int>(tr.y(t, 66)); ++y)
+      if (const double m = cv::mean(blur(cv::Rect(x0, y, w, 1)))[0]; m < s.darkest) {
+        s.darkest = m;
+        s.frame = t;
+        s.gray = gray.clone();
+        s.field.centre_x = centre;
+        s.field.sigma_x = 0.9 * (right - left);
+        s.field.lip_line_y = y;
+      }
+  }
+  EXPECT_FALSE(s.gray.empty()) << clip << ": no part-open frame";
+  // A sharp transition (0.5 px): the interior's edges, a pixel or more from the line, move by
+  // under 2 % and over 98 % of d.
+  s.field.edge = 0.5;
+  std::printf("lip parting scene %s: frame %d, darkest interior %.0f, line y %.0f\n", clip.c_str(), s.frame,
+              s.darkest, s.field.lip_line_y);
+  return s;
+}
+
+struct Parting {
+  double measured = 0, truth = 0;
+};
+
+// The opening change one backend reads on one clip for one d.
+Parting Measure(const Tracker& tracker, const cv::Mat& gray, const MouthField& field, double d, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> noise(0.f, 2.f);
+  std::vector<cv::Mat> frames;
+  for (int t = 0; t < kFrames; ++t) {
+    FaceWarp w;
+    w.mouth_open = d * Profile(t);
+    cv::Mat f = WarpImage(gray, w, field), ff;
+    f.convertTo(ff, CV_32F);
+    for (int y = 0; y < ff.rows; ++y)
+      for (int x = 0; x < ff.cols; ++x) ff.at<float>(y, x) += noise(rng);
+    ff.convertTo(f, CV_8U);
+    frames.push_back(f);
+  }
+  MemoryFrameSource src(frames, 25);
+  const Tracks tr = tracker.Track(src);
+  const bool inner = std::find(tr.names.begin(), tr.names.end(), "lip_inner_upper_mid") != tr.names.end();
+  const auto at = [&](const char* n) { return static_cast<int>(std::find(tr.names.begin(), tr.names.end(), n) - tr.names.begin()); };
+  const int up = at(inner ? "lip_inner_upper_mid" : "lip_upper_mid"), lo = at(inner ? "lip_inner_lower_mid" : "lip_lower_mid");
+  double open_held = 0, open_rest = 0, n_held = 0, n_rest = 0;
+  for (int t = 0; t < kFrames; ++t) {
+    const double o = tr.y(t, lo) - tr.y(t, up);  // no head motion here: image rows
+    if (Held(t)) open_held += o, ++n_held;
+    if (Rest(t)) open_rest += o, ++n_rest;
+  }
+  return {open_held / n_held - open_rest / n_rest, d};
+}
+
+TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
+  SetVerbosity(Verbosity::kQuiet);
+  // Every eighth clip of the sorted list: 13 speakers' sessions spread over the corpus.
+  const std::vector<std::string> all = testing::GridClips();
+  if (all.empty()) GTEST_SKIP() << "../shared not present";
+  std::vector<std::string> clips;
+  for (size_t i = 0; i < all.size(); i += 8) clips.push_back(all[i]);
+  std::vector<std::pair<std::string, std::unique_ptr<Tracker>>> trackers;
+  for (const char* name : {"dlib", "mesh", "hybrid"}) {
+    TrackVideoOptions o;
+    o.tracker = name;
+    o.track.passes = 1;  // 30 frames: the springs' statistics would come from the test itself
+    trackers.emplace_back(name, MakeTracker(o));
+  }
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (const std::string& clip : clips)
+    scenes.emplace_back(std::filesystem::path(clip).stem().string(), OpenMouthScene(clip));
+  for (const double d : {2.0, 4.0, 6.0}) {
+    for (auto& [name, tracker] : trackers) {
+      std::vector<double> ratios;
+      for (const auto& [stem, scene] : scenes) {
+        const Parting p = Measure(*tracker, scene.gray, scene.field, d, 17 + ratios.size());
+        std::printf("lip parting %.0f px, %s, %s: read %.2f px of %.2f (%.0f %%)\n", d, name.c_str(), stem.c_str(),
+                    p.measured, p.truth, 100 * p.measured / p.truth);
+        ratios.push_back(p.measured / p.truth);
+      }
+      double mean = 0;
+      for (double r : ratios) mean += r / ratios.size();
+      std::sort(ratios.begin(), ratios.end());
+      const double median = ratios[ratios.size() / 2];
+      const long within = std::count_if(ratios.begin(), ratios.end(), [](double r) { return std::abs(r - 1) <= 0.15; });
+      std::printf("lip parting %.0f px, %s: mean %.0f %%, median %.0f %% of the applied change; %ld of %zu clips "
+                  "within 15 %%\n", d, name.c_str(), 100 * mean, 100 * median, within, ratios.size());
+      if (name != "dlib") continue;
+      // The default backend: the median clip within 15 % at every size, and the mean too up to
+      // 4 px. At 6 px on top of a part-open mouth (a 9-10 px opening made by stretching one
+      // dark row), dlib snaps the inner lower lip back on a few of the 13 clips (docs/tracking.md).
+      EXPECT_NEAR(median, 1.0, 0.15) << d << " px";
+      if (d <= 4) {
+        EXPECT_NEAR(mean, 1.0, 0.15) << d << " px";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vox::track
