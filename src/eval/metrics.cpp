@@ -88,6 +88,14 @@ TrajectoryMetrics Finish(const Sums& s, double constant_sd) {
   m.mouth_r = PearsonR(Eigen::Map<const Eigen::VectorXd>(s.open_pred.data(), n),
                        Eigen::Map<const Eigen::VectorXd>(s.open_true.data(), n), constant_sd,
                        &m.mouth_r_defined);
+  // How much the mouth moves against how much it really moved: the s.d. of the predicted opening
+  // over the true one's (0 when the truth never moves).
+  auto sd = [](const std::vector<double>& v) {
+    const Eigen::Map<const Eigen::VectorXd> e(v.data(), static_cast<Eigen::Index>(v.size()));
+    return v.size() > 1 ? std::sqrt((e.array() - e.mean()).square().sum() / static_cast<double>(v.size())) : 0.0;
+  };
+  const double sd_true = sd(s.open_true);
+  m.mouth_sd_ratio = sd_true > constant_sd ? sd(s.open_pred) / sd_true : 0.0;
   m.iod_px = s.iod_frames / static_cast<double>(s.frames);
   m.frames = s.frames;
   return m;

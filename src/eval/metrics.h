@@ -39,6 +39,10 @@ struct TrajectoryMetrics {
   double vel_rmse_px = 0;      // the same on frame-to-frame velocities; 0 when no frame pair
   double mouth_r = 0;          // Pearson r of predicted vs true mouth opening
   bool mouth_r_defined = false;  // false when either opening is constant (then mouth_r = 0)
+  // S.d. of the predicted mouth opening over the true one's: below 1 the predicted mouth moves
+  // less than the real one (the paper's eq. 3 trades amplitude for smoothness); 0 when the true
+  // opening is constant.
+  double mouth_sd_ratio = 0;
   double iod_px = 0;             // the ground truth's mean inter-ocular distance
   long frames = 0;
 };

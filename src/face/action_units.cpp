@@ -25,7 +25,8 @@ struct Unit {
   std::vector<Move> moves;
 };
 
-// A pair "brow_%_inner" expands to brow_l_inner and brow_r_inner.
+// A pair "brow_%_inner" expands to brow_l_inner and brow_r_inner. Points a point set lacks (the
+// inner lips in the 26-point template) are skipped, so one table serves both point sets.
 std::vector<Move> Pair(const char* pattern, double out, double down) { return {{pattern, out, down}}; }
 
 // Magnitudes: one activation is a clearly visible but ordinary expression, ~0.1 IOD (a few
@@ -43,16 +44,21 @@ const std::vector<Unit>& Table() {
         {"AU2", cat({Pair("brow_%_outer", 0, -0.10), Pair("brow_%_mid", 0, -0.05)})},
         {"AU4", cat({Pair("brow_%_inner", -0.04, 0.06), Pair("brow_%_mid", -0.02, 0.05),
                      Pair("brow_%_outer", 0, 0.03)})},
-        {"AU10", cat({{{"lip_upper_mid", 0, -0.08}, {"nose_tip", 0, -0.01}},
+        {"AU10", cat({{{"lip_upper_mid", 0, -0.08}, {"lip_inner_upper_mid", 0, -0.07}, {"nose_tip", 0, -0.01}},
                       Pair("mouth_%", 0, -0.03)})},
-        {"AU12", cat({Pair("mouth_%", 0.07, -0.05)})},
-        {"AU15", cat({Pair("mouth_%", -0.01, 0.08)})},
-        {"AU18", cat({Pair("mouth_%", -0.08, 0), {{"lip_upper_mid", 0, 0.01}},
+        {"AU12", cat({Pair("mouth_%", 0.07, -0.05), Pair("lip_inner_%", 0.06, -0.04)})},
+        {"AU15", cat({Pair("mouth_%", -0.01, 0.08), Pair("lip_inner_%", -0.01, 0.06)})},
+        {"AU18", cat({Pair("mouth_%", -0.08, 0), Pair("lip_inner_%", -0.07, 0), {{"lip_upper_mid", 0, 0.01}},
                       {{"lip_lower_mid", 0, -0.01}}})},
-        {"AU20", cat({Pair("mouth_%", 0.08, 0.02)})},
-        {"AU25", cat({{{"lip_upper_mid", 0, -0.02}, {"lip_lower_mid", 0, 0.06}}})},
-        {"AU26", cat({{{"chin", 0, 0.10}, {"lip_lower_mid", 0, 0.08}}, Pair("mouth_%", 0, 0.03)})},
-        {"AU27", cat({{{"chin", 0, 0.14}, {"lip_lower_mid", 0, 0.12}, {"lip_upper_mid", 0, -0.02}},
+        {"AU20", cat({Pair("mouth_%", 0.08, 0.02), Pair("lip_inner_%", 0.07, 0.02)})},
+        // Lips part: the gap opens at the inner lips (62 / 66 of a 68-point set) more than the outer
+        // mid-points move, since the lips also roll apart.
+        {"AU25", cat({{{"lip_upper_mid", 0, -0.02}, {"lip_lower_mid", 0, 0.06}, {"lip_inner_upper_mid", 0, -0.03},
+                       {"lip_inner_lower_mid", 0, 0.08}}})},
+        {"AU26", cat({{{"chin", 0, 0.10}, {"lip_lower_mid", 0, 0.08}, {"lip_inner_lower_mid", 0, 0.08}},
+                      Pair("mouth_%", 0, 0.03)})},
+        {"AU27", cat({{{"chin", 0, 0.14}, {"lip_lower_mid", 0, 0.12}, {"lip_upper_mid", 0, -0.02},
+                       {"lip_inner_lower_mid", 0, 0.12}, {"lip_inner_upper_mid", 0, -0.02}},
                       Pair("mouth_%", -0.03, 0.05)})},
     };
   }();

@@ -81,7 +81,8 @@ double VocalEntropyRate(const hmm::GaussianHmm& vocal, const std::vector<ClipDat
 
 nlohmann::json MetricsJson(const eval::TrajectoryMetrics& t) {
   return {{"err", t.err},           {"rmse_px", t.rmse_px}, {"rmse_iod", t.rmse_iod},
-          {"vel_rmse_px", t.vel_rmse_px}, {"mouth_r", t.mouth_r}};
+          {"vel_rmse_px", t.vel_rmse_px}, {"mouth_r", t.mouth_r},
+          {"mouth_sd_ratio", t.mouth_sd_ratio}};
 }
 
 }  // namespace
@@ -205,12 +206,12 @@ nlohmann::json EvaluationReport::ToJson() const {
 
 std::string EvaluationReport::Table() const {
   // 25 characters: the longest row name, vocal_conventional_random.
-  std::string s = fmt::format("{:<25} {:>8} {:>9} {:>9} {:>12} {:>8}\n", "row", "err", "rmse_px",
-                              "rmse_iod", "vel_rmse_px", "mouth_r");
+  std::string s = fmt::format("{:<25} {:>8} {:>9} {:>9} {:>12} {:>8} {:>9}\n", "row", "err", "rmse_px",
+                              "rmse_iod", "vel_rmse_px", "mouth_r", "mouth_sd");
   for (const EvaluationRow& row : rows) {
     const eval::TrajectoryMetrics& t = row.metrics;
-    s += fmt::format("{:<25} {:>8.4f} {:>9.3f} {:>9.4f} {:>12.3f} {:>8.3f}\n", row.name, t.err, t.rmse_px,
-                     t.rmse_iod, t.vel_rmse_px, t.mouth_r);
+    s += fmt::format("{:<25} {:>8.4f} {:>9.3f} {:>9.4f} {:>12.3f} {:>8.3f} {:>9.3f}\n", row.name, t.err,
+                     t.rmse_px, t.rmse_iod, t.vel_rmse_px, t.mouth_r, t.mouth_sd_ratio);
   }
   s += fmt::format("entropy rate H(S|audio)/T: entropic {:.4f}", entropy_rate_entropic_bits);
   if (has_conventional)

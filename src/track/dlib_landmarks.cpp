@@ -55,6 +55,10 @@ dlib::shape_predictor LoadPredictor(const std::filesystem::path& path) {
 LandmarkModel::LandmarkModel(const LandmarkModelOptions& options) : options_(options), impl_(new Impl) {
   options_.Validate();
   const auto start = std::chrono::steady_clock::now();
+  std::error_code ec;
+  if (!std::filesystem::exists(options_.model, ec))  // before starting the detector's thread
+    Fail("{}: dlib's 68-point face landmark model not found (install Debian's libdlib-data: "
+         "apt-get install libdlib-data)", options_.model.string());
   if (options_.parallel_load) {
     auto detector = std::async(std::launch::async, [] { return dlib::get_frontal_face_detector(); });
     impl_->predictor = LoadPredictor(options_.model);

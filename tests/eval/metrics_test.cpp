@@ -83,12 +83,17 @@ TEST(Metrics, HandComputedVelocityAndMouthR) {
   EXPECT_DOUBLE_EQ(m.rmse_px, std::sqrt(4.0 / 12.0));       // one 2 px error in 12 points
   EXPECT_DOUBLE_EQ(m.vel_rmse_px, std::sqrt(8.0 / 8.0));    // +2 then -2 in 8 point-velocities
   EXPECT_NEAR(m.mouth_r, 1.0, 1e-12);                       // same shape, larger amplitude
+  // Openings 2, 6, 2 against 2, 4, 2: twice the swing about the mean.
+  EXPECT_NEAR(m.mouth_sd_ratio, 2.0, 1e-12);
 }
 
 TEST(Metrics, ConstantMouthIsFlaggedNotNan) {
   const TrajectoryMetrics m = EvaluateTrajectory(Face({3, 3, 3}), Face({2, 4, 3}), kNames);
   EXPECT_FALSE(m.mouth_r_defined);
   EXPECT_EQ(m.mouth_r, 0.0);
+  EXPECT_EQ(m.mouth_sd_ratio, 0.0) << "a still prediction moves 0 % of the truth";
+  EXPECT_EQ(EvaluateTrajectory(Face({2, 4, 3}), Face({3, 3, 3}), kNames).mouth_sd_ratio, 0.0)
+      << "a still truth: no ratio";
   bool defined = true;
   EXPECT_EQ(PearsonR(Eigen::VectorXd::Ones(1), Eigen::VectorXd::Ones(1), 0, &defined), 0.0);
   EXPECT_FALSE(defined);

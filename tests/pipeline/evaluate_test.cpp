@@ -16,6 +16,7 @@
 #include "model/voxface_model.h"
 #include "pipeline/evaluate.h"
 #include "pipeline/train.h"
+#include "track/ibug68.h"
 
 namespace vox::pipeline {
 namespace {
@@ -145,7 +146,7 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
 
   const nlohmann::json j = r.ToJson();
   for (const std::string& n : names)
-    for (const char* metric : {"err", "rmse_px", "rmse_iod", "vel_rmse_px", "mouth_r"})
+    for (const char* metric : {"err", "rmse_px", "rmse_iod", "vel_rmse_px", "mouth_r", "mouth_sd_ratio"})
       EXPECT_TRUE(j["rows"][n][metric].is_number()) << n << " " << metric;
   EXPECT_TRUE(j["entropy_rate_bits"]["entropic"].is_number());
   EXPECT_TRUE(j["entropy_rate_bits"]["conventional"].is_number());
@@ -234,13 +235,13 @@ TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
 TEST(Evaluate, MetricPointsFollowThePointSet) {
   const eval::MetricsOptions ours = MetricsFor({"eye_l_outer", "eye_r_outer", "lip_upper_mid", "lip_lower_mid"});
   EXPECT_EQ(ours.left_eye, "eye_l_outer");
-  std::vector<std::string> ibug;
-  for (int k = 0; k < 68; ++k) ibug.push_back("lm_" + std::to_string(k));
-  const eval::MetricsOptions of = MetricsFor(ibug);
-  EXPECT_EQ(of.left_eye, "lm_36");
-  EXPECT_EQ(of.right_eye, "lm_45");
-  EXPECT_EQ(of.upper_lip, "lm_51");
-  EXPECT_EQ(of.lower_lip, "lm_57");
+  EXPECT_EQ(ours.upper_lip, "lip_upper_mid");
+  // The 68-point set shares the eye corners' names and opens at its inner lips (62, 66).
+  const eval::MetricsOptions ibug = MetricsFor(track::ibug68::Names());
+  EXPECT_EQ(ibug.left_eye, "eye_l_outer");
+  EXPECT_EQ(ibug.right_eye, "eye_r_outer");
+  EXPECT_EQ(ibug.upper_lip, "lip_inner_upper_mid");
+  EXPECT_EQ(ibug.lower_lip, "lip_inner_lower_mid");
 }
 
 TEST(Evaluate, ReportJsonHasTheIssueLayout) {

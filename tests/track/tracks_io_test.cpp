@@ -100,7 +100,7 @@ TEST(TracksImport, OpenFaceCsvWithLeadingSpaces) {
   const Tracks tr = ReadOpenFaceCsv(p);
   ASSERT_EQ(tr.points(), 68);
   ASSERT_EQ(tr.frames(), 3);
-  EXPECT_EQ(tr.names[36], "lm_36");
+  EXPECT_EQ(tr.names[36], "eye_l_outer");
   EXPECT_DOUBLE_EQ(tr.x(1, 5), 107);
   EXPECT_DOUBLE_EQ(tr.y(2, 10), 55);
   EXPECT_DOUBLE_EQ(tr.conf(0, 0), 0.98);
@@ -144,6 +144,39 @@ TEST(TracksImport, PlainCsvErrorsNameTheLine) {
   }
   Write(p, "0,10,20,30\n");
   EXPECT_THROW(ReadPointsCsv(p), Error) << "odd number of coordinates";
+}
+
+TEST(TracksImport, ReadTracksFileTellsOpenFaceFromPlainCsv) {
+  const fs::path plain = TempPath("plain.csv");
+  std::ofstream(plain) << "frame,time,a_x,a_y,b_x,b_y\n0,0,1,2,3,4\n1,0.04,1.5,2,3,4.5\n";
+  const Tracks p = ReadTracksFile(plain, 25);
+  EXPECT_EQ(p.names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(p.frames(), 2);
+  EXPECT_DOUBLE_EQ(p.x(1, 0), 1.5);
+
+  const fs::path of = TempPath("openface.csv");
+  {
+    std::ofstream f(of);
+    f << "frame, face_id, timestamp, confidence, success";
+    for (int k = 0; k < 68; ++k) f << ", x_" << k;
+    for (int k = 0; k < 68; ++k) f << ", y_" << k;
+    f << "\n";
+    for (int t = 0; t < 3; ++t) {
+      f << t + 1 << ", 0, " << 0.04 * t << ", 0.98, 1";
+      for (int k = 0; k < 68; ++k) f << ", " << 100 + k + t;
+      for (int k = 0; k < 68; ++k) f << ", " << 200 + (k % 17) * 3;
+      f << "\n";
+    }
+  }
+  const Tracks o = ReadTracksFile(of, 25);
+  ASSERT_EQ(o.points(), 68);
+  EXPECT_EQ(o.names[36], "eye_l_outer");
+  EXPECT_EQ(o.names[62], "lip_inner_upper_mid");
+  EXPECT_EQ(o.frames(), 3);
+  EXPECT_NEAR(o.fps, 25, 1e-9);
+  EXPECT_DOUBLE_EQ(o.x(2, 5), 107);
+
+  EXPECT_THROW(ReadTracksFile(TempPath("missing.csv"), 25), Error);
 }
 
 }  // namespace
