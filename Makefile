@@ -20,16 +20,15 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
 
 # The main job: a sentence spoken by espeak-ng, animated with the embedded default model
-# (models/default.vxf, trained on GRID s1), as motion data and as a preview video with sound;
-# then the TR-98-20 Figure 4 experiment. The preview shows the motion three times as large
-# (--gain 3): GRID s1's tracked lips move about a pixel at 360x288, too little to see; the JSON
-# keeps the motion as learned.
+# (models/default.vxf, trained on GRID s1 with the dlib landmark tracker), as motion data and as
+# a preview video with sound (the motion as learnt, --gain 1); then the TR-98-20 Figure 4
+# experiment.
 DEMO_TEXT ?= Place blue at F two now. Set the green lamp by seven, please.
 demo: build
 	mkdir -p out
 	espeak-ng -v en -s 150 -w out/demo.wav "$(DEMO_TEXT)"
 	$(BUILD)/bin/voxface animate out/demo.wav -o out/demo.json
-	$(BUILD)/bin/voxface animate out/demo.wav --gain 3 -o out/demo.mp4
+	$(BUILD)/bin/voxface animate out/demo.wav -o out/demo.mp4
 	$(BUILD)/bin/voxface demo figure8 --out out/figure8
 	@echo "demo: wrote out/demo.json, out/demo.mp4, out/figure8/report.json and out/figure8/figure8.png"
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -9,7 +11,9 @@
 
 #include "core/error.h"
 #include "render/face_warp.h"
+#include "render/mouth_interior.h"
 #include "render/video_writer.h"
+#include "track/ibug68.h"
 
 namespace vox::pipeline {
 
@@ -30,6 +34,15 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const Animation& a,
     points[i] = cv::Point2f(static_cast<float>(model.reference_points(static_cast<Eigen::Index>(i), 0)),
                             static_cast<float>(model.reference_points(static_cast<Eigen::Index>(i), 1)));
   const render::FaceWarper warper(reference, points);
+  // A 68-point model knows its inner lip contour: the opened mouth gets an inside.
+  const bool inner_lips = track::ibug68::IsIbug68(model.face_space.point_names());
+  std::vector<cv::Point2f> ring;
+  auto inner_ring = [&](const std::vector<cv::Point2f>& pts) {
+    ring.assign(pts.begin() + track::ibug68::kInnerLeft, pts.begin() + track::ibug68::kInnerLeft + 8);
+    return std::span<const cv::Point2f>(ring);
+  };
+  std::optional<render::MouthInterior> mouth;
+  if (inner_lips) mouth.emplace(reference, inner_ring(points));
 
   render::VideoWriterOptions options;
   options.width = reference.cols;
@@ -56,6 +69,7 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const Animation& a,
       points[i] = cv::Point2f(static_cast<float>(a.points(t, static_cast<Eigen::Index>(2 * i))),
                               static_cast<float>(a.points(t, static_cast<Eigen::Index>(2 * i + 1))));
     warper.Warp(points, frame, patch, mask);
+    if (mouth) mouth->Draw(inner_ring(points), frame, patch);
     writer.WriteFrame(frame);
     // The audio of frame t's interval, so the muxer never buffers far ahead of the video.
     write_audio_until(static_cast<int64_t>(t + 1) * audio.sample_rate() * a.fps_den / a.fps_num);

@@ -73,7 +73,7 @@ LandmarkModel::LandmarkModel(const LandmarkModelOptions& options) : options_(opt
 
 LandmarkModel::~LandmarkModel() = default;
 
-std::vector<FaceBox> LandmarkModel::Detect(const cv::Mat& gray, const cv::Rect& roi_in) const {
+std::vector<FaceBox> LandmarkModel::Detect(const cv::Mat& gray, const cv::Rect& roi_in, bool upsample) const {
   VOX_ASSERT(gray.type() == CV_8UC1);
   const cv::Rect frame(0, 0, gray.cols, gray.rows);
   const cv::Rect roi = roi_in.area() > 0 ? (roi_in & frame) : frame;
@@ -84,7 +84,7 @@ std::vector<FaceBox> LandmarkModel::Detect(const cv::Mat& gray, const cv::Rect& 
   std::lock_guard<std::mutex> lock(impl_->detector_mutex);
   impl_->detector(dlib::cv_image<unsigned char>(view), found);
   int scale = 1;
-  if (found.empty() && options_.detector_upsample > 0) {
+  if (found.empty() && upsample && options_.detector_upsample > 0) {
     dlib::array2d<unsigned char> up;
     dlib::assign_image(up, dlib::cv_image<unsigned char>(view));
     for (int i = 0; i < options_.detector_upsample; ++i) dlib::pyramid_up(up);

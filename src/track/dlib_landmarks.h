@@ -44,8 +44,9 @@ class LandmarkModel {
   LandmarkModel& operator=(const LandmarkModel&) = delete;
 
   // Frontal faces in `gray` (8-bit, 1 channel), highest score first. `roi` (empty: the whole
-  // frame) restricts the search, for checking a tracked face cheaply. Thread-safe.
-  std::vector<FaceBox> Detect(const cv::Mat& gray, const cv::Rect& roi = {}) const;
+  // frame) restricts the search, for checking a tracked face cheaply; `upsample` false skips the
+  // small-face retry (4x the cost) when the caller knows the face is large. Thread-safe.
+  std::vector<FaceBox> Detect(const cv::Mat& gray, const cv::Rect& roi = {}, bool upsample = true) const;
   // The 68 iBUG points (track/ibug68.h) for the face in `box`, sub-pixel. Thread-safe.
   void Fit(const cv::Mat& gray, const cv::Rect2d& box, std::vector<cv::Point2d>* points) const;
 

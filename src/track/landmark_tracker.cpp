@@ -130,7 +130,10 @@ class Follower {
   bool DetectFull(const cv::Mat& gray) {
     ++out_->detector_runs;
     const auto t0 = Clock::now();
-    const std::vector<FaceBox> found = model_.Detect(gray);
+    // Once the face has been seen a quarter above the detector's 80 px window, frames without a
+    // face skip the upsampled retry for faces under it (4x the cost of a detection): a face
+    // does not shrink by a fifth between losing and finding it again.
+    const std::vector<FaceBox> found = model_.Detect(gray, {}, !(face_width_ >= 100));
     out_->detect_seconds += Since(t0);
     const FaceBox* best = Nearest(found);
     if (!best) {
@@ -138,6 +141,7 @@ class Follower {
       return false;
     }
     Reset(best->box);
+    face_width_ = best->box.width;
     return true;
   }
 
@@ -213,6 +217,7 @@ class Follower {
   cv::Mat prev_small_;
   int since_check_ = 0;
   bool chunk_start_ = false;
+  double face_width_ = 0;  // the last detection's box width, pixels
 };
 
 
