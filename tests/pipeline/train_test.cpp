@@ -201,6 +201,10 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
   o.hmm.z.anneal_iterations = 3;
   o.remap.mode = synth::RemapMode::kSoft;
   o.pca.variance_fraction = 0.9;
+  o.clips.track.tracker = "hybrid";
+  o.clips.track.smooth = false;
+  o.clips.track.landmarks.subpixel = 8;
+  o.clips.track.hybrid.prior_sd_iod = 0.02;
   TrainedModel t;
   t.report.history.push_back({});
   std::vector<ClipData> clips = {SyntheticClip(5, 1), SyntheticClip(6, 2)};
@@ -213,6 +217,14 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
   EXPECT_EQ(back.hmm.z.anneal_iterations, 3);
   EXPECT_EQ(back.remap.mode, synth::RemapMode::kSoft);
   EXPECT_DOUBLE_EQ(back.pca.variance_fraction, 0.9);
+  EXPECT_EQ(back.clips.track.tracker, "hybrid");
+  EXPECT_FALSE(back.clips.track.smooth);
+  EXPECT_EQ(back.clips.track.landmarks.subpixel, 8);
+  EXPECT_DOUBLE_EQ(back.clips.track.hybrid.prior_sd_iod, 0.02);
+  // A model from before the tracker choice was tracked by the mesh.
+  nlohmann::json old = p;
+  old["options"].erase("tracker");
+  EXPECT_EQ(OptionsFromProvenance(old).clips.track.tracker, "mesh");
   const std::vector<ClipInput> inputs = ClipsFromProvenance(p);
   ASSERT_EQ(inputs.size(), 2u);
   EXPECT_EQ(inputs[0].video, "synthetic1");

@@ -104,6 +104,41 @@ TEST(TrackBadInput, NoFaceIsAnErrorNamingTheVideo) {
   ExpectCliError(blank_video, {"blank.mp4", "no face found in any of its 10 frames"});
 }
 
+TEST(TrackBadInput, UnknownTrackerIsRefusedBeforeAnyWork) {
+  const auto [rc, out] = Shell(std::string(VOX_CLI_PATH) + " track no_such.mp4 --tracker bogus -o " +
+                               (Dir() / "never.csv").string());
+  EXPECT_NE(rc, 0) << out;
+  EXPECT_NE(out.find("bogus"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(Dir() / "never.csv"));
+  TrackVideoOptions o;
+  o.tracker = "bogus";
+  try {
+    o.Validate();
+    FAIL() << "accepted tracker 'bogus'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh, dlib, hybrid or import"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TrackCliShared, EveryBackendWritesItsPointSet) {
+  const std::string clip = testing::GridClip("bbaf2n");
+  if (clip.empty()) GTEST_SKIP() << "../shared not present";
+  for (const auto& [tracker, points] : {std::pair{"mesh", 26}, {"dlib", 68}, {"hybrid", 68}}) {
+    const fs::path out = Dir() / (std::string(tracker) + ".csv");
+    const auto [rc, log] = Shell(std::string(VOX_CLI_PATH) + " -q track " + clip + " --tracker " + tracker +
+                                 " --passes 1 -o " + out.string());
+    ASSERT_EQ(rc, 0) << log;
+    std::ifstream in(out);
+    std::string header;
+    std::getline(in, header);
+    // frame, time, then x, y, rx, ry, conf per point.
+    EXPECT_EQ(std::count(header.begin(), header.end(), ','), 1 + 5 * points) << tracker << ": " << header;
+    int rows = 0;
+    for (std::string line; std::getline(in, line);) ++rows;
+    EXPECT_EQ(rows, 75) << tracker;
+  }
+}
+
 TEST(TrackBadInput, MissingCascadeFolderSaysInstallOpencvData) {
   InitOptions o;
   o.cascade_dir = (Dir() / "no_cascades").string();
