@@ -11,6 +11,7 @@
 #include "hmm/hmm_diagnostics.h"
 #include "hmm/markov_diagnostics.h"
 #include "hmm/viterbi.h"
+#include "pipeline/discriminative_vocal.h"
 #include "pipeline/train.h"
 #include "synth/vocal_hmm.h"
 #include "track/ibug68.h"
@@ -126,6 +127,12 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
   for (const Eigen::MatrixXd& t : truth) predicted.push_back(au.Reconstruct(au.Fit(t)));
   add_row("action_units", predicted);
 
+  // The yardstick of doing nothing: the rest face on every frame (err 1 by eq. 4's definition;
+  // its vel_rmse_px is the truth's own frame-to-frame motion, tracker jitter included).
+  predicted.clear();
+  for (const Eigen::MatrixXd& t : truth) predicted.push_back(rest.replicate(t.rows(), 1));
+  add_row("rest_face", predicted);
+
   r.entropy_rate_entropic_bits = VocalEntropyRate(m.vocal, test);
   const hmm::MarkovDiagnostics markov = hmm::DiagnoseMarkovChain(m.facial.transition);
   r.perplexity = markov.perplexity;
@@ -156,6 +163,21 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
     predicted.clear();
     for (const ClipData& c : test) predicted.push_back(m.face_space.ToPoints(ridge.Predict(c.features)));
     add_row("ridge", predicted);
+
+    // The voice-driven path with the ridge's audio context in its emissions (what the HMM would
+    // need to beat the ridge: discriminative_vocal.h), decoded and synthesised like `vocal`.
+    LogInfo("eval: fitting the discriminative emissions on {} clips", train.size());
+    const DiscriminativeVocal disc = DiscriminativeVocal::Fit(m, train, options.ridge);
+    r.discriminative_context = disc.regression().context();
+    r.discriminative_lambda = disc.regression().lambda();
+    const Animator animator(m, options.animate);
+    AnimateScratch scratch;
+    predicted.clear();
+    for (const ClipData& c : test) {
+      scratch.log_b = disc.LogLikelihoods(c.features);
+      predicted.push_back(animator.Decode(scratch).points);
+    }
+    add_row("vocal_discriminative", predicted);
   }
   return r;
 }
@@ -200,6 +222,7 @@ nlohmann::json EvaluationReport::ToJson() const {
     j["perplexity_conventional_random"] = perplexity_conventional_random;
     j["states_conventional_random"] = states_conventional_random;
     j["ridge"] = {{"context", ridge_context}, {"lambda", ridge_lambda}};
+    j["discriminative"] = {{"context", discriminative_context}, {"lambda", discriminative_lambda}};
   }
   return j;
 }

@@ -5,6 +5,7 @@
 //   vocal               the animate pipeline from the clip's audio ("the vocal track")
 //   action_units        least-squares action-unit coding of the true motion, reconstructed
 //                       ("a minimum squared error coding ... via action unit activations")
+//   rest_face           the model's mean face on every frame: what doing nothing scores
 //   vocal_conventional  the vocal pipeline with an ML-trained (conventional Baum-Welch) facial
 //                       HMM from the same start, clips, face space and remap (§3.1's comparison,
 //                       "conventionally trained from the same initialization")
@@ -14,6 +15,9 @@
 //                       textbook conventional HMM, the likelier kind behind §3's 1.03 bits
 //   ridge               frame-wise ridge regression, audio features with +-k frames of context
 //                       -> PCA face vector, tuned by leave-clips-out CV on the training clips
+//   vocal_discriminative  the vocal path with ridge-regressed state posteriors (±k frames of
+//                       audio) as its emissions in place of the audio Gaussians
+//                       (pipeline/discriminative_vocal.h): decoding with the ridge's context
 // The three baselines are trained here from the training clips the model's provenance lists
 // (re-tracked with the recorded options), so the model file carries only the model itself.
 #pragma once
@@ -73,6 +77,8 @@ struct EvaluationReport {
   int states = 0, states_conventional = 0, states_conventional_random = 0;
   int ridge_context = 0;
   double ridge_lambda = 0;
+  int discriminative_context = 0;  // the vocal_discriminative row's CV choice
+  double discriminative_lambda = 0;
 
   // {"rows": {ROW: {METRIC: value}},
   //  "entropy_rate_bits": {"entropic", "conventional", "conventional_random"},

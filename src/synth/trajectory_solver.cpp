@@ -92,6 +92,8 @@ class SoftSystem final : public BlockTridiagonalSystem {
 
 void TrajectoryOptions::Validate() const {
   if (!std::isfinite(ridge) || ridge < 0) Fail("trajectory: ridge must be >= 0, got {}", ridge);
+  if (!(velocity_weight > 0) || !(velocity_weight <= 1e3))
+    Fail("trajectory: velocity weight must be in (0, 1000], got {}", velocity_weight);
 }
 
 TrajectorySynthesizer::TrajectorySynthesizer(const std::vector<PosVelGaussian>& states,
@@ -118,6 +120,14 @@ TrajectorySynthesizer::TrajectorySynthesizer(const std::vector<PosVelGaussian>& 
     const MatrixXd k = 0.5 * (g.covariance + g.covariance.transpose());
     // P = K⁻¹ (+ εI), h = P μ (TR-98-20 eq. 3; algorithms.md §3.1).
     MatrixXd p = SpdInverse(k, id, "covariance");
+    // Velocity weight w: the velocity block of the precision times w and the cross blocks times
+    // √w, i.e. the state's velocity s.d. divided by √w (w = 1: eq. 3 as written).
+    if (options_.velocity_weight != 1) {
+      const double r = std::sqrt(options_.velocity_weight);
+      p.topRightCorner(d, d) *= r;
+      p.bottomLeftCorner(d, d) *= r;
+      p.bottomRightCorner(d, d) *= options_.velocity_weight;
+    }
     p.diagonal().array() += options_.ridge;
     const VectorXd h = p * g.mean;
     StateBlocks b;

@@ -25,6 +25,11 @@ struct TrajectoryOptions {
   // eq. 3 exactly: trained covariances are PD, so the system is SPD; raise it only when some
   // covariance is near-singular and A ill-conditioned (algorithms.md §3.3).
   double ridge = 0.0;
+  // How strongly each frame's velocity is held to its state's velocity Gaussian, against its
+  // position to the position Gaussian: the state's velocity s.d. is divided by √w. 1 solves eq. 3
+  // as written; above 1 trades the position fit for smoother, more damped motion (docs/train-eval.md
+  // measures it against the held-out clips' velocity error).
+  double velocity_weight = 1.0;
   void Validate() const;
 };
 

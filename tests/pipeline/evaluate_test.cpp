@@ -120,19 +120,23 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
   eo.ridge.contexts = {0, 2};
   eo.ridge.folds = 2;
   const EvaluationReport r = EvaluateModel(loaded, c->test, c->train, eo);
-  ASSERT_EQ(r.rows.size(), 6u);
-  const std::vector<std::string> names = {"state_sequence", "vocal", "action_units",
-                                          "vocal_conventional", "vocal_conventional_random", "ridge"};
+  ASSERT_EQ(r.rows.size(), 8u);
+  const std::vector<std::string> names = {"state_sequence", "vocal",     "action_units",
+                                          "rest_face",      "vocal_conventional", "vocal_conventional_random",
+                                          "ridge",          "vocal_discriminative"};
   for (size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(r.rows[i].name, names[i]);
     EXPECT_TRUE(Finite(r.rows[i].metrics)) << names[i];
     EXPECT_GT(r.rows[i].metrics.err, 0) << names[i];
+    EXPECT_GE(r.rows[i].metrics.mouth_sd_ratio, 0) << names[i];
     EXPECT_EQ(r.rows[i].metrics.frames, 75) << names[i];
   }
   // Reconstructing the true motion through its own state sequence beats not modelling it:
   // both are compared with the same truth, and a 6-state HMM of the face cannot be worse than
   // the rest face (Err of the mean face alone would be 1).
   EXPECT_LT(r.rows[0].metrics.err, 1.0);
+  EXPECT_DOUBLE_EQ(r.rows[3].metrics.err, 1.0) << "the rest face scores eq. 4's 1 by definition";
+  EXPECT_GT(r.rows[3].metrics.vel_rmse_px, 0) << "the truth moves";
   EXPECT_TRUE(std::isfinite(r.entropy_rate_entropic_bits));
   EXPECT_TRUE(std::isfinite(r.entropy_rate_conventional_bits));
   EXPECT_TRUE(std::isfinite(r.entropy_rate_conventional_random_bits));
@@ -142,7 +146,7 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
   EXPECT_EQ(r.states_conventional, 6);  // ML training never trims
   EXPECT_EQ(r.states_conventional_random, 6);
   // A different start gives a different model: the two conventional rows are not one row twice.
-  EXPECT_NE(r.rows[3].metrics.err, r.rows[4].metrics.err);
+  EXPECT_NE(r.rows[4].metrics.err, r.rows[5].metrics.err);
 
   const nlohmann::json j = r.ToJson();
   for (const std::string& n : names)
@@ -210,8 +214,10 @@ TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
   EXPECT_NE(out2.find("state_sequence"), std::string::npos) << out2;
   std::ifstream in(report);
   const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["rows"].size(), 6u);
+  EXPECT_EQ(j["rows"].size(), 8u);
   EXPECT_TRUE(j["rows"].contains("vocal_conventional_random"));
+  EXPECT_TRUE(j["rows"].contains("vocal_discriminative"));
+  EXPECT_TRUE(j["discriminative"]["context"].is_number());
   for (const auto& [row, metrics] : j["rows"].items())
     for (const auto& [name, v] : metrics.items()) EXPECT_TRUE(v.is_number()) << row << " " << name;
   EXPECT_TRUE(j["entropy_rate_bits"]["conventional"].is_number());
@@ -226,7 +232,7 @@ TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
   ASSERT_EQ(rc3, 0) << out3;
   std::ifstream soft_in(soft_report);
   const nlohmann::json js = nlohmann::json::parse(soft_in);
-  EXPECT_EQ(js["rows"].size(), 3u);
+  EXPECT_EQ(js["rows"].size(), 4u) << "state_sequence, vocal, action_units, rest_face";
   EXPECT_DOUBLE_EQ(js["rows"]["state_sequence"]["err"].get<double>(),
                    j["rows"]["state_sequence"]["err"].get<double>());
   EXPECT_TRUE(js["rows"]["vocal"]["err"].is_number());

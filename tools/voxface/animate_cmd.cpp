@@ -22,6 +22,7 @@ namespace {
 struct AnimateArgs {
   std::string input, output, model;
   bool soft = false;
+  double velocity_weight = 1.0;
   double gain = 1.0;
 };
 
@@ -50,6 +51,7 @@ void RunAnimate(const AnimateArgs& args) {
   const model::VoxfaceModel model = model::LoadModel(model_path);
   pipeline::AnimateOptions options;
   options.soft = args.soft;
+  options.trajectory.velocity_weight = args.velocity_weight;
   options.gain = args.gain;
   const pipeline::Animator animator(model, options);
   const pipeline::Animation animation = [&] {
@@ -74,6 +76,9 @@ RunFunction Setup(CLI::App* app) {
                   "Model from voxface train (default: models/default.vxf of the source tree)");
   app->add_flag("--soft", args->soft,
                 "Posterior-weighted trajectory (Voice Puppetry) instead of the Viterbi path");
+  app->add_option("--velocity-weight", args->velocity_weight,
+                  "Hold each frame's velocity this much more to its state's (eq. 3's velocity term)")
+      ->capture_default_str();
   app->add_option("--gain", args->gain,
                   "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
       ->capture_default_str();

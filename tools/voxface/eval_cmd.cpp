@@ -1,4 +1,5 @@
-// `voxface eval --model MODEL VIDEO... [--report r.json] [--no-baselines] [--soft]`: TR-98-20 §3.1's
+// `voxface eval --model MODEL VIDEO... [--report r.json] [--no-baselines] [--soft]
+// [--velocity-weight W]`: TR-98-20 §3.1's
 // reconstruction table on held-out clips (state sequence, vocal, action units) with the
 // conventional-HMM and ridge baselines, as a table on stdout and optionally JSON
 // (docs/train-eval.md).
@@ -22,6 +23,7 @@ struct EvalArgs {
   std::string report;
   bool no_baselines = false;
   bool soft = false;
+  double velocity_weight = 1.0;
 };
 
 void RunEval(const EvalArgs& a) {
@@ -33,6 +35,7 @@ void RunEval(const EvalArgs& a) {
   options.metrics = pipeline::MetricsFor(model.face_space.point_names());
   options.baselines = !a.no_baselines;
   options.animate.soft = a.soft;  // the vocal rows synthesised as `voxface animate --soft` does
+  options.animate.trajectory.velocity_weight = a.velocity_weight;
   std::vector<pipeline::ClipInput> inputs;
   for (size_t i = 0; i < a.videos.size(); ++i)
     inputs.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
@@ -51,6 +54,8 @@ RunFunction Setup(CLI::App* app) {
                 "Skip vocal_conventional and ridge (they re-track the model's training clips)");
   app->add_flag("--soft", a->soft,
                 "Score the vocal rows with the posterior-weighted trajectory (animate --soft)");
+  app->add_option("--velocity-weight", a->velocity_weight,
+                  "Eq. 3's velocity term weighted by this (animate --velocity-weight)")->capture_default_str();
   return [a] { RunEval(*a); };
 }
 
