@@ -44,7 +44,8 @@ DiscriminativeVocal DiscriminativeVocal::Fit(const model::VoxfaceModel& m, const
 
 Eigen::MatrixXd DiscriminativeVocal::LogLikelihoods(const Eigen::MatrixXd& features) const {
   Eigen::MatrixXd p = ridge_.Predict(features).cwiseMax(kPosteriorFloor);
-  if (p.cols() != log_prior_.size()) Fail("discriminative vocal: {} outputs for {} states", p.cols(), log_prior_.size());
+  if (p.cols() != log_prior_.size())
+    Fail("discriminative vocal: {} outputs for {} states", p.cols(), log_prior_.size());
   for (Eigen::Index t = 0; t < p.rows(); ++t) p.row(t) /= p.row(t).sum();
   return p.array().log().matrix().rowwise() - log_prior_;
 }

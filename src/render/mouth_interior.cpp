@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -32,7 +31,8 @@ constexpr int kShift = 4;
 std::vector<cv::Point> Fixed(std::span<const cv::Point2f> ring) {
   std::vector<cv::Point> out;
   for (const cv::Point2f& p : ring)
-    out.emplace_back(static_cast<int>(std::lround(p.x * (1 << kShift))), static_cast<int>(std::lround(p.y * (1 << kShift))));
+    out.emplace_back(static_cast<int>(std::lround(p.x * (1 << kShift))),
+                     static_cast<int>(std::lround(p.y * (1 << kShift))));
   return out;
 }
 
@@ -42,7 +42,8 @@ MouthInterior::MouthInterior(const cv::Mat& reference, std::span<const cv::Point
                              const MouthInteriorOptions& o)
     : colour_(o.default_colour), opacity_(o.opacity) {
   o.Validate();
-  if (reference.empty() || reference.type() != CV_8UC3) Fail("mouth interior: the reference must be 8-bit BGR");
+  if (reference.empty() || reference.type() != CV_8UC3)
+    Fail("mouth interior: the reference must be 8-bit BGR");
   if (ring.size() < 3) Fail("mouth interior: the inner lip contour needs at least 3 points");
   for (const cv::Point2f& p : ring)
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) Fail("mouth interior: a contour point is not finite");
@@ -81,7 +82,7 @@ void MouthInterior::Draw(std::span<const cv::Point2f> ring, cv::Mat& frame, cv::
   if (extra <= 0) return;
   const double alpha = opacity_ * std::min(1.0, extra / 8.0);
   const std::vector<cv::Point> poly = Fixed(ring);
-  const cv::Rect box = cv::boundingRect(poly) ;
+  const cv::Rect box = cv::boundingRect(poly);
   const cv::Rect px(box.x >> kShift, box.y >> kShift, (box.width >> kShift) + 3, (box.height >> kShift) + 3);
   const cv::Rect roi = px & cv::Rect(0, 0, frame.cols, frame.rows);
   if (roi.empty()) return;

@@ -1,14 +1,14 @@
 // dlib detector and shape predictor: loading with clear errors, detection, sub-pixel fits.
 #include "track/dlib_landmarks.h"
 
+#include <dlib/image_processing.h>
+#include <dlib/image_processing/frontal_face_detector.h>
+#include <dlib/opencv/cv_image.h>
+
 #include <chrono>
 #include <fstream>
 #include <future>
 #include <mutex>
-
-#include <dlib/image_processing.h>
-#include <dlib/image_processing/frontal_face_detector.h>
-#include <dlib/opencv/cv_image.h>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -35,8 +35,10 @@ namespace {
 dlib::shape_predictor LoadPredictor(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    Fail("{}: dlib's 68-point face landmark model not found (install Debian's libdlib-data: "
-         "apt-get install libdlib-data)", path.string());
+    Fail(
+        "{}: dlib's 68-point face landmark model not found (install Debian's libdlib-data: "
+        "apt-get install libdlib-data)",
+        path.string());
   std::ifstream in(path, std::ios::binary);
   if (!in) Fail("{}: cannot open the landmark model", path.string());
   dlib::shape_predictor sp;
@@ -57,8 +59,10 @@ LandmarkModel::LandmarkModel(const LandmarkModelOptions& options) : options_(opt
   const auto start = std::chrono::steady_clock::now();
   std::error_code ec;
   if (!std::filesystem::exists(options_.model, ec))  // before starting the detector's thread
-    Fail("{}: dlib's 68-point face landmark model not found (install Debian's libdlib-data: "
-         "apt-get install libdlib-data)", options_.model.string());
+    Fail(
+        "{}: dlib's 68-point face landmark model not found (install Debian's libdlib-data: "
+        "apt-get install libdlib-data)",
+        options_.model.string());
   if (options_.parallel_load) {
     auto detector = std::async(std::launch::async, [] { return dlib::get_frontal_face_detector(); });
     impl_->predictor = LoadPredictor(options_.model);
@@ -93,10 +97,11 @@ std::vector<FaceBox> LandmarkModel::Detect(const cv::Mat& gray, const cv::Rect& 
   }
   for (const dlib::rect_detection& d : found) {
     const dlib::rectangle& r = d.rect;
-    out.push_back({cv::Rect2d(roi.x + static_cast<double>(r.left()) / scale,
-                              roi.y + static_cast<double>(r.top()) / scale,
-                              static_cast<double>(r.width()) / scale, static_cast<double>(r.height()) / scale),
-                   d.detection_confidence});
+    out.push_back(
+        {cv::Rect2d(roi.x + static_cast<double>(r.left()) / scale,
+                    roi.y + static_cast<double>(r.top()) / scale, static_cast<double>(r.width()) / scale,
+                    static_cast<double>(r.height()) / scale),
+         d.detection_confidence});
   }
   std::sort(out.begin(), out.end(), [](const FaceBox& a, const FaceBox& b) { return a.score > b.score; });
   return out;
@@ -108,7 +113,8 @@ void LandmarkModel::Fit(const cv::Mat& gray, const cv::Rect2d& box, std::vector<
   const SubpixelView view{&gray, f};
   // dlib boxes are inclusive integer rectangles; in the magnified image they are 1/F px exact.
   const dlib::rectangle rect(std::lround(box.x * f), std::lround(box.y * f),
-                             std::lround((box.x + box.width) * f) - 1, std::lround((box.y + box.height) * f) - 1);
+                             std::lround((box.x + box.width) * f) - 1,
+                             std::lround((box.y + box.height) * f) - 1);
   const dlib::full_object_detection shape = impl_->predictor(view, rect);
   points->resize(ibug68::kPoints);
   for (int k = 0; k < ibug68::kPoints; ++k)

@@ -7,9 +7,8 @@
 
 #include <filesystem>
 #include <memory>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace vox::track {
 
@@ -30,8 +29,8 @@ struct LandmarkModelOptions {
 };
 
 struct FaceBox {
-  cv::Rect2d box;      // pixels, the detector's box (what the predictor was trained with)
-  double score = 0;    // SVM margin; > 0 is a detection, larger is surer
+  cv::Rect2d box;    // pixels, the detector's box (what the predictor was trained with)
+  double score = 0;  // SVM margin; > 0 is a detection, larger is surer
 };
 
 class LandmarkModel {

@@ -11,32 +11,31 @@ const std::vector<std::string>& Names() {
   static const std::vector<std::string> names = {
       // 0-16: face contour, image-left ear -> chin -> image-right ear. 4 / 12 sit at the mouth's
       // height, where the template's jaw points are.
-      "contour_0", "contour_1", "contour_2", "contour_3", "jaw_l", "contour_5", "contour_6",
-      "contour_7", "chin", "contour_9", "contour_10", "contour_11", "jaw_r", "contour_13",
-      "contour_14", "contour_15", "contour_16",
+      "contour_0", "contour_1", "contour_2", "contour_3", "jaw_l", "contour_5", "contour_6", "contour_7",
+      "chin", "contour_9", "contour_10", "contour_11", "jaw_r", "contour_13", "contour_14", "contour_15",
+      "contour_16",
       // 17-26: brows, outer to inner on the left, inner to outer on the right.
-      "brow_l_outer", "brow_l_mid_outer", "brow_l_mid", "brow_l_mid_inner", "brow_l_inner",
-      "brow_r_inner", "brow_r_mid_inner", "brow_r_mid", "brow_r_mid_outer", "brow_r_outer",
+      "brow_l_outer", "brow_l_mid_outer", "brow_l_mid", "brow_l_mid_inner", "brow_l_inner", "brow_r_inner",
+      "brow_r_mid_inner", "brow_r_mid", "brow_r_mid_outer", "brow_r_outer",
       // 27-35: nose bridge top to tip, then the base left to right.
-      "nose_bridge_top", "nose_bridge_upper", "nose_bridge_lower", "nose_tip", "nose_base_l",
-      "nostril_l", "nose_base_mid", "nostril_r", "nose_base_r",
+      "nose_bridge_top", "nose_bridge_upper", "nose_bridge_lower", "nose_tip", "nose_base_l", "nostril_l",
+      "nose_base_mid", "nostril_r", "nose_base_r",
       // 36-47: eyes, clockwise on screen from the left eye's outer corner / right eye's inner one.
       "eye_l_outer", "eye_l_upper_outer", "eye_l_upper_inner", "eye_l_inner", "eye_l_lower_inner",
       "eye_l_lower_outer", "eye_r_inner", "eye_r_upper_inner", "eye_r_upper_outer", "eye_r_outer",
       "eye_r_lower_outer", "eye_r_lower_inner",
       // 48-59: outer lip contour clockwise from the left corner.
-      "mouth_l", "lip_upper_l_side", "lip_upper_l", "lip_upper_mid", "lip_upper_r",
-      "lip_upper_r_side", "mouth_r", "lip_lower_r_side", "lip_lower_r", "lip_lower_mid",
-      "lip_lower_l", "lip_lower_l_side",
+      "mouth_l", "lip_upper_l_side", "lip_upper_l", "lip_upper_mid", "lip_upper_r", "lip_upper_r_side",
+      "mouth_r", "lip_lower_r_side", "lip_lower_r", "lip_lower_mid", "lip_lower_l", "lip_lower_l_side",
       // 60-67: inner lip contour clockwise from the left inner corner.
-      "lip_inner_l", "lip_inner_upper_l", "lip_inner_upper_mid", "lip_inner_upper_r",
-      "lip_inner_r", "lip_inner_lower_r", "lip_inner_lower_mid", "lip_inner_lower_l"};
+      "lip_inner_l", "lip_inner_upper_l", "lip_inner_upper_mid", "lip_inner_upper_r", "lip_inner_r",
+      "lip_inner_lower_r", "lip_inner_lower_mid", "lip_inner_lower_l"};
   return names;
 }
 
 const std::vector<int>& StableIndices() {
-  static const std::vector<int> stable = {kEyeLeftOuter, kEyeLeftInner, kEyeRightInner, kEyeRightOuter,
-                                          kNoseTip, 32, 34};
+  static const std::vector<int> stable = {
+      kEyeLeftOuter, kEyeLeftInner, kEyeRightInner, kEyeRightOuter, kNoseTip, 32, 34};
   return stable;
 }
 
@@ -59,12 +58,12 @@ std::vector<std::pair<int, int>> MakeEdges() {
   Chain(48, 59, true, &e);   // outer lips
   Chain(60, 67, true, &e);   // inner lips
   const std::pair<int, int> links[] = {
-      {17, 36}, {19, 37}, {21, 39}, {21, 22}, {22, 42}, {24, 44}, {26, 45},  // brows - eyes
-      {39, 27}, {42, 27}, {39, 42}, {30, 33}, {31, 30}, {35, 30},            // eyes - nose
-      {0, 36}, {16, 45}, {2, 31}, {14, 35},                                  // contour - face
-      {31, 48}, {33, 51}, {35, 54}, {32, 50}, {34, 52},                      // nose - upper lip
+      {17, 36}, {19, 37}, {21, 39}, {21, 22}, {22, 42}, {24, 44}, {26, 45},            // brows - eyes
+      {39, 27}, {42, 27}, {39, 42}, {30, 33}, {31, 30}, {35, 30},                      // eyes - nose
+      {0, 36},  {16, 45}, {2, 31},  {14, 35},                                          // contour - face
+      {31, 48}, {33, 51}, {35, 54}, {32, 50}, {34, 52},                                // nose - upper lip
       {48, 60}, {54, 64}, {51, 62}, {57, 66}, {50, 61}, {52, 63}, {56, 65}, {58, 67},  // lips
-      {4, 48}, {12, 54}, {6, 59}, {10, 55}, {8, 57}};                        // jaw - mouth
+      {4, 48},  {12, 54}, {6, 59},  {10, 55}, {8, 57}};                                // jaw - mouth
   for (const auto& l : links) e.push_back(l);
   for (auto& [a, b] : e)
     if (a > b) std::swap(a, b);

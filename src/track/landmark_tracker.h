@@ -5,10 +5,9 @@
 // fitted in parallel.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "track/dlib_landmarks.h"
 #include "track/frame_source.h"
@@ -49,10 +48,10 @@ struct LandmarkTrackOptions {
 // What the fits found, per frame (0-based frames, glossary.h).
 struct RawLandmarks {
   std::vector<double> time_s;
-  Eigen::MatrixXd x, y;             // T x 68 raw fits (pixels); the last fit held where none
-  std::vector<uint8_t> found;       // 1 where the frame has a fit of its own
-  Eigen::VectorXd residual;         // T: shape residual (box widths; 0 where not found)
-  std::vector<uint8_t> detected;    // 1 where the detector placed this frame's box
+  Eigen::MatrixXd x, y;           // T x 68 raw fits (pixels); the last fit held where none
+  std::vector<uint8_t> found;     // 1 where the frame has a fit of its own
+  Eigen::VectorXd residual;       // T: shape residual (box widths; 0 where not found)
+  std::vector<uint8_t> detected;  // 1 where the detector placed this frame's box
   // 1 where the motion is not continuous with the frame before: the first fit, a fit after
   // frames without a face, a fit after a cut. Smoothing restarts there.
   std::vector<uint8_t> segment_start;
@@ -65,6 +64,7 @@ struct RawLandmarks {
 
 // Fits every frame of `source` (from its start). Never throws for a frame without a face
 // (found = 0); throws vox::Error when the source has no frames.
-RawLandmarks FitLandmarks(FrameSource& source, const LandmarkModel& model, const LandmarkTrackOptions& options);
+RawLandmarks FitLandmarks(FrameSource& source, const LandmarkModel& model,
+                          const LandmarkTrackOptions& options);
 
 }  // namespace vox::track

@@ -100,7 +100,8 @@ Tracks LandmarkTracks(const RawLandmarks& raw, const SmootherOptions& options, b
     SmoothTracks({0, 1}, {}, raw.found, raw.segment_start, iod, options, &pose.a, &pose.b, &unused);
     for (int t = 0; t < t_count; ++t) poses[t] = FromSeries(pose, t, centre, iod);
     const std::vector<SeriesModel> models =
-        SmoothTracks(ibug68::Groups(), {ibug68::kSkull}, raw.found, raw.segment_start, iod, options, &tr.rx, &tr.ry, &tr.conf);
+        SmoothTracks(ibug68::Groups(), {ibug68::kSkull}, raw.found, raw.segment_start, iod, options, &tr.rx,
+                     &tr.ry, &tr.conf);
     for (size_t g = 0; g < models.size(); ++g)
       LogDebug("track: {}: group {} noise s.d. {:.3f} px, acceleration s.d. {:.3f} px/frame²", video, g,
                std::sqrt(models[g].r), std::sqrt(models[g].q));
@@ -116,9 +117,10 @@ Tracks LandmarkTracks(const RawLandmarks& raw, const SmootherOptions& options, b
   const double smooth_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   LogDebug("track: {}: fits {:.2f} s, detection {:.2f} s, smoothing and registration {:.2f} s", video,
            raw.fit_seconds, raw.detect_seconds, smooth_s);
-  LogInfo("track: {}: {} frames ({} with a face), 68 points, {} detections, {} checks, {} cuts, "
-          "mean confidence {:.2f}", video, t_count, found, raw.detector_runs, raw.roi_checks, raw.cuts,
-          tr.conf.mean());
+  LogInfo(
+      "track: {}: {} frames ({} with a face), 68 points, {} detections, {} checks, {} cuts, "
+      "mean confidence {:.2f}",
+      video, t_count, found, raw.detector_runs, raw.roi_checks, raw.cuts, tr.conf.mean());
   return tr;
 }
 

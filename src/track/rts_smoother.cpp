@@ -105,7 +105,8 @@ struct Column {
 double SmoothColumn(const Column& c, const std::vector<Run>& runs, const SeriesModel& m,
                     std::vector<double>* scratch) {
   double ll = 0;
-  for (const Run& r : runs) ll += SmoothSeries(c.z + r.begin, c.w + r.begin, r.end - r.begin, m, c.out + r.begin, scratch);
+  for (const Run& r : runs)
+    ll += SmoothSeries(c.z + r.begin, c.w + r.begin, r.end - r.begin, m, c.out + r.begin, scratch);
   return ll;
 }
 

@@ -10,10 +10,9 @@
 // points are smoothed hard. Frames are 0-based (glossary.h); positions in pixels.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace vox::track {
 
@@ -24,10 +23,12 @@ struct SmootherOptions {
   // Candidate measurement noise s.d., in inter-ocular distances (outer eye corners): 0.001-0.03
   // (0.06-2 px for GRID's 65 px IOD) spans dlib's sub-pixel error (~0.17 px on known shifts) up
   // to a poor contour fit.
-  std::vector<double> measurement_sd_iod = {0.001, 0.0015, 0.002, 0.003, 0.005, 0.007, 0.01, 0.015, 0.02, 0.03};
+  std::vector<double> measurement_sd_iod = {0.001, 0.0015, 0.002, 0.003, 0.005,
+                                            0.007, 0.01,   0.015, 0.02,  0.03};
   // Candidate acceleration noise s.d. per frame², in IODs: from a point fixed to the skull, seen
   // in the head's frame (0.01 px) to lips opening at speech rate (8 px/frame² at 25 fps).
-  std::vector<double> accel_sd_iod = {0.00015, 0.0003, 0.0006, 0.00125, 0.0025, 0.005, 0.01, 0.02, 0.04, 0.08, 0.16};
+  std::vector<double> accel_sd_iod = {0.00015, 0.0003, 0.0006, 0.00125, 0.0025, 0.005,
+                                      0.01,    0.02,   0.04,   0.08,    0.16};
   // Acceleration noise of a point fixed to the skull, seen in the head's frame (the registration
   // points): fixed rather than learnt. Their head-fixed positions cannot move by definition, yet
   // dlib's errors drift with the face's appearance and the likelihood reads that drift as
@@ -59,8 +60,9 @@ double SmoothSeries(const double* z, const double* w, int frames, const SeriesMo
 // one ML noise model per group; groups listed in `rigid` (ids) keep rigid_accel_sd_iod and learn
 // only their measurement noise. `found` marks frames with measurements, `segment_start` frames
 // the motion restarts at; each run of found frames is smoothed on its own and frames without a
-// fit hold the nearest smoothed position (extrapolating a velocity through a gap would drift). `iod` scales the candidate noise levels. `confidence` receives T x K
-// agreement confidences (0 on frames without a fit). Returns each group's chosen model.
+// fit hold the nearest smoothed position (extrapolating a velocity through a gap would drift). `iod` scales
+// the candidate noise levels. `confidence` receives T x K agreement confidences (0 on frames without a fit).
+// Returns each group's chosen model.
 std::vector<SeriesModel> SmoothTracks(const std::vector<int>& groups, const std::vector<int>& rigid,
                                       const std::vector<uint8_t>& found,
                                       const std::vector<uint8_t>& segment_start, double iod,
