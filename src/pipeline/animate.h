@@ -32,9 +32,9 @@ struct AnimateOptions {
   synth::TrajectoryOptions trajectory;
   // Scale of the synthesised motion about the model's rest face (its mean face): 1 gives the
   // motion as learned. Above 1 exaggerates it, the "strength" slider of Audio2Face-style
-  // tools, for faces whose recorded motion is small against the rig that shows it (GRID s1's
-  // tracked lips move about a pixel at 360x288). Applied in the PCA space, so timing and
-  // states are untouched. In (0, 10]: past 10 a trained face turns into a caricature.
+  // tools, for faces whose recorded motion is small against the rig that shows it. Applied in
+  // the PCA space, so timing and states are untouched. In (0, 10]: past 10 a trained face
+  // turns into a caricature.
   double gain = 1.0;
   void Validate() const;
 };
