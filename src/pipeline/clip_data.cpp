@@ -14,7 +14,6 @@
 #include "track/registration.h"
 #include "track/ibug68.h"
 #include "track/tracker.h"
-#include "track/tracks_import.h"
 #include "video/video_reader.h"
 
 namespace vox::pipeline {
@@ -94,10 +93,15 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
     clip.fps_num = info.fps.num;
     clip.fps_den = info.fps.den;
 
-    track::Tracks tracks =
-        input.tracks.empty()
-            ? tracker->Track(input.video)
-            : WithContext("tracks " + input.tracks, [&] { return track::ReadTracksFile(input.tracks, info.fps.value()); });
+    // A tracks file goes through the import backend, so every clip comes from a Tracker.
+    std::unique_ptr<track::Tracker> importer;
+    if (!input.tracks.empty()) {
+      track::TrackVideoOptions io = options.track;
+      io.tracker = "import";
+      io.import_file = input.tracks;
+      importer = track::MakeTracker(io);
+    }
+    track::Tracks tracks = (importer ? *importer : *tracker).Track(input.video);
     if (tracks.frames() < 1) Fail("no tracked frames");
     clip.point_names = tracks.names;
     clip.mesh_edges = EdgesFor(tracks);
