@@ -15,25 +15,42 @@ void VideoFileSource::Rewind() {
   if (!(fps_ > 0)) Fail("{}: video stream has no frame rate", path_);
 }
 
-bool VideoFileSource::Next(cv::Mat* gray, double* time_s) {
+bool VideoFileSource::Next(cv::Mat* gray, cv::Mat* bgr, double* time_s) {
   if (!reader_->Next(&frame_)) return false;
   if (!frame_.gray.empty()) {
     frame_.gray.copyTo(*gray);
   } else {
     cv::cvtColor(frame_.bgr, *gray, cv::COLOR_BGR2GRAY);
   }
+  // Copied, not shared: a Mat the caller keeps would make the reader allocate a new frame.
+  if (bgr) frame_.bgr.copyTo(*bgr);
   *time_s = frame_.time_s;
   return true;
 }
 
-MemoryFrameSource::MemoryFrameSource(std::vector<cv::Mat> gray, double fps, std::string name)
-    : frames_(std::move(gray)), fps_(fps), name_(std::move(name)) {
-  for (const cv::Mat& m : frames_) VOX_ASSERT(m.type() == CV_8UC1);
+MemoryFrameSource::MemoryFrameSource(std::vector<cv::Mat> frames, double fps, std::string name)
+    : fps_(fps), name_(std::move(name)) {
+  const bool colour = !frames.empty() && frames[0].type() == CV_8UC3;
+  for (const cv::Mat& m : frames) VOX_ASSERT(m.type() == (colour ? CV_8UC3 : CV_8UC1));
+  if (!colour) {
+    gray_ = std::move(frames);
+    return;
+  }
+  bgr_ = std::move(frames);
+  gray_.resize(bgr_.size());
+  for (size_t i = 0; i < bgr_.size(); ++i) cv::cvtColor(bgr_[i], gray_[i], cv::COLOR_BGR2GRAY);
 }
 
-bool MemoryFrameSource::Next(cv::Mat* gray, double* time_s) {
-  if (next_ >= frames_.size()) return false;
-  *gray = frames_[next_];
+bool MemoryFrameSource::Next(cv::Mat* gray, cv::Mat* bgr, double* time_s) {
+  if (next_ >= gray_.size()) return false;
+  *gray = gray_[next_];
+  if (bgr) {
+    if (bgr_.empty()) {
+      bgr->release();
+    } else {
+      *bgr = bgr_[next_];
+    }
+  }
   *time_s = static_cast<double>(next_) / fps_;
   ++next_;
   return true;
