@@ -10,11 +10,11 @@
 
 namespace vox::track {
 
-void BuildPyramid(const cv::Mat& gray, int levels, Pyramid* pyr) {
-  VOX_ASSERT(gray.type() == CV_8UC1 && levels >= 1);
+void BuildPyramid(const cv::Mat& image, int levels, Pyramid* pyr) {
+  VOX_ASSERT((image.type() == CV_8UC1 || image.type() == CV_32FC1) && levels >= 1);
   pyr->levels.resize(levels);
   cv::Mat& base = pyr->levels[0];
-  gray.convertTo(base, CV_32F);
+  image.convertTo(base, CV_32F);
   cv::GaussianBlur(base, base, cv::Size(3, 3), 0, 0, cv::BORDER_REPLICATE);
   for (int l = 1; l < levels; ++l) cv::pyrDown(pyr->levels[l - 1], pyr->levels[l]);
 }

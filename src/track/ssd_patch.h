@@ -16,8 +16,9 @@ namespace vox::track {
 struct Pyramid {
   std::vector<cv::Mat> levels;
 };
-// Rebuilds `pyr` in place from an 8-bit gray frame; reuses its buffers between frames.
-void BuildPyramid(const cv::Mat& gray, int levels, Pyramid* pyr);
+// Rebuilds `pyr` in place from an 8-bit gray frame, or a one-channel float image on the same
+// 0-255 scale (the lip channel, lip_channel.h); reuses its buffers between frames.
+void BuildPyramid(const cv::Mat& image, int levels, Pyramid* pyr);
 
 // Template of one point at one pyramid level, mean-removed so that a brightness offset does
 // not move the tracker (the role of XVision's `target` column).
