@@ -139,8 +139,9 @@ KnownMotion MakeKnownMotion(const cv::Mat& bgr, const std::vector<cv::Point2d>& 
   cv::Point2d c(0, 0);
   for (const cv::Point2d& p : points) c += p;
   c /= static_cast<double>(points.size());
-  cv::Mat gray;
-  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  VOX_ASSERT(bgr.type() == CV_8UC3);
+  // Per-channel s.d. giving noise_sd in gray: 1 / sqrt(0.299² + 0.587² + 0.114²) = 1.496.
+  const double channel_sd = noise_sd / std::sqrt(0.299 * 0.299 + 0.587 * 0.587 + 0.114 * 0.114);
   std::mt19937_64 rng(seed);
   KnownMotion km;
   constexpr double kTwoPi = 2 * std::numbers::pi;
@@ -153,18 +154,21 @@ KnownMotion MakeKnownMotion(const cv::Mat& bgr, const std::vector<cv::Point2d>& 
     w.head.tx = c.x - rc.x + 8 * std::sin(kTwoPi * t / 50);
     w.head.ty = c.y - rc.y + 5 * std::sin(kTwoPi * t / 40);
     w.mouth_open = 3.5 * 0.5 * (1 - std::cos(kTwoPi * t / 25));
-    cv::Mat f = WarpImage(gray, w, field);
-    cv::Mat noise(f.size(), CV_32F);
-    std::normal_distribution<float> g(0.f, static_cast<float>(noise_sd));
+    cv::Mat f = WarpImage(bgr, w, field);
+    cv::Mat noise(f.size(), CV_32FC3);
+    std::normal_distribution<float> g(0.f, static_cast<float>(channel_sd));
     for (int y = 0; y < noise.rows; ++y)
-      for (int x = 0; x < noise.cols; ++x) noise.at<float>(y, x) = g(rng);
-    cv::Mat ff;
-    f.convertTo(ff, CV_32F);
+      for (int x = 0; x < noise.cols; ++x)
+        for (int c = 0; c < 3; ++c) noise.at<cv::Vec3f>(y, x)[c] = g(rng);
+    cv::Mat ff, gray;
+    f.convertTo(ff, CV_32FC3);
     ff += noise;
-    ff.convertTo(f, CV_8U);
+    ff.convertTo(f, CV_8UC3);
+    cv::cvtColor(f, gray, cv::COLOR_BGR2GRAY);
     std::vector<cv::Point2d> truth;
     for (const cv::Point2d& p : points) truth.push_back(WarpPoint(w, field, p));
-    km.gray.push_back(f);
+    km.bgr.push_back(f);
+    km.gray.push_back(gray);
     km.truth.push_back(std::move(truth));
     km.warps.push_back(w);
   }

@@ -45,8 +45,11 @@ cv::Mat WarpImage(const cv::Mat& src, const FaceWarp& warp, const MouthField& fi
 
 // A known-motion clip: translation, rotation and scale about `centre` plus a repeated mouth
 // opening, over `frames` frames starting from the identity, with Gaussian noise of `noise_sd`
-// gray levels. Fills 8-bit gray frames and the warped ground-truth points per frame.
+// gray levels. Fills 8-bit colour frames (the warped `bgr`, each channel with its own noise of
+// s.d. 1.5 noise_sd), their gray images (cv::cvtColor, which leaves noise_sd: the gray weights'
+// squares sum to 0.45), and the warped ground-truth points per frame.
 struct KnownMotion {
+  std::vector<cv::Mat> bgr;
   std::vector<cv::Mat> gray;
   std::vector<std::vector<cv::Point2d>> truth;
   std::vector<FaceWarp> warps;

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <opencv2/imgproc.hpp>
 
 #include "audio/audio_source.h"
 #include "core/error.h"
@@ -257,11 +256,11 @@ TEST(KnownMotionShared, GridFaceTrackedWithinIssueBounds) {
   VideoFileSource src(clip);
   cv::Mat gray, bgr;
   double t = 0;
-  ASSERT_TRUE(src.Next(&gray, &t));
-  cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+  ASSERT_TRUE(src.Next(&gray, &bgr, &t));
   const auto pts = InitialPoints(clip, testing::DefaultOptions()).points;
+  // In colour, as the video gives it.
   const KnownMotion km = MakeKnownMotion(bgr, pts, DefaultFaceTemplate(), 100, 3.0, 13);
-  MemoryFrameSource mem(km.gray, 25);
+  MemoryFrameSource mem(km.bgr, 25);
   const Tracks tr = MeshTracker(DefaultFaceTemplate(), {}).Track(mem, pts);
   const auto e = testing::Errors(tr, km.truth);
   TrackOptions off;

@@ -38,7 +38,7 @@ Tracks TrackFrames(const std::vector<cv::Mat>& frames, const std::vector<cv::Poi
 
 TEST(KnownMotion, SyntheticFaceTrackedWithinHalfPixel) {
   const Scene& s = SyntheticScene();
-  const Tracks tr = TrackFrames(s.motion.gray, s.face.points);
+  const Tracks tr = TrackFrames(s.motion.bgr, s.face.points);
   const auto e = Errors(tr, s.motion.truth);
   std::printf("known motion, synthetic face: mean %.3f px, max %.3f px\n", e.mean, e.max);
   EXPECT_LE(e.mean, 0.5);
@@ -51,10 +51,10 @@ TEST(KnownMotion, SpringsHoldBlackedOutPoint) {
   const int k = DefaultFaceTemplate().Find("mouth_l");
   std::vector<cv::Mat> frames;
   for (int t = 0; t < 100; ++t) {
-    cv::Mat f = s.motion.gray[t].clone();
+    cv::Mat f = s.motion.bgr[t].clone();
     if (t >= 40 && t < 50) {
       const cv::Point2d c = s.motion.truth[t][k];
-      cv::rectangle(f, cv::Rect(static_cast<int>(c.x) - 11, static_cast<int>(c.y) - 11, 23, 23), cv::Scalar(0), cv::FILLED);
+      cv::rectangle(f, cv::Rect(static_cast<int>(c.x) - 11, static_cast<int>(c.y) - 11, 23, 23), cv::Scalar::all(0), cv::FILLED);
     }
     frames.push_back(f);
   }
