@@ -9,19 +9,24 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "track/mesh_images.h"
 #include "track/ssd_patch.h"
 
 namespace vox::track {
 
 void TrackOptions::Validate() const {
   if (patch_radius < 3 || patch_radius > 20) Fail("track: patch radius {} not in [3, 20]", patch_radius);
+  if (lip_patch_radius < 3 || lip_patch_radius > 20)
+    Fail("track: lip patch radius {} not in [3, 20]", lip_patch_radius);
   if (pyramid_levels < 1 || pyramid_levels > 6) Fail("track: pyramid levels {} not in [1, 6]", pyramid_levels);
   if (iterations < 1) Fail("track: iterations must be at least 1");
   if (passes < 1 || passes > 20) Fail("track: --passes {} not in [1, 20]", passes);
   if (!(intensity_sigma > 0) || !(spring_weight >= 0) || !(initial_spring_sd > 0) ||
-      !(min_spring_sd > 0) || !(residual_clip > 0) || !(texture_half > 0) || !(step_tolerance > 0))
+      !(min_spring_sd > 0) || !(residual_clip > 0) || !(texture_half > 0) || !(step_tolerance > 0) ||
+      !(lip_residual_clip > 0) || !(lip_intensity_sigma > 0) || !(lip_texture_half > 0))
     Fail("track: scales and tolerances must be positive");
   if (!(ncc_zero < ncc_full)) Fail("track: ncc_zero must be below ncc_full");
+  if (!(lip_ncc_zero < lip_ncc_full)) Fail("track: lip_ncc_zero must be below lip_ncc_full");
 }
 
 namespace {
@@ -41,7 +46,8 @@ class Pass {
  public:
   Pass(const FaceTemplate& face, const TrackOptions& o, const Springs& springs,
        const std::vector<cv::Point2d>& initial, const PointPrior* prior)
-      : face_(face), o_(o), springs_(springs), initial_(initial), prior_(prior), stable_(face.StableIndices()) {
+      : face_(face), o_(o), springs_(springs), initial_(initial), prior_(prior), stable_(face.StableIndices()),
+        images_(face, o) {
     const int k = face.size();
     const int dim = 2 * k;
     spring_matrix_.setZero(dim, dim);
@@ -60,24 +66,27 @@ class Pass {
     spring_matrix_.diagonal().array() += 1e-3;
     a_.resize(dim, dim);
     rhs_.resize(dim);
-    scratch_.resize((2 * o.patch_radius + 1) * (2 * o.patch_radius + 1));
+    const int r = images_.max_radius();
+    scratch_.resize((2 * r + 1) * (2 * r + 1));
     weight_.assign(k, 0.0);
   }
 
   void Run(FrameSource& source, int start, Tracks* out, EdgeStats* stats) {
     source.Rewind();
-    cv::Mat gray;
+    cv::Mat gray, bgr;
     double time = 0;
     std::vector<double> times;
     std::vector<std::vector<cv::Point2d>> pos;
     std::vector<std::vector<double>> confs;
     std::vector<Similarity> heads;
-    for (int t = 0; source.Next(&gray, &time); ++t) {
+    for (int t = 0; source.Next(&gray, images_.wants_colour() ? &bgr : nullptr, &time); ++t) {
       if (t < start) {
         p_ = initial_;
         conf_.assign(face_.size(), 0.0);
       } else {
-        BuildPyramid(gray, o_.pyramid_levels, &pyr_);
+        // The lip channel's region follows the lip points from the frame before.
+        if (t == start) images_.Start(source.name(), bgr, initial_);
+        images_.Build(source.name(), t, gray, bgr, t == start ? initial_ : p_);
         if (t == start) {
           InitTemplates();
         } else {
@@ -115,23 +124,18 @@ class Pass {
     models_.assign(k, std::vector<PatchModel>(o_.pyramid_levels));
     texture_.assign(k, 0.0);
     for (int i = 0; i < k; ++i) {
+      const PatchScales& sc = images_.scales(i);
       for (int l = 0; l < o_.pyramid_levels; ++l)
-        models_[i][l] = MakePatchModel(pyr_.levels[l], initial_[i] / double(1 << l), o_.patch_radius);
+        models_[i][l] = MakePatchModel(images_.Image(i, l), images_.At(i, initial_[i], l), sc.radius);
       const double lam = models_[i][0].MinEigenPerPixel();
-      texture_[i] = lam / (lam + o_.texture_half);
+      texture_[i] = lam / (lam + sc.texture_half);
     }
     p_ = initial_;
     head_ = Similarity{};
   }
 
-  double NccWeight(double ncc) const {
-    return std::clamp((ncc - o_.ncc_zero) / (o_.ncc_full - o_.ncc_zero), 0.0, 1.0);
-  }
-
   void TrackFrame(int t) {
     const int k = face_.size();
-    // Per-pixel residual variance σ², summed over the n pixels of a patch.
-    const double info = 1.0 / (models_[0][0].n() * o_.intensity_sigma * o_.intensity_sigma);
     for (int l = o_.pyramid_levels - 1; l >= 0; --l) {
       const double s = double(1 << l);
       for (int it = 0; it < o_.iterations; ++it) {
@@ -141,8 +145,9 @@ class Pass {
         const cv::Matx22d inv_t = warp.inv().t();
         for (int i = 0; i < k; ++i) {
           const PatchModel& m = models_[i][l];
-          const PatchFit fit = Linearise(pyr_.levels[l], p_[i] / s, m, o_.residual_clip, warp, scratch_.data());
-          const double w = (fit.inside < 1.0 ? 0.0 : NccWeight(fit.ncc)) * info;
+          const PatchScales& sc = images_.scales(i);
+          const PatchFit fit = Linearise(images_.Image(i, l), images_.At(i, p_[i], l), m, sc.clip, warp, scratch_.data());
+          const double w = (fit.inside < 1.0 ? 0.0 : sc.NccWeight(fit.ncc)) * sc.info;
           weight_[i] = w;
           // Jacobian with respect to full-resolution image coordinates is A⁻ᵀ ∇T / s.
           const cv::Matx22d h = inv_t * cv::Matx22d(m.h11, m.h12, m.h12, m.h22) * inv_t.t();
@@ -211,10 +216,11 @@ class Pass {
     conf_.assign(k, 0.0);
     const cv::Matx22d warp = Warp();
     for (int i = 0; i < k; ++i) {
+      const PatchScales& sc = images_.scales(i);
       const PatchFit fit =
-          Linearise(pyr_.levels[0], p_[i], models_[i][0], o_.residual_clip, warp, scratch_.data());
-      conf_[i] = NccWeight(fit.ncc) * texture_[i] * fit.inside * fit.inside;
-      weight_[i] = fit.inside < 1.0 ? 0.0 : NccWeight(fit.ncc);
+          Linearise(images_.Image(i, 0), images_.At(i, p_[i], 0), models_[i][0], sc.clip, warp, scratch_.data());
+      conf_[i] = sc.NccWeight(fit.ncc) * texture_[i] * fit.inside * fit.inside;
+      weight_[i] = fit.inside < 1.0 ? 0.0 : sc.NccWeight(fit.ncc);
     }
   }
 
@@ -237,7 +243,7 @@ class Pass {
   const std::vector<cv::Point2d>& initial_;
   const PointPrior* prior_;
   const std::vector<int> stable_;
-  Pyramid pyr_;
+  MeshImages images_;
   std::vector<std::vector<PatchModel>> models_;
   std::vector<double> texture_, conf_, weight_;
   std::vector<cv::Point2d> p_;

@@ -13,6 +13,7 @@
 
 #include "track/face_template.h"
 #include "track/frame_source.h"
+#include "track/lip_channel.h"
 #include "track/tracks.h"
 
 namespace vox::track {
@@ -54,6 +55,41 @@ struct TrackOptions {
   // Texture (smallest eigenvalue of H per pixel, (gray/px)²) at which confidence halves: a
   // patch with gradients under 2 gray levels/px cannot be located reliably.
   double texture_half = 4;
+  // The channel the lip points (mouth_*, lip_*) track in, templates included (lip_channel.h):
+  // in gray the lips' outer edges nearly vanish and their patches follow the dark line between
+  // the lips, reading about a third of a known jaw drop (docs/tracking.md). a* is red and not
+  // dark, so the lip band stands out from the skin and from the mouth's dark interior alike;
+  // R/G and r keep a dark red interior lip-like and read under 40 %. Every other point, and
+  // the frame-0 initialisation, stay on gray; sources without colour (gray memory frames) fall
+  // back to gray. kGray turns it off.
+  LipChannel lip_channel = LipChannel::kLabA;
+  // The lip patches' SSD scales, in the channel's levels (ComputeLipChannel puts GRID's skin at
+  // ~100 and lips at ~160). Each was chosen on the lip-parting test, the 100
+  // GRID clips' lip-speech correlation and the known-motion error together, one at a time
+  // around these values (docs/tracking.md).
+  // Residuals beyond ±35, over half a lip-to-skin step, are outliers, as on gray: the teeth and
+  // interior showing in a lip patch. 60 lets them in (3 GRID clips' lip opening then anti-
+  // correlates with speech); 20 clips the lip edges too (a 6 px jaw drop: worst clip 51 %).
+  double lip_residual_clip = 35;
+  // σ per pixel. Below the lip patches' actual residual (8-14 levels RMS on GRID, most of it
+  // the interior showing as the mouth opens), so the lips win over their rest-shape springs,
+  // whose pass-1 stiffness (σ 2 px) holds a jaw drop back: a 6 px drop reads 77 % at σ 8, 88 %
+  // at 6. σ 5 reads little more and takes one clip's return error (grid_test.cpp) past 0.1.
+  double lip_intensity_sigma = 6;
+  // As on gray, (levels/px)². It only scales the reported confidence (and so the springs'
+  // statistics); one GRID clip's 17x17 lip templates have 4-19 in a*, 3-11 in gray.
+  double lip_texture_half = 4;
+  // NCC of no weight / full weight. When the mouth opens, the rows of a lip patch that held lip
+  // in its closed-mouth template show the interior, dark and so low in a*: at the right place
+  // the NCC falls below 0.3 on a quarter of GRID's lower-lip frames (gray: 5 %), and with gray's
+  // 0.3 / 0.8 the springs then hold the lips shut (lip-speech r 0.629 against 0.680). Skin has
+  // almost no a* texture, so a patch off the lips correlates near 0: there the weight ends.
+  double lip_ncc_zero = 0;
+  double lip_ncc_full = 0.6;
+  // 13x13 lip patches: a lip is 6-8 px thick on GRID and a smaller patch sees less of the
+  // interior; 17x17 reads 71 % of a 2 px drop (13x13: 79 %) and takes one clip's return error
+  // past 0.1 too. 11x11 reads as 13x13 does, with more low-confidence frames.
+  int lip_patch_radius = 6;
   void Validate() const;
 };
 

@@ -258,7 +258,7 @@ TEST(KnownMotionShared, GridFaceTrackedWithinIssueBounds) {
   double t = 0;
   ASSERT_TRUE(src.Next(&gray, &bgr, &t));
   const auto pts = InitialPoints(clip, testing::DefaultOptions()).points;
-  // In colour, as the video gives it.
+  // In colour, as the video gives it: the lip points track the lip channel.
   const KnownMotion km = MakeKnownMotion(bgr, pts, DefaultFaceTemplate(), 100, 3.0, 13);
   MemoryFrameSource mem(km.bgr, 25);
   const Tracks tr = MeshTracker(DefaultFaceTemplate(), {}).Track(mem, pts);

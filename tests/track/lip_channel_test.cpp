@@ -1,13 +1,16 @@
-// The lip channel: the channels are what they say and make the lips stand out, and the mouth
-// region's pyramid lines up with the full frame's.
+// The lip channel: the channels are what they say and make the lips stand out, the mouth
+// region's pyramid lines up with the full frame's, and gray-only input tracks exactly as with
+// the lip channel turned off.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
-#include "track/face_template.h"
+#include "track/frame_source.h"
 #include "track/lip_channel.h"
+#include "track/mesh_tracker.h"
 #include "track/synthetic_face.h"
+#include "track/track_test_util.h"
 
 namespace vox::track {
 namespace {
@@ -96,6 +99,22 @@ TEST(LipChannel, RegionPyramidLinesUpWithTheFrame) {
   roi.Build(c, LipChannel::kLabA, lips);
   EXPECT_EQ(roi.roi().size(), size);
   EXPECT_EQ(roi.level(0).data, data);
+}
+
+// Gray-only frames: the lip points fall back to gray, exactly as with the channel turned off.
+TEST(LipChannel, GrayFramesTrackAsTheChannelOff) {
+  const SyntheticFace& f = Face();
+  const KnownMotion km = MakeKnownMotion(f.bgr, f.points, DefaultFaceTemplate(), 12, 3.0, 5);
+  TrackOptions on, off;
+  off.lip_channel = LipChannel::kGray;
+  MemoryFrameSource gray(km.gray, 25), colour(km.bgr, 25);
+  const Tracks a = MeshTracker(DefaultFaceTemplate(), on).Track(gray, f.points);
+  const Tracks b = MeshTracker(DefaultFaceTemplate(), off).Track(colour, f.points);
+  const Tracks c = MeshTracker(DefaultFaceTemplate(), on).Track(colour, f.points);
+  EXPECT_EQ((a.x - b.x).cwiseAbs().maxCoeff(), 0);
+  EXPECT_EQ((a.y - b.y).cwiseAbs().maxCoeff(), 0);
+  EXPECT_EQ((a.conf - b.conf).cwiseAbs().maxCoeff(), 0);
+  EXPECT_GT((a.y - c.y).cwiseAbs().maxCoeff(), 0) << "with colour, the lip points see another channel";
 }
 
 }  // namespace

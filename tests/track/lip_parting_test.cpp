@@ -2,9 +2,11 @@
 // part open, warped so that everything below the middle of the dark gap between the lips drops
 // by d = 2, 4, 6 px over a speech-like ramp, with sensor noise: the mouth's dark interior grows
 // by d, as when the jaw drops. The tracked mouth opening must change by d: the default dlib
-// backend within 15 % (the bound); the mesh's and the hybrid's figures are printed
-// (docs/tracking.md). A closed mouth cannot be opened this way: stretching the line between
-// closed lips makes a thicker lip, not an interior, and no tracker should read that as opening.
+// backend within 15 % (the bound), the mesh (its lip points on the a* lip channel)
+// within its measured level; the hybrid's figures are printed (docs/tracking.md). The frames
+// are colour, as the video gives them: dlib and the rest of the mesh use their gray images. A
+// closed mouth cannot be opened this way: stretching the line between closed lips makes a
+// thicker lip, not an interior, and no tracker should read that as opening.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,7 +44,7 @@ bool Rest(int t) { return t < 7 || t >= 26; }
 struct Scene {
   int frame = 0;
   double darkest = 1e9;
-  cv::Mat gray;
+  cv::Mat bgr;  // colour: the mesh's lip points track a colour channel; dlib converts to gray
   MouthField field;
 };
 
@@ -53,8 +55,8 @@ Scene OpenMouthScene(const std::string& clip) {
   VideoFileSource video(clip);
   Scene s;
   double time = 0;
-  cv::Mat gray, blur;
-  for (int t = 0; video.Next(&gray, &time); ++t) {
+  cv::Mat gray, bgr, blur;
+  for (int t = 0; video.Next(&gray, &bgr, &time); ++t) {
     const double gap = tr.y(t, 66) - tr.y(t, 62);
     if (gap < 2.5 || gap > 4) continue;
     const double left = tr.x(t, 60), right = tr.x(t, 64), centre = 0.5 * (left + right);
@@ -65,13 +67,13 @@ Scene OpenMouthScene(const std::string& clip) {
       if (const double m = cv::mean(blur(cv::Rect(x0, y, w, 1)))[0]; m < s.darkest) {
         s.darkest = m;
         s.frame = t;
-        s.gray = gray.clone();
+        s.bgr = bgr.clone();
         s.field.centre_x = centre;
         s.field.sigma_x = 0.9 * (right - left);
         s.field.lip_line_y = y;
       }
   }
-  EXPECT_FALSE(s.gray.empty()) << clip << ": no part-open frame";
+  EXPECT_FALSE(s.bgr.empty()) << clip << ": no part-open frame";
   // A sharp transition (0.5 px): the interior's edges, a pixel or more from the line, move by
   // under 2 % and over 98 % of d.
   s.field.edge = 0.5;
@@ -84,19 +86,22 @@ struct Parting {
   double measured = 0, truth = 0;
 };
 
-// The opening change one backend reads on one clip for one d.
-Parting Measure(const Tracker& tracker, const cv::Mat& gray, const MouthField& field, double d, uint64_t seed) {
+// The opening change one backend reads on one clip for one d. The colour frame is warped (per
+// channel) and each channel gets its own sensor noise of s.d. 3, which leaves the gray image
+// with s.d. 2 (0.299² + 0.587² + 0.114² = 0.45 of the variance).
+Parting Measure(const Tracker& tracker, const cv::Mat& bgr, const MouthField& field, double d, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::normal_distribution<float> noise(0.f, 2.f);
+  std::normal_distribution<float> noise(0.f, 3.f);
   std::vector<cv::Mat> frames;
   for (int t = 0; t < kFrames; ++t) {
     FaceWarp w;
     w.mouth_open = d * Profile(t);
-    cv::Mat f = WarpImage(gray, w, field), ff;
-    f.convertTo(ff, CV_32F);
+    cv::Mat f = WarpImage(bgr, w, field), ff;
+    f.convertTo(ff, CV_32FC3);
     for (int y = 0; y < ff.rows; ++y)
-      for (int x = 0; x < ff.cols; ++x) ff.at<float>(y, x) += noise(rng);
-    ff.convertTo(f, CV_8U);
+      for (int x = 0; x < ff.cols; ++x)
+        for (int c = 0; c < 3; ++c) ff.at<cv::Vec3f>(y, x)[c] += noise(rng);
+    ff.convertTo(f, CV_8UC3);
     frames.push_back(f);
   }
   MemoryFrameSource src(frames, 25);
@@ -134,7 +139,7 @@ TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
     for (auto& [name, tracker] : trackers) {
       std::vector<double> ratios;
       for (const auto& [stem, scene] : scenes) {
-        const Parting p = Measure(*tracker, scene.gray, scene.field, d, 17 + ratios.size());
+        const Parting p = Measure(*tracker, scene.bgr, scene.field, d, 17 + ratios.size());
         std::printf("lip parting %.0f px, %s, %s: read %.2f px of %.2f (%.0f %%)\n", d, name.c_str(), stem.c_str(),
                     p.measured, p.truth, 100 * p.measured / p.truth);
         ratios.push_back(p.measured / p.truth);
@@ -146,13 +151,22 @@ TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
       const long within = std::count_if(ratios.begin(), ratios.end(), [](double r) { return std::abs(r - 1) <= 0.15; });
       std::printf("lip parting %.0f px, %s: mean %.0f %%, median %.0f %% of the applied change; %ld of %zu clips "
                   "within 15 %%\n", d, name.c_str(), 100 * mean, 100 * median, within, ratios.size());
-      if (name != "dlib") continue;
-      // The default backend: the median clip within 15 % at every size, and the mean too up to
-      // 4 px. At 6 px on top of a part-open mouth (a 9-10 px opening made by stretching one
-      // dark row), dlib snaps the inner lower lip back on a few of the 13 clips (docs/tracking.md).
-      EXPECT_NEAR(median, 1.0, 0.15) << d << " px";
-      if (d <= 4) {
-        EXPECT_NEAR(mean, 1.0, 0.15) << d << " px";
+      if (name == "dlib") {
+        // The default backend: the median clip within 15 % at every size, and the mean too up to
+        // 4 px. At 6 px on top of a part-open mouth (a 9-10 px opening made by stretching one
+        // dark row), dlib snaps the inner lower lip back on a few of the 13 clips (docs/tracking.md).
+        EXPECT_NEAR(median, 1.0, 0.15) << d << " px";
+        if (d <= 4) {
+          EXPECT_NEAR(mean, 1.0, 0.15) << d << " px";
+        }
+      } else if (name == "mesh") {
+        // The mesh reads 79 / 83 / 88 % on the mean and no clip under 68 % (on gray: 26 / 36 /
+        // 5 %): the lip patches' springs, at their first pass's stiffness here, hold back the
+        // rest. Bounds 5 points under that, and no over-reading.
+        EXPECT_GT(mean, 0.74) << d << " px";
+        EXPECT_GT(median, 0.74) << d << " px";
+        EXPECT_GT(ratios.front(), 0.63) << d << " px: worst clip";
+        EXPECT_LT(ratios.back(), 1.15) << d << " px: an over-read is as wrong";
       }
     }
   }
