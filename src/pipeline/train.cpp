@@ -166,6 +166,7 @@ nlohmann::json TrainingProvenance(const std::vector<ClipData>& clips, const Trai
       {"pca_max_components", o.pca.max_components},
       {"tracker", o.clips.track.tracker},
       {"track_passes", o.clips.track.track.passes},
+      {"track_lip_channel", track::LipChannelName(o.clips.track.track.lip_channel)},
       {"track_smooth", o.clips.track.smooth},
       {"landmark_subpixel", o.clips.track.landmarks.subpixel},
       {"hybrid_prior_sd_iod", o.clips.track.hybrid.prior_sd_iod},
@@ -220,6 +221,8 @@ TrainModelOptions OptionsFromProvenance(const nlohmann::json& p) {
       // Models from before the tracker choice were all tracked by the mesh.
       o.clips.track.tracker = j.value("tracker", std::string("mesh"));
       o.clips.track.smooth = j.value("track_smooth", true);
+      // Models from before the lip channel tracked the mesh's lips in grey.
+      o.clips.track.track.lip_channel = track::ParseLipChannel(j.value("track_lip_channel", std::string("gray")));
       o.clips.track.landmarks.subpixel = j.value("landmark_subpixel", o.clips.track.landmarks.subpixel);
       o.clips.track.hybrid.prior_sd_iod = j.value("hybrid_prior_sd_iod", o.clips.track.hybrid.prior_sd_iod);
     } catch (const nlohmann::json::exception& e) {

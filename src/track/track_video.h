@@ -31,8 +31,9 @@ struct HybridOptions {
 
 struct TrackVideoOptions {
   // Backend (TrackerNames(): mesh, dlib, hybrid, import). dlib is the default: on GRID it reads
-  // the lips' opening within 15 % of a known warp, where the grey-level mesh reads ~10 %
-  // (docs/tracking.md).
+  // 95-104 % of a known 2-4 px lip parting (the mesh, lips on a*: 79-83 %; on grey: 26-36 %),
+  // its lip opening follows speech best (r 0.708 over 100 clips; mesh 0.680) and it gives all 68
+  // points (docs/landmarks.md, docs/tracking.md).
   std::string tracker = "dlib";
   // mesh (and hybrid's mesh): the spring mesh's settings and its initialisation.
   TrackOptions track;

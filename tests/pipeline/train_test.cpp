@@ -205,6 +205,7 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
   o.clips.track.smooth = false;
   o.clips.track.landmarks.subpixel = 8;
   o.clips.track.hybrid.prior_sd_iod = 0.02;
+  o.clips.track.track.lip_channel = track::LipChannel::kRedGreen;
   TrainedModel t;
   t.report.history.push_back({});
   std::vector<ClipData> clips = {SyntheticClip(5, 1), SyntheticClip(6, 2)};
@@ -221,10 +222,13 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
   EXPECT_FALSE(back.clips.track.smooth);
   EXPECT_EQ(back.clips.track.landmarks.subpixel, 8);
   EXPECT_DOUBLE_EQ(back.clips.track.hybrid.prior_sd_iod, 0.02);
+  EXPECT_EQ(back.clips.track.track.lip_channel, track::LipChannel::kRedGreen);
   // A model from before the tracker choice was tracked by the mesh.
   nlohmann::json old = p;
   old["options"].erase("tracker");
   EXPECT_EQ(OptionsFromProvenance(old).clips.track.tracker, "mesh");
+  old["options"].erase("track_lip_channel");
+  EXPECT_EQ(OptionsFromProvenance(old).clips.track.track.lip_channel, track::LipChannel::kGray);
   const std::vector<ClipInput> inputs = ClipsFromProvenance(p);
   ASSERT_EQ(inputs.size(), 2u);
   EXPECT_EQ(inputs[0].video, "synthetic1");

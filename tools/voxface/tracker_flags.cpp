@@ -18,6 +18,10 @@ void AddTrackerFlags(CLI::App* app, track::TrackVideoOptions* o) {
   app->add_option("--hybrid-prior-sd", o->hybrid.prior_sd_iod,
                   "hybrid: s.d. of a landmark fit's error, in inter-ocular distances (its pull on the mesh)")
       ->capture_default_str();
+  app->add_option_function<std::string>(
+         "--lip-channel", [o](const std::string& v) { o->track.lip_channel = track::ParseLipChannel(v); },
+         "mesh / hybrid: the channel the lip points track in: lab-a (CIE a*), rg, r or gray")
+      ->default_str(track::LipChannelName(o->track.lip_channel));
   app->add_option("--passes", o->track.passes, "mesh / hybrid: passes with spring re-estimation (TR-98-20 §2.1)")
       ->capture_default_str();
   app->add_option("--cascades", o->init.cascade_dir,

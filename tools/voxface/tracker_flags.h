@@ -7,7 +7,8 @@
 
 namespace vox::cli {
 
-// --tracker, --landmark-model, --threads, --no-smooth, --passes, --cascades, writing into `o`.
+// --tracker, --landmark-model, --threads, --no-smooth, --hybrid-prior-sd, --lip-channel, --passes,
+// --cascades, writing into `o`.
 void AddTrackerFlags(CLI::App* app, track::TrackVideoOptions* o);
 
 }  // namespace vox::cli
