@@ -16,12 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "audio/feature_config_json.h"
 #include "audio/feature_pipeline.h"
 #include "hmm/gaussian.h"
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 #include "pipeline/clip_data.h"
 
-namespace vox::pipeline {
+namespace vox::runtime {
 namespace {
 
 constexpr int kRate = 16000;
@@ -97,7 +98,7 @@ model::VoxfaceModel MakeModel() {
     m.facial.outputs.push_back({Eigen::VectorXd::NullaryExpr(d, [&] { return 3 * g(rng); }),
                                 a * a.transpose() + Eigen::MatrixXd::Identity(d, d)});
   }
-  audio::FeaturePipelineOptions features = DefaultVocalFeatures();
+  audio::FeaturePipelineOptions features = pipeline::DefaultVocalFeatures();
   audio::FeatureTable table;
   LoopSource source(60 * kRate);
   audio::ExtractFeatures(source, features, &table);
@@ -108,7 +109,7 @@ model::VoxfaceModel MakeModel() {
   m.vocal.initial = m.facial.initial;
   m.vocal.transition = m.facial.transition;
   m.vocal.outputs = hmm::FitGaussiansFromPaths({table.values}, {path}, kStates, fit);
-  m.feature_config = FeatureConfigToJson(features);
+  m.feature_config = audio::FeatureConfigToJson(features);
   m.feature_columns = table.columns;
   m.Validate();
   return m;
@@ -143,6 +144,6 @@ BENCHMARK(BM_Animate)->Args({60, 0})->Args({3600, 0})->Args({3600, 1})->Iteratio
     ->Unit(benchmark::kSecond);
 
 }  // namespace
-}  // namespace vox::pipeline
+}  // namespace vox::runtime
 
 BENCHMARK_MAIN();

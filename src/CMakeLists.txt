@@ -8,12 +8,13 @@ target_compile_definitions(vox_audio PUBLIC EIGEN_FFTW_DEFAULT)
 vox_stage(video  DEPS vox::core PkgConfig::FFMPEG ${OpenCV_LIBS})
 vox_stage(track  DEPS vox::core vox::video ${OpenCV_LIBS} dlib::dlib)
 vox_stage(hmm    DEPS vox::core Boost::headers)
-vox_stage(face   DEPS vox::core vox::track)
+vox_stage(face   DEPS vox::core)
 vox_stage(synth  DEPS vox::core vox::hmm)
 vox_stage(model  DEPS vox::core vox::hmm vox::face vox::audio)
 vox_stage(render DEPS vox::core vox::audio vox::video ${OpenCV_LIBS} PkgConfig::FFMPEG)
+vox_stage(runtime DEPS vox::core vox::audio vox::hmm vox::face vox::synth vox::model)
 vox_stage(eval   DEPS vox::core vox::hmm vox::synth vox::render)
-vox_stage(pipeline DEPS vox::core vox::audio vox::video vox::track vox::hmm vox::face vox::synth vox::model vox::render vox::eval)
+vox_stage(pipeline DEPS vox::core vox::audio vox::video vox::track vox::hmm vox::face vox::synth vox::model vox::runtime vox::render vox::eval)
 
 # The trajectory solver's per-frame kernels, built a second time for AVX2 + FMA and chosen at
 # run time (src/synth/block_frame_kernels.h): about 2x at D = 20 where the CPU has them.

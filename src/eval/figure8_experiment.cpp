@@ -2,6 +2,7 @@
 
 #include "hmm/gaussian_hmm.h"
 #include "hmm/viterbi.h"
+#include "synth/pos_vel_states.h"
 #include "synth/trajectory_solver.h"
 
 namespace vox::eval {
@@ -41,13 +42,6 @@ nlohmann::json ModelJson(const Figure8ModelResult& m) {
 
 }  // namespace
 
-std::vector<synth::PosVelGaussian> PosVelStates(const hmm::GaussianHmm& model) {
-  std::vector<synth::PosVelGaussian> states;
-  states.reserve(model.outputs.size());
-  for (const hmm::Gaussian& g : model.outputs) states.push_back({g.mean, g.covariance});
-  return states;
-}
-
 Figure8Result RunFigure8Experiment(const Figure8ExperimentOptions& options,
                                    const hmm::ProgressCallback& progress) {
   Figure8Result r;
@@ -67,7 +61,7 @@ Figure8Result RunFigure8Experiment(const Figure8ExperimentOptions& options,
       Eigen::VectorXd::Constant(model.States(), 1.0 / static_cast<double>(model.States()));
   r.test_states = hmm::Viterbi(uniform, model.transition, log_b).states;
 
-  const synth::TrajectorySynthesizer synthesizer(PosVelStates(model));
+  const synth::TrajectorySynthesizer synthesizer(synth::PosVelStates(model));
   r.pos_vel = synthesizer.Run(r.test_states);
   r.pos_only = synth::PositionOnlyTrajectory(synthesizer, r.test_states);
   r.pos_smooth = synth::SmoothedPositionTrajectory(synthesizer, r.test_states, options.smoothing);

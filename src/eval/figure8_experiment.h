@@ -60,7 +60,5 @@ Figure8Result RunFigure8Experiment(const Figure8ExperimentOptions& options,
 // with M = {entropy_rate_bits, viterbi_mass, perplexity, states, transitions, loglik, ...}.
 nlohmann::json Figure8Report(const Figure8Result& result, const Figure8ExperimentOptions& options);
 
-// The facial-HMM output Gaussians as the trajectory solver's [position, velocity] states.
-std::vector<synth::PosVelGaussian> PosVelStates(const hmm::GaussianHmm& model);
 
 }  // namespace vox::eval

@@ -5,6 +5,7 @@
 #include "hmm/gaussian_hmm.h"
 #include "hmm/viterbi.h"
 #include "render/plot2d.h"
+#include "synth/pos_vel_states.h"
 #include "synth/trajectory_solver.h"
 
 namespace vox::eval {
@@ -74,7 +75,7 @@ void DrawFigure8(const Figure8Result& r, const std::filesystem::path& png) {
   // The conventional model's own eq. 3 synthesis on the same test laps, for comparison.
   const Eigen::MatrixXd log_b = hmm::EmissionModel(ml).LogLikelihoods(r.test.observations);
   const auto path = hmm::Viterbi(ml.initial, ml.transition, log_b).states;
-  const Eigen::MatrixXd y_ml = synth::TrajectorySynthesizer(PosVelStates(ml)).Run(path);
+  const Eigen::MatrixXd y_ml = synth::TrajectorySynthesizer(synth::PosVelStates(ml)).Run(path);
   p = figure.MakePanel(1, 2, bounds);
   DrawTrajectory(p, r.test, y_ml,
                  fmt::format("conventional, eq. 3: RMS {:.4f}", RmsError(y_ml, r.test.clean)));

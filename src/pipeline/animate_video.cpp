@@ -17,7 +17,7 @@
 
 namespace vox::pipeline {
 
-void WriteAnimationVideo(const model::VoxfaceModel& model, const Animation& a,
+void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
                          audio::AudioSource& audio, const std::filesystem::path& path) {
   if (model.reference_png.empty())
     Fail("{}: the model has no reference face image to animate (write .json or .csv instead)",

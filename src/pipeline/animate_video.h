@@ -7,7 +7,7 @@
 
 #include "audio/audio_source.h"
 #include "model/voxface_model.h"
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 
 namespace vox::pipeline {
 
@@ -16,7 +16,7 @@ namespace vox::pipeline {
 // animation.frames() frames, so it lasts ceil(audio duration x fps) / fps: the audio's duration
 // within one frame. Throws vox::Error when the model has no reference image, the audio holds a
 // different number of samples than were animated, or encoding fails; no file is left then.
-void WriteAnimationVideo(const model::VoxfaceModel& model, const Animation& animation,
+void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& animation,
                          audio::AudioSource& audio, const std::filesystem::path& path);
 
 }  // namespace vox::pipeline

@@ -114,10 +114,4 @@ Eigen::MatrixXd ImagePoints(const track::Tracks& tracks);
 // Frame `frame` of a video as PNG bytes (cv::imencode), for the model's reference image.
 std::vector<uint8_t> EncodeFramePng(const std::string& video, int frame);
 
-// The feature configuration as JSON and back (VoxfaceModel::feature_config): the fields the
-// model depends on (groups, LPC order, deltas, normalisation); framing and filters are the audio
-// stage's fixed defaults. Parse throws vox::Error naming the bad field.
-nlohmann::json FeatureConfigToJson(const audio::FeaturePipelineOptions& options);
-audio::FeaturePipelineOptions FeatureConfigFromJson(const nlohmann::json& json);
-
 }  // namespace vox::pipeline

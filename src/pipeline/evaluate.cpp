@@ -13,6 +13,7 @@
 #include "hmm/viterbi.h"
 #include "pipeline/discriminative_vocal.h"
 #include "pipeline/train.h"
+#include "synth/pos_vel_states.h"
 #include "synth/vocal_hmm.h"
 #include "track/ibug68.h"
 
@@ -49,10 +50,10 @@ Eigen::MatrixXd StateSequenceReconstruction(const model::VoxfaceModel& m,
   return m.face_space.ToPoints(synth.Run(path.states));
 }
 
-std::vector<Eigen::MatrixXd> Animate(const model::VoxfaceModel& m, const AnimateOptions& o,
+std::vector<Eigen::MatrixXd> Animate(const model::VoxfaceModel& m, const runtime::AnimateOptions& o,
                                      const std::vector<ClipData>& clips) {
-  const Animator animator(m, o);
-  AnimateScratch scratch;
+  const runtime::Animator animator(m, o);
+  runtime::AnimateScratch scratch;
   std::vector<Eigen::MatrixXd> out;
   for (const ClipData& c : clips)
     out.push_back(WithContext("clip " + c.name, [&] { return animator.RunFeatures(c.features, scratch).points; }));
@@ -115,7 +116,7 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
     r.rows.push_back({name, eval::EvaluatePooled(predicted, truth, names, options.metrics, rest)});
   };
 
-  const synth::TrajectorySynthesizer synth(PosVelStates(m.facial), options.animate.trajectory);
+  const synth::TrajectorySynthesizer synth(synth::PosVelStates(m.facial), options.animate.trajectory);
   std::vector<Eigen::MatrixXd> predicted;
   for (const Eigen::MatrixXd& t : truth) predicted.push_back(StateSequenceReconstruction(m, synth, t));
   add_row("state_sequence", predicted);
@@ -170,8 +171,8 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
     const DiscriminativeVocal disc = DiscriminativeVocal::Fit(m, train, options.ridge);
     r.discriminative_context = disc.regression().context();
     r.discriminative_lambda = disc.regression().lambda();
-    const Animator animator(m, options.animate);
-    AnimateScratch scratch;
+    const runtime::Animator animator(m, options.animate);
+    runtime::AnimateScratch scratch;
     predicted.clear();
     for (const ClipData& c : test) {
       scratch.log_b = disc.LogLikelihoods(c.features);
@@ -184,7 +185,7 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
 
 EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::vector<ClipInput>& test,
                                        const EvaluateOptions& options) {
-  const Animator animator(m, options.animate);
+  const runtime::Animator animator(m, options.animate);
   // The training run's tracking options when recorded, so truth and training data agree.
   ClipDataOptions clip_options;
   if (options.baselines || m.provenance.contains("options"))

@@ -30,14 +30,14 @@
 #include "eval/metrics.h"
 #include "eval/ridge.h"
 #include "model/voxface_model.h"
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 #include "pipeline/clip_data.h"
 
 namespace vox::pipeline {
 
 struct EvaluateOptions {
   // The trajectory and decoding options of `voxface animate` (hard Viterbi synthesis, eq. 3).
-  AnimateOptions animate;
+  runtime::AnimateOptions animate;
   // Metric point names; MetricsFor() picks them for the model's point set.
   eval::MetricsOptions metrics;
   // The ridge baseline's CV grid (eval/ridge.h defaults: k in 0..8, lambda 1e-4..1e3, 5 folds).

@@ -1,4 +1,5 @@
 // TR-98-20 §2 training pipeline: clips -> face space -> facial HMM -> vocal HMM -> model.
+#include "audio/feature_config_json.h"
 #include "pipeline/train.h"
 
 #include <fstream>
@@ -122,7 +123,7 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
       synth::RemapVocalHmm(m.facial, observations, ClipFeatures(clips), options.remap, ClipNames(clips));
   m.vocal = vocal.vocal;
   m.remap = synth::RemapModeName(options.remap.mode);
-  m.feature_config = FeatureConfigToJson(options.clips.features);
+  m.feature_config = audio::FeatureConfigToJson(options.clips.features);
   m.feature_columns = first.feature_columns;
 
   const int ref = ReferenceFrame(first);

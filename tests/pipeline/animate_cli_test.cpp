@@ -14,7 +14,7 @@
 
 #include "core/error.h"
 #include "model/voxface_model.h"
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 #include "pipeline/animate_test_util.h"
 #include "pipeline/animate_video.h"
 #include "video/video_reader.h"
@@ -107,9 +107,9 @@ TEST(AnimateVideo, ModelWithoutReferenceImageIsRefused) {
   model::VoxfaceModel m = testing::TrainedModel();
   m.reference_png.clear();
   m.reference_points.resize(0, 0);
-  const Animator animator(m, {});
+  const runtime::Animator animator(m, {});
   auto source = testing::MemorySource(testing::Recording({0.2, 0.2}, 150));
-  const Animation a = animator.Run(*source);
+  const runtime::Animation a = animator.Run(*source);
   auto again = testing::MemorySource(testing::Recording({0.2, 0.2}, 150));
   const fs::path out = fs::temp_directory_path() / "voxface_noref.mp4";
   EXPECT_THROW(WriteAnimationVideo(m, a, *again, out), Error);

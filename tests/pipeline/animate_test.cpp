@@ -1,4 +1,4 @@
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "pipeline/animate_test_util.h"
-#include "pipeline/motion_writer.h"
+#include "runtime/motion_writer.h"
 
 namespace vox::pipeline {
 namespace {
@@ -22,17 +22,17 @@ using testing::MemorySource;
 using testing::Recording;
 using testing::TrainedModel;
 
-Animation Animate(const std::vector<float>& samples, bool soft = false) {
-  AnimateOptions options;
+runtime::Animation Animate(const std::vector<float>& samples, bool soft = false) {
+  runtime::AnimateOptions options;
   options.soft = soft;
-  const Animator animator(TrainedModel(), options);
+  const runtime::Animator animator(TrainedModel(), options);
   auto source = MemorySource(samples);
   return animator.Run(*source);
 }
 
 TEST(Animate, DigitalSilenceGivesAStillClosedMouth) {
   const model::VoxfaceModel& m = TrainedModel();
-  const Animation a = Animate(std::vector<float>(2 * testing::kRate, 0.0f));
+  const runtime::Animation a = Animate(std::vector<float>(2 * testing::kRate, 0.0f));
   ASSERT_EQ(a.frames(), 50);
   ASSERT_EQ(a.points.cols(), 6);
   EXPECT_EQ(a.point_names, m.face_space.point_names());
@@ -52,7 +52,7 @@ TEST(Animate, DigitalSilenceGivesAStillClosedMouth) {
 
 TEST(Animate, ATonePassageOpensTheMouth) {
   // New tones (other pitches than in training) between silences.
-  const Animation a = Animate(Recording({0.8, 1.2, 0.8}, 190));
+  const runtime::Animation a = Animate(Recording({0.8, 1.2, 0.8}, 190));
   ASSERT_EQ(a.frames(), 70);
   EXPECT_NEAR(LipGap(a.points.row(10)), testing::kClosed, 1.0);
   EXPECT_NEAR(LipGap(a.points.row(35)), testing::kOpen, 1.5);
@@ -64,7 +64,7 @@ TEST(Animate, ATonePassageOpensTheMouth) {
     EXPECT_LE(a.confidence(t), 1.0 + 1e-12);
   }
   // The soft (occupancy-weighted) trajectory agrees where the states are certain.
-  const Animation soft = Animate(Recording({0.8, 1.2, 0.8}, 190), true);
+  const runtime::Animation soft = Animate(Recording({0.8, 1.2, 0.8}, 190), true);
   EXPECT_EQ(soft.states, a.states);
   EXPECT_NEAR(LipGap(soft.points.row(35)), LipGap(a.points.row(35)), 0.5);
 }
@@ -72,11 +72,11 @@ TEST(Animate, ATonePassageOpensTheMouth) {
 TEST(Animate, GainScalesTheMotionAboutTheRestFace) {
   const model::VoxfaceModel& m = TrainedModel();
   const std::vector<float> audio = Recording({0.8, 1.2, 0.8}, 190);
-  AnimateOptions twice;
+  runtime::AnimateOptions twice;
   twice.gain = 2.0;
-  const Animator plain(m, {}), doubled(m, twice);
+  const runtime::Animator plain(m, {}), doubled(m, twice);
   auto s1 = MemorySource(audio), s2 = MemorySource(audio);
-  const Animation a = plain.Run(*s1), b = doubled.Run(*s2);
+  const runtime::Animation a = plain.Run(*s1), b = doubled.Run(*s2);
   EXPECT_EQ(a.states, b.states);
   EXPECT_EQ(a.confidence, b.confidence);
   const Eigen::RowVectorXd& rest = m.face_space.mean_face();
@@ -84,9 +84,9 @@ TEST(Animate, GainScalesTheMotionAboutTheRestFace) {
     EXPECT_LT(((b.points.row(t) - rest) - 2.0 * (a.points.row(t) - rest)).cwiseAbs().maxCoeff(), 1e-9)
         << t;
   for (double bad : {0.0, -1.0, 11.0, std::nan("")}) {
-    AnimateOptions o;
+    runtime::AnimateOptions o;
     o.gain = bad;
-    EXPECT_THROW(Animator(m, o), Error) << bad;
+    EXPECT_THROW(runtime::Animator(m, o), Error) << bad;
   }
 }
 
@@ -110,18 +110,18 @@ TEST(Animate, ModelFileRoundTripAnimatesIdentically) {
   model::SaveModel(TrainedModel(), path);
   const model::VoxfaceModel loaded = model::LoadModel(path);
   const std::vector<float> audio = Recording({0.4, 0.6}, 170);
-  const Animator a(TrainedModel(), {}), b(loaded, {});
+  const runtime::Animator a(TrainedModel(), {}), b(loaded, {});
   auto s1 = MemorySource(audio), s2 = MemorySource(audio);
-  const Animation x = a.Run(*s1), y = b.Run(*s2);
+  const runtime::Animation x = a.Run(*s1), y = b.Run(*s2);
   EXPECT_EQ(x.states, y.states);
   EXPECT_EQ(x.points, y.points);
   std::filesystem::remove(path);
 }
 
 TEST(MotionWriter, JsonAndCsvCarryEveryFrame) {
-  const Animation a = Animate(Recording({0.4, 0.4}, 160));
+  const runtime::Animation a = Animate(Recording({0.4, 0.4}, 160));
   std::ostringstream js, csv;
-  WriteMotionJson(a, js);
+  runtime::WriteMotionJson(a, js);
   const nlohmann::json j = nlohmann::json::parse(js.str());
   EXPECT_EQ(j.at("fps").get<double>(), 25.0);
   EXPECT_EQ(j.at("point_names"), nlohmann::json(a.point_names));
@@ -132,7 +132,7 @@ TEST(MotionWriter, JsonAndCsvCarryEveryFrame) {
   EXPECT_EQ(f.at("state").get<int>(), a.states[7]);
   EXPECT_NEAR(f.at("confidence").get<double>(), a.confidence(7), 1e-5);
   EXPECT_NEAR(f.at("points").at("jaw")[1].get<double>(), a.points(7, 5), 1e-3);
-  WriteMotionCsv(a, csv);
+  runtime::WriteMotionCsv(a, csv);
   std::istringstream lines(csv.str());
   std::string header, row;
   std::getline(lines, header);
@@ -141,16 +141,16 @@ TEST(MotionWriter, JsonAndCsvCarryEveryFrame) {
   int rows = 0;
   while (std::getline(lines, row)) ++rows;
   EXPECT_EQ(rows, a.frames());
-  EXPECT_EQ(MotionFormatForPath("x/OUT.JSON"), MotionFormat::kJson);
-  EXPECT_EQ(MotionFormatForPath("out.csv"), MotionFormat::kCsv);
-  EXPECT_THROW(MotionFormatForPath("out.txt"), Error);
+  EXPECT_EQ(runtime::MotionFormatForPath("x/OUT.JSON"), runtime::MotionFormat::kJson);
+  EXPECT_EQ(runtime::MotionFormatForPath("out.csv"), runtime::MotionFormat::kCsv);
+  EXPECT_THROW(runtime::MotionFormatForPath("out.txt"), Error);
   const auto path = std::filesystem::temp_directory_path() / "voxface_motion_test.csv";
-  WriteMotion(a, path, MotionFormat::kCsv);
+  runtime::WriteMotion(a, path, runtime::MotionFormat::kCsv);
   EXPECT_EQ(ReadFile(path), csv.str());
   std::filesystem::remove(path);
-  Animation broken = a;
+  runtime::Animation broken = a;
   broken.states.pop_back();
-  EXPECT_THROW(WriteMotion(broken, path, MotionFormat::kJson), Error);
+  EXPECT_THROW(runtime::WriteMotion(broken, path, runtime::MotionFormat::kJson), Error);
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 

@@ -1,3 +1,4 @@
+#include "audio/feature_config_json.h"
 #include "pipeline/animate_test_util.h"
 
 #include <cmath>
@@ -77,7 +78,7 @@ model::VoxfaceModel Train() {
   train.max_iterations = 30;
   m.facial = hmm::TrainHmm(obs, train).model;
   m.vocal = synth::RemapVocalHmm(m.facial, obs, {table.values}, {}).vocal;
-  m.feature_config = FeatureConfigToJson(features);
+  m.feature_config = audio::FeatureConfigToJson(features);
   m.feature_columns = table.columns;
   m.remap = "hard";
   // Reference image: a face-like blob with dark lips at the mean points.

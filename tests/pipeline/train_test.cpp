@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 
+#include "audio/feature_config_json.h"
 #include "common/shell_util.h"
 #include "core/error.h"
 #include "pipeline/train.h"
@@ -173,7 +174,7 @@ TEST(FeatureConfig, RoundTripsThroughJson) {
   o.features.lpc.order = 10;
   o.normalize = true;
   o.normalization.variance = false;
-  const audio::FeaturePipelineOptions back = FeatureConfigFromJson(FeatureConfigToJson(o));
+  const audio::FeaturePipelineOptions back = audio::FeatureConfigFromJson(audio::FeatureConfigToJson(o));
   EXPECT_EQ(back.features.groups, o.features.groups);
   EXPECT_EQ(back.features.lpc.order, 10);
   EXPECT_TRUE(back.deltas);
@@ -183,15 +184,15 @@ TEST(FeatureConfig, RoundTripsThroughJson) {
 }
 
 TEST(FeatureConfig, BadFieldsAreErrorsNamingThem) {
-  nlohmann::json j = FeatureConfigToJson(DefaultVocalFeatures());
+  nlohmann::json j = audio::FeatureConfigToJson(DefaultVocalFeatures());
   j["groups"] = {"rasta-plp", "no-such-group"};
-  EXPECT_NE(ErrorOf([&] { FeatureConfigFromJson(j); }).find("no-such-group"), std::string::npos);
-  j = FeatureConfigToJson(DefaultVocalFeatures());
+  EXPECT_NE(ErrorOf([&] { audio::FeatureConfigFromJson(j); }).find("no-such-group"), std::string::npos);
+  j = audio::FeatureConfigToJson(DefaultVocalFeatures());
   j.erase("deltas");
-  EXPECT_NE(ErrorOf([&] { FeatureConfigFromJson(j); }).find("'deltas'"), std::string::npos);
-  j = FeatureConfigToJson(DefaultVocalFeatures());
+  EXPECT_NE(ErrorOf([&] { audio::FeatureConfigFromJson(j); }).find("'deltas'"), std::string::npos);
+  j = audio::FeatureConfigToJson(DefaultVocalFeatures());
   j["lpc_order"] = "twelve";
-  EXPECT_NE(ErrorOf([&] { FeatureConfigFromJson(j); }).find("lpc_order"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { audio::FeatureConfigFromJson(j); }).find("lpc_order"), std::string::npos);
 }
 
 TEST(Provenance, OptionsAndClipsRoundTrip) {

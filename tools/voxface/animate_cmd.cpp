@@ -1,6 +1,6 @@
 // `voxface animate AUDIO [--model MODEL] [--soft] [--gain G] -o OUT.json|OUT.csv|OUT.mp4`:
 // synthesised facial motion for new audio (TR-98-20 §2.3) as point tracks, or as the model's
-// reference face warped per frame with the audio muxed in. Thin shell over pipeline/animate.h
+// reference face warped per frame with the audio muxed in. Thin shell over runtime/animate.h
 // (docs/animate.md).
 #include <algorithm>
 #include <cctype>
@@ -12,9 +12,9 @@
 #include "command.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 #include "pipeline/animate_video.h"
-#include "pipeline/motion_writer.h"
+#include "runtime/motion_writer.h"
 
 namespace vox::cli {
 namespace {
@@ -40,8 +40,8 @@ void RunAnimate(const AnimateArgs& args) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const bool video = ext == ".mp4";
-  pipeline::MotionFormat format = pipeline::MotionFormat::kJson;
-  if (!video) format = pipeline::MotionFormatForPath(args.output);
+  runtime::MotionFormat format = runtime::MotionFormat::kJson;
+  if (!video) format = runtime::MotionFormatForPath(args.output);
   std::string model_path = args.model;
   if (model_path.empty()) {
     model_path = DefaultModelPath();
@@ -49,12 +49,12 @@ void RunAnimate(const AnimateArgs& args) {
       Fail("no default model: run make default-model or pass --model");
   }
   const model::VoxfaceModel model = model::LoadModel(model_path);
-  pipeline::AnimateOptions options;
+  runtime::AnimateOptions options;
   options.soft = args.soft;
   options.trajectory.velocity_weight = args.velocity_weight;
   options.gain = args.gain;
-  const pipeline::Animator animator(model, options);
-  const pipeline::Animation animation = [&] {
+  const runtime::Animator animator(model, options);
+  const runtime::Animation animation = [&] {
     auto source = audio::OpenAudio(args.input, animator.open_options());
     return animator.Run(*source);
   }();
@@ -62,7 +62,7 @@ void RunAnimate(const AnimateArgs& args) {
     auto source = audio::OpenAudio(args.input, animator.open_options());
     pipeline::WriteAnimationVideo(model, animation, *source, args.output);
   } else {
-    pipeline::WriteMotion(animation, args.output, format);
+    runtime::WriteMotion(animation, args.output, format);
   }
 }
 

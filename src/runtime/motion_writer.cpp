@@ -1,4 +1,4 @@
-#include "pipeline/motion_writer.h"
+#include "runtime/motion_writer.h"
 
 #include <algorithm>
 #include <cctype>
@@ -11,7 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 
-namespace vox::pipeline {
+namespace vox::runtime {
 namespace {
 
 void Check(const Animation& a) {
@@ -105,4 +105,4 @@ void WriteMotion(const Animation& a, const std::filesystem::path& path, MotionFo
   file.Commit();
 }
 
-}  // namespace vox::pipeline
+}  // namespace vox::runtime

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <ostream>
 
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 
-namespace vox::pipeline {
+namespace vox::runtime {
 
 enum class MotionFormat { kJson, kCsv };
 
@@ -24,4 +24,4 @@ void WriteMotionCsv(const Animation& animation, std::ostream& out);
 // Through vox::AtomicFile: a failure leaves no file at `path`.
 void WriteMotion(const Animation& animation, const std::filesystem::path& path, MotionFormat format);
 
-}  // namespace vox::pipeline
+}  // namespace vox::runtime

@@ -3,8 +3,8 @@
 // output Gaussians -> PCA back to named point positions per frame.
 //
 //   const model::VoxfaceModel model = model::LoadModel("default.vxf");
-//   const pipeline::Animator animator(model, {});
-//   pipeline::Animation a = animator.Run(*audio::OpenAudio("speech.wav", animator.open_options()));
+//   const runtime::Animator animator(model, {});
+//   runtime::Animation a = animator.Run(*audio::OpenAudio("speech.wav", animator.open_options()));
 //   a.points.row(t)  // [x_0, y_0, x_1, y_1, ...] in the model's registered-face pixels
 #pragma once
 
@@ -22,7 +22,7 @@
 #include "model/voxface_model.h"
 #include "synth/trajectory_solver.h"
 
-namespace vox::pipeline {
+namespace vox::runtime {
 
 struct AnimateOptions {
   // false: eq. 3 over the Viterbi state sequence, as TR-98-20 §2.3 synthesises; true: the
@@ -95,7 +95,4 @@ class Animator {
   synth::TrajectorySynthesizer synthesizer_;
 };
 
-// The facial HMM's outputs as the trajectory solver's [position, velocity] Gaussians.
-std::vector<synth::PosVelGaussian> PosVelStates(const hmm::GaussianHmm& facial);
-
-}  // namespace vox::pipeline
+}  // namespace vox::runtime

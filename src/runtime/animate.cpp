@@ -1,13 +1,14 @@
-#include "pipeline/animate.h"
+#include "runtime/animate.h"
 
 #include <algorithm>
 #include <memory>
 
 #include "audio/frame_sink.h"
 #include "core/error.h"
-#include "pipeline/clip_data.h"
+#include "synth/pos_vel_states.h"
+#include "audio/feature_config_json.h"
 
-namespace vox::pipeline {
+namespace vox::runtime {
 namespace {
 
 const model::VoxfaceModel& Validated(const model::VoxfaceModel& m) {
@@ -16,7 +17,7 @@ const model::VoxfaceModel& Validated(const model::VoxfaceModel& m) {
 }
 
 audio::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
-  audio::FeaturePipelineOptions o = FeatureConfigFromJson(m.feature_config);
+  audio::FeaturePipelineOptions o = audio::FeatureConfigFromJson(m.feature_config);
   o.analysis_rate = false;
   o.fps = audio::Rational{m.fps_num, m.fps_den};
   o.num_video_frames = 0;  // ceil(duration * fps): every frame centred inside the audio
@@ -31,19 +32,12 @@ void AnimateOptions::Validate() const {
   if (!(gain > 0.0 && gain <= 10.0)) Fail("animate: gain {} is outside (0, 10]", gain);
 }
 
-std::vector<synth::PosVelGaussian> PosVelStates(const hmm::GaussianHmm& facial) {
-  std::vector<synth::PosVelGaussian> states;
-  states.reserve(facial.outputs.size());
-  for (const hmm::Gaussian& g : facial.outputs) states.push_back({g.mean, g.covariance});
-  return states;
-}
-
 Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& options)
     : model_(Validated(model)),
       options_((options.Validate(), options)),
       features_(ModelFeatures(model_)),
       emissions_(model_.vocal),
-      synthesizer_(PosVelStates(model_.facial), options_.trajectory) {}
+      synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory) {}
 
 Animation Animator::Run(audio::AudioSource& source) const {
   const int rate = source.sample_rate();
@@ -141,4 +135,4 @@ Animation Animator::Decode(AnimateScratch& s) const {
   return a;
 }
 
-}  // namespace vox::pipeline
+}  // namespace vox::runtime
