@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Every stage's objects also go into the shared libraries of the public API.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(VOX_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(VOX_BUILD_BENCHMARKS "Build the Google Benchmark binaries in bench/" ${PROJECT_IS_TOP_LEVEL})

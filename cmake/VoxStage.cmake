@@ -4,16 +4,27 @@
 function(vox_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
-  if(srcs)
-    add_library(vox_${name} STATIC ${srcs})
-    set(vis PUBLIC)
-  else()
-    add_library(vox_${name} INTERFACE)
-    set(vis INTERFACE)
-  endif()
-  target_include_directories(vox_${name} ${vis} ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(vox_${name} ${vis} ${ARG_DEPS})
-  target_compile_definitions(vox_${name} ${vis} VOX_VERSION="${PROJECT_VERSION}")
+  # The objects once, for two users: the stage's static library (tests, benchmarks) and the
+  # shared libraries of the public API (src/api/CMakeLists.txt), built from the stages' objects.
+  # An object library's objects go only to the targets that link it directly, so the stages'
+  # object libraries depend on each other's (for include paths and packages) and the static
+  # libraries on each other's (for the objects).
+  set(object_deps "")
+  set(static_deps "")
+  foreach(dep IN LISTS ARG_DEPS)
+    if(dep MATCHES "^vox::(.+)$")
+      list(APPEND object_deps vox_${CMAKE_MATCH_1}_objects)
+      list(APPEND static_deps ${dep})
+    else()
+      list(APPEND object_deps ${dep})
+    endif()
+  endforeach()
+  add_library(vox_${name}_objects OBJECT ${srcs})
+  target_include_directories(vox_${name}_objects PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(vox_${name}_objects PUBLIC ${object_deps})
+  target_compile_definitions(vox_${name}_objects PUBLIC VOX_VERSION="${PROJECT_VERSION}")
+  add_library(vox_${name} STATIC)
+  target_link_libraries(vox_${name} PUBLIC vox_${name}_objects ${static_deps})
   add_library(vox::${name} ALIAS vox_${name})
 endfunction()
 

@@ -4,7 +4,7 @@ vox_stage(audio  DEPS vox::core PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::FF
 # Eigen's FFT front end on FFTW instead of its built-in kissfft: the spectrum is the largest
 # cost of `animate` (~3x faster here). PUBLIC, because Eigen::FFT sits in the audio scratch
 # structs, so every user of those headers must see the same backend.
-target_compile_definitions(vox_audio PUBLIC EIGEN_FFTW_DEFAULT)
+target_compile_definitions(vox_audio_objects PUBLIC EIGEN_FFTW_DEFAULT)
 vox_stage(video  DEPS vox::core PkgConfig::FFMPEG ${OpenCV_LIBS})
 vox_stage(track  DEPS vox::core vox::video ${OpenCV_LIBS} dlib::dlib)
 vox_stage(hmm    DEPS vox::core Boost::headers)
@@ -23,3 +23,39 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
     PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast"
                COMPILE_DEFINITIONS VOX_HAVE_AVX2_KERNELS)
 endif()
+
+# The public API (include/voxface/, src/api/): libvoxface, a shared library built from the
+# runtime stages' objects — model loading, audio decoding and features, the vocal HMM, eq. 3 and
+# the motion exporters. It links neither the tracker nor video decoding nor OpenCV.
+file(GLOB api_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
+add_library(voxface_runtime SHARED ${api_srcs})
+set_target_properties(voxface_runtime PROPERTIES
+  OUTPUT_NAME voxface VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+target_include_directories(voxface_runtime
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(voxface_runtime PRIVATE VOXFACE_BUILDING)
+target_link_libraries(voxface_runtime PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects
+  vox_face_objects vox_synth_objects vox_model_objects vox_runtime_objects)
+# The default model is embedded (src/api/default_model.cpp): rebuilt when the file changes.
+set(VOX_DEFAULT_MODEL_FILE ${PROJECT_SOURCE_DIR}/models/default.vxf)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/api/default_model.cpp PROPERTIES
+  COMPILE_DEFINITIONS VOX_DEFAULT_MODEL_FILE="${VOX_DEFAULT_MODEL_FILE}"
+  OBJECT_DEPENDS ${VOX_DEFAULT_MODEL_FILE})
+add_library(voxface::voxface ALIAS voxface_runtime)
+
+# The training library, libvoxface_train: clips, tracking, video, rendering, training and
+# evaluation, above libvoxface. It adds the MP4 exporter to the registry when loaded.
+file(GLOB api_train_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api_train/*.cpp)
+add_library(voxface_train SHARED ${api_train_srcs})
+set_target_properties(voxface_train PROPERTIES
+  OUTPUT_NAME voxface_train VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+target_include_directories(voxface_train PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(voxface_train PRIVATE VOXFACE_BUILDING)
+# PUBLIC: its users (the CLI) include the training stages' headers; an object library's
+# objects still go only into this library, its users get its include paths and packages.
+target_link_libraries(voxface_train PUBLIC voxface_runtime
+  vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_pipeline_objects)
+add_library(voxface::train ALIAS voxface_train)

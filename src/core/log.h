@@ -1,7 +1,10 @@
-// Progress and diagnostics go to stderr so that stdout stays clean for data; --quiet silences them.
+// Progress and diagnostics. By default they go to stderr so that stdout stays clean for data
+// (--quiet silences them); a library user redirects them with SetLogSink (the public API's
+// SetLogCallback), so an embedding application owns its own output.
 #pragma once
 
-#include <cstdio>
+#include <functional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -12,16 +15,22 @@ enum class Verbosity { kQuiet = 0, kInfo = 1, kDebug = 2 };
 Verbosity GetVerbosity();
 void SetVerbosity(Verbosity v);
 
+// Receives every message at or below the verbosity, one line without its newline. Empty: the
+// default, stderr. Called under a lock, so messages from worker threads never interleave.
+using LogSink = std::function<void(Verbosity level, const std::string& message)>;
+void SetLogSink(LogSink sink);
+void EmitLog(Verbosity level, const std::string& message);
+
 template <typename... Args>
 void LogInfo(fmt::format_string<Args...> format, Args&&... args) {
   if (GetVerbosity() >= Verbosity::kInfo)
-    fmt::print(stderr, "{}\n", fmt::format(format, std::forward<Args>(args)...));
+    EmitLog(Verbosity::kInfo, fmt::format(format, std::forward<Args>(args)...));
 }
 
 template <typename... Args>
 void LogDebug(fmt::format_string<Args...> format, Args&&... args) {
   if (GetVerbosity() >= Verbosity::kDebug)
-    fmt::print(stderr, "{}\n", fmt::format(format, std::forward<Args>(args)...));
+    EmitLog(Verbosity::kDebug, fmt::format(format, std::forward<Args>(args)...));
 }
 
 }  // namespace vox

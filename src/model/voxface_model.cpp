@@ -150,8 +150,18 @@ void SaveModel(const VoxfaceModel& model, const std::filesystem::path& path) {
   });
 }
 
-VoxfaceModel LoadModel(const std::filesystem::path& path) {
-  const ModelReader r = ModelReader::Load(path);
+namespace {
+VoxfaceModel ReadModel(const ModelReader& r);
+}  // namespace
+
+VoxfaceModel LoadModel(const std::filesystem::path& path) { return ReadModel(ModelReader::Load(path)); }
+
+VoxfaceModel ParseModel(std::string bytes, const std::string& source) {
+  return ReadModel(ModelReader::Parse(std::move(bytes), source));
+}
+
+namespace {
+VoxfaceModel ReadModel(const ModelReader& r) {
   const std::vector<std::int64_t> schema = r.GetInts("model.schema");
   if (schema.size() != 1 || schema[0] != kSchema)
     Fail("{}: model schema {} is not supported (this build reads {})", r.source(),
@@ -183,5 +193,6 @@ VoxfaceModel LoadModel(const std::filesystem::path& path) {
   WithContext(r.source(), [&] { m.Validate(); });
   return m;
 }
+}  // namespace
 
 }  // namespace vox::model

@@ -54,5 +54,7 @@ struct VoxfaceModel {
 void SaveModel(const VoxfaceModel& model, const std::filesystem::path& path);
 // Throws vox::Error naming the path on a missing, truncated, corrupt or other-version file.
 VoxfaceModel LoadModel(const std::filesystem::path& path);
+// The same from a file's bytes in memory; `source` names it in errors.
+VoxfaceModel ParseModel(std::string bytes, const std::string& source);
 
 }  // namespace vox::model

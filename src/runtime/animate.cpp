@@ -130,6 +130,7 @@ Animation Animator::Decode(AnimateScratch& s) const {
   // PCA coefficients are deviations from the mean face: scaling them scales the motion about it.
   if (options_.gain != 1.0) s.positions *= options_.gain;
   a.points = model_.face_space.ToPoints(s.positions);
+  a.coefficients = s.positions;
   if (!a.points.allFinite() || !a.confidence.allFinite())
     Fail("the synthesised trajectory is not finite (ill-conditioned facial covariances)");
   return a;

@@ -45,6 +45,7 @@ struct Animation {
   std::vector<int> states;               // T vocal-HMM Viterbi states
   Eigen::VectorXd confidence;            // T: P(s_t = states[t] | audio), forward-backward
   Eigen::MatrixXd points;                // T x 2P: [x_0, y_0, x_1, y_1, ...] per frame, pixels
+  Eigen::MatrixXd coefficients;          // T x K: the face-space trajectory (gain applied)
   int64_t samples = 0;                   // audio samples analysed
   int sample_rate = 0;                   // their rate
 

@@ -1,6 +1,8 @@
 # The voxface CLI: main.cpp plus one file per subcommand, each a thin shell over the libraries.
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(voxface ${srcs})
-target_link_libraries(voxface PRIVATE vox::core vox::audio vox::video vox::track vox::hmm vox::face
-  vox::synth vox::model vox::render vox::eval vox::pipeline CLI11::CLI11)
-target_compile_definitions(voxface PRIVATE VOX_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.vxf")
+# The CLI is a user of the two shared libraries: animate of the public API (libvoxface), the
+# training commands of libvoxface_train. The default model is the one embedded in libvoxface.
+target_link_libraries(voxface PRIVATE voxface_train voxface_runtime CLI11::CLI11)
+# Found next to the binary after installation ($ORIGIN/../lib) and in the build tree.
+set_target_properties(voxface PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")

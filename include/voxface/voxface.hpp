@@ -1,0 +1,226 @@
+// voxface: voice-driven facial animation (Brand & Shan, MERL TR-98-20). The public C++ API of
+// the runtime library (libvoxface): load a trained model, turn speech audio into facial motion,
+// write it in a format other tools read. No Eigen, OpenCV or FFmpeg type appears here; every
+// class holds its state behind a pointer, so the library can change without breaking callers.
+//
+//   voxface::Model model = voxface::Model::Default();        // or Model::Load("speaker.vxf")
+//   voxface::Animator animator(model);
+//   voxface::Motion motion = animator.AnimateFile("speech.wav");
+//   voxface::Export(motion, "speech.json");                   // or .csv
+//
+// Conventions (as docs/api.md): frames are 0-based and frame t is at t * fps.den / fps.num
+// seconds; points are in the model's registered face pixels, in the order of point_names();
+// every error is a voxface::Error whose message names the file or option and the problem.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "voxface/export.h"
+
+namespace voxface {
+
+// The library's version, "MAJOR.MINOR.PATCH".
+VOXFACE_API std::string Version();
+
+// Every failure the library reports: bad input, a missing or corrupt file, an invalid option.
+// what() is one line, its context chained outermost first ("speech.wav: audio is 0.010 s long,
+// shorter than one frame").
+class VOXFACE_API Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& what);
+};
+
+// Progress messages (what `voxface` prints to stderr). By default they go to stderr; a callback
+// receives them instead, one line each, never concurrently. An empty callback restores stderr.
+enum class LogLevel { kQuiet = 0, kInfo = 1, kDebug = 2 };
+using LogCallback = std::function<void(LogLevel level, const std::string& message)>;
+VOXFACE_API void SetLogCallback(LogCallback callback);
+// Messages above this level are not produced at all (default kInfo).
+VOXFACE_API void SetLogLevel(LogLevel level);
+
+// A frame rate as an exact ratio (25/1, 30000/1001).
+struct FrameRate {
+  int64_t num = 25;
+  int64_t den = 1;
+  double value() const { return static_cast<double>(num) / static_cast<double>(den); }
+};
+
+// A trained model (`voxface train` writes one). Cheap to copy: copies share the loaded data.
+class VOXFACE_API Model {
+ public:
+  // Reads a .vxf file; throws Error naming `path` when it is missing, truncated or corrupt.
+  static Model Load(const std::string& path);
+  // The same from bytes in memory; `name` is used in error messages.
+  static Model FromBytes(const void* data, std::size_t size, const std::string& name = "<memory>");
+  // The default model embedded in the library (trained on GRID speaker 1; credit in the model's
+  // provenance and models/ATTRIBUTION.md).
+  static Model Default();
+
+  // Where the model came from: its path, the name given to FromBytes, or "<default>".
+  const std::string& name() const;
+  FrameRate fps() const;
+  // The P tracked points the motion gives, in column order ("lip_inner_upper_mid", ...).
+  const std::vector<std::string>& point_names() const;
+  // The face space's dimension K (the coefficients Motion carries per frame).
+  int components() const;
+  // The vocal HMM's state count.
+  int states() const;
+  // How it was trained (clips, options, software) as a JSON text.
+  std::string provenance_json() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  explicit Model(std::shared_ptr<const Impl> impl);
+  std::shared_ptr<const Impl> impl_;
+};
+
+// How the motion is synthesised.
+struct AnimateOptions {
+  // false: eq. 3 through the Viterbi state path (TR-98-20 §2.3); true: the posterior-weighted
+  // trajectory (smoother, slightly lower error on held-out speech).
+  bool soft = false;
+  // How strongly each frame's velocity is held to its state's (eq. 3's velocity term); 1 as
+  // trained.
+  double velocity_weight = 1.0;
+  // Scale of the motion about the rest face: 1 as learned, 2 twice as large; in (0, 10].
+  double gain = 1.0;
+};
+
+// Synthesised facial motion: T frames of P named points, with the vocal state, its posterior
+// probability and the face-space coefficients of every frame.
+class VOXFACE_API Motion {
+ public:
+  Motion();
+  ~Motion();
+  Motion(const Motion& other);
+  Motion(Motion&& other) noexcept;
+  Motion& operator=(const Motion& other);
+  Motion& operator=(Motion&& other) noexcept;
+
+  int frames() const;
+  FrameRate fps() const;
+  double time(int frame) const;
+  const std::vector<std::string>& point_names() const;
+  int point_count() const;
+  double x(int frame, int point) const;
+  double y(int frame, int point) const;
+  // Every position as T x P x 2, row-major ([t][p][x or y]).
+  std::vector<double> points() const;
+  int state(int frame) const;
+  const std::vector<int>& states() const;
+  // P(state(t) | the whole audio), in [0, 1].
+  double confidence(int frame) const;
+  std::vector<double> confidences() const;
+  // The face-space (PCA) trajectory, T x K row-major: deviations from the model's rest face.
+  int components() const;
+  double coefficient(int frame, int component) const;
+  std::vector<double> coefficients() const;
+  // The audio analysed: samples at sample_rate() (16 kHz mono after resampling).
+  int64_t samples() const;
+  int sample_rate() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+  explicit Motion(std::unique_ptr<Impl> impl);
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// One frame as a stream delivers it.
+struct Frame {
+  int index = 0;
+  double time = 0;
+  int state = 0;
+  double confidence = 0;
+  const double* points = nullptr;  // P x 2: x0, y0, x1, y1, ...
+  int point_count = 0;
+};
+using FrameCallback = std::function<void(const Frame& frame)>;
+
+class Animator;
+
+// Audio pushed in pieces, frames delivered through a callback. Today it is batch-equivalent:
+// the frames are delivered by Finish(), identical to Animator::Animate on the whole buffer (eq. 3
+// is solved over the whole utterance); a low-latency version keeps this interface.
+class VOXFACE_API Stream {
+ public:
+  ~Stream();
+  Stream(Stream&& other) noexcept;
+  Stream& operator=(Stream&& other) noexcept;
+  // `count` floats, interleaved when the stream has several channels, full scale 1.0.
+  void Push(const float* samples, std::size_t count);
+  // Ends the audio: calls the callback for every frame in order and returns the whole motion.
+  Motion Finish();
+
+ private:
+  friend class Animator;
+  struct Impl;
+  explicit Stream(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Turns audio into motion with one model. Const and thread-safe: one Animator may animate
+// several inputs at once.
+class VOXFACE_API Animator {
+ public:
+  // Throws Error for an option out of range or an inconsistent model.
+  explicit Animator(const Model& model, const AnimateOptions& options = {});
+  ~Animator();
+  Animator(Animator&& other) noexcept;
+  Animator& operator=(Animator&& other) noexcept;
+
+  // Any file the library decodes: WAV, FLAC, Ogg, MP3, a video's sound track.
+  Motion AnimateFile(const std::string& path) const;
+  // `count` float samples at `sample_rate` Hz, `channels` interleaved (downmixed and resampled to
+  // the model's analysis rate). `name` is used in error messages.
+  Motion Animate(const float* samples, std::size_t count, int sample_rate, int channels = 1,
+                 const std::string& name = "<samples>") const;
+  // A stream of pushed audio (see Stream).
+  Stream Start(int sample_rate, int channels, FrameCallback on_frame) const;
+
+  const Model& model() const;
+  const AnimateOptions& options() const;
+
+ private:
+  friend class Stream;
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;  // shared with the streams it starts
+};
+
+// Where a Motion is written. Exporters are found by name ("json") or by a path's extension
+// (".json", case-insensitive); a format is one Exporter registered once.
+struct ExportContext {
+  const Model* model = nullptr;  // for formats that need it (the MP4 preview's reference face)
+  std::string audio_path;        // the audio the motion came from (muxed into video formats)
+};
+
+class VOXFACE_API Exporter {
+ public:
+  virtual ~Exporter();
+  virtual std::string name() const = 0;
+  // Lower-case, with the dot: {".json"}.
+  virtual std::vector<std::string> extensions() const = 0;
+  // Writes `motion` to `path` atomically (no half-written file on failure); throws Error.
+  virtual void Write(const Motion& motion, const ExportContext& context, const std::string& path) const = 0;
+};
+
+// Adds a format (replacing one of the same name). The library registers json and csv; the
+// training library adds mp4.
+VOXFACE_API void RegisterExporter(std::shared_ptr<const Exporter> exporter);
+// By name, or else by the extension of `name_or_path`; throws Error listing the known formats.
+VOXFACE_API std::shared_ptr<const Exporter> FindExporter(const std::string& name_or_path);
+VOXFACE_API std::vector<std::string> ExporterNames();
+// FindExporter(format.empty() ? path : format)->Write(motion, context, path).
+VOXFACE_API void Export(const Motion& motion, const std::string& path, const ExportContext& context = {},
+                        const std::string& format = "");
+
+}  // namespace voxface

@@ -1,0 +1,44 @@
+// What the public types hold (include/voxface/voxface.hpp), and the one place internal errors
+// become voxface::Error. Private to the library.
+#pragma once
+
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "model/voxface_model.h"
+#include "runtime/animate.h"
+#include "voxface/voxface.hpp"
+
+namespace voxface {
+
+struct Model::Impl {
+  std::string name;
+  vox::model::VoxfaceModel model;
+  std::vector<std::string> point_names;
+};
+
+struct Motion::Impl {
+  vox::runtime::Animation animation;
+};
+
+namespace detail {
+
+// Runs body(); any internal exception leaves as a voxface::Error with the same one-line,
+// context-chained message the CLI prints.
+template <typename Body>
+auto Guard(Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(vox::DescribeException(e));
+  }
+}
+
+Motion WrapMotion(vox::runtime::Animation animation);
+
+}  // namespace detail
+}  // namespace voxface

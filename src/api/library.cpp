@@ -1,0 +1,23 @@
+// Version, errors and logging of the public API.
+#include "api/api_impl.h"
+#include "core/log.h"
+
+namespace voxface {
+
+std::string Version() { return VOX_VERSION; }
+
+Error::Error(const std::string& what) : std::runtime_error(what) {}
+
+void SetLogCallback(LogCallback callback) {
+  if (!callback) {
+    vox::SetLogSink({});
+    return;
+  }
+  vox::SetLogSink([callback = std::move(callback)](vox::Verbosity level, const std::string& message) {
+    callback(static_cast<LogLevel>(level), message);
+  });
+}
+
+void SetLogLevel(LogLevel level) { vox::SetVerbosity(static_cast<vox::Verbosity>(level)); }
+
+}  // namespace voxface

@@ -1,0 +1,50 @@
+// voxface::Model: a loaded .vxf behind a shared pointer.
+#include <memory>
+
+#include "api/api_impl.h"
+
+namespace voxface {
+namespace {
+
+std::shared_ptr<const Model::Impl> MakeImpl(std::string name, vox::model::VoxfaceModel model) {
+  auto impl = std::make_shared<Model::Impl>();
+  impl->name = std::move(name);
+  impl->point_names = model.face_space.point_names();
+  impl->model = std::move(model);
+  return impl;
+}
+
+}  // namespace
+
+// The bytes of models/default.vxf, linked in by default_model.cpp.
+std::string DefaultModelBytes();
+
+Model::Model(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+
+Model Model::Load(const std::string& path) {
+  return detail::Guard([&] { return Model(MakeImpl(path, vox::model::LoadModel(path))); });
+}
+
+Model Model::FromBytes(const void* data, std::size_t size, const std::string& name) {
+  return detail::Guard([&] {
+    if (data == nullptr && size > 0) vox::Fail("{}: no model bytes", name);
+    std::string bytes(static_cast<const char*>(data), size);
+    return Model(MakeImpl(name, vox::model::ParseModel(std::move(bytes), name)));
+  });
+}
+
+Model Model::Default() {
+  // Parsed once: every caller shares the same loaded model.
+  static const Model model = detail::Guard(
+      [] { return Model(MakeImpl("<default>", vox::model::ParseModel(DefaultModelBytes(), "<default model>"))); });
+  return model;
+}
+
+const std::string& Model::name() const { return impl_->name; }
+FrameRate Model::fps() const { return {impl_->model.fps_num, impl_->model.fps_den}; }
+const std::vector<std::string>& Model::point_names() const { return impl_->point_names; }
+int Model::components() const { return impl_->model.face_space.components(); }
+int Model::states() const { return impl_->model.vocal.States(); }
+std::string Model::provenance_json() const { return impl_->model.provenance.dump(); }
+
+}  // namespace voxface

@@ -1,0 +1,93 @@
+// voxface::Motion over the runtime's Animation (points T x 2P, coefficients T x K).
+#include <utility>
+
+#include "api/api_impl.h"
+
+namespace voxface {
+namespace {
+
+void CheckFrame(const vox::runtime::Animation& a, int t) {
+  if (t < 0 || t >= a.frames()) throw Error("motion: frame " + std::to_string(t) + " is outside 0.." +
+                                            std::to_string(a.frames() - 1));
+}
+
+}  // namespace
+
+Motion::Motion() : impl_(std::make_unique<Impl>()) {}
+Motion::Motion(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Motion::~Motion() = default;
+Motion::Motion(const Motion& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+Motion::Motion(Motion&& other) noexcept : impl_(std::exchange(other.impl_, std::make_unique<Impl>())) {}
+Motion& Motion::operator=(const Motion& other) {
+  if (this != &other) *impl_ = *other.impl_;
+  return *this;
+}
+Motion& Motion::operator=(Motion&& other) noexcept {
+  std::swap(impl_, other.impl_);
+  return *this;
+}
+
+int Motion::frames() const { return impl_->animation.frames(); }
+FrameRate Motion::fps() const { return {impl_->animation.fps_num, impl_->animation.fps_den}; }
+double Motion::time(int frame) const { return impl_->animation.time(frame); }
+const std::vector<std::string>& Motion::point_names() const { return impl_->animation.point_names; }
+int Motion::point_count() const { return static_cast<int>(impl_->animation.point_names.size()); }
+
+double Motion::x(int frame, int point) const {
+  CheckFrame(impl_->animation, frame);
+  if (point < 0 || point >= point_count()) throw Error("motion: point " + std::to_string(point) + " is out of range");
+  return impl_->animation.points(frame, 2 * point);
+}
+
+double Motion::y(int frame, int point) const {
+  CheckFrame(impl_->animation, frame);
+  if (point < 0 || point >= point_count()) throw Error("motion: point " + std::to_string(point) + " is out of range");
+  return impl_->animation.points(frame, 2 * point + 1);
+}
+
+std::vector<double> Motion::points() const {
+  const Eigen::MatrixXd& p = impl_->animation.points;
+  std::vector<double> out(static_cast<std::size_t>(p.size()));
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.data(), p.rows(), p.cols()) = p;
+  return out;
+}
+
+int Motion::state(int frame) const {
+  CheckFrame(impl_->animation, frame);
+  return impl_->animation.states[static_cast<std::size_t>(frame)];
+}
+const std::vector<int>& Motion::states() const { return impl_->animation.states; }
+
+double Motion::confidence(int frame) const {
+  CheckFrame(impl_->animation, frame);
+  return impl_->animation.confidence(frame);
+}
+std::vector<double> Motion::confidences() const {
+  const Eigen::VectorXd& c = impl_->animation.confidence;
+  return std::vector<double>(c.data(), c.data() + c.size());
+}
+
+int Motion::components() const { return static_cast<int>(impl_->animation.coefficients.cols()); }
+double Motion::coefficient(int frame, int component) const {
+  CheckFrame(impl_->animation, frame);
+  if (component < 0 || component >= components())
+    throw Error("motion: component " + std::to_string(component) + " is out of range");
+  return impl_->animation.coefficients(frame, component);
+}
+std::vector<double> Motion::coefficients() const {
+  const Eigen::MatrixXd& c = impl_->animation.coefficients;
+  std::vector<double> out(static_cast<std::size_t>(c.size()));
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.data(), c.rows(), c.cols()) = c;
+  return out;
+}
+
+int64_t Motion::samples() const { return impl_->animation.samples; }
+int Motion::sample_rate() const { return impl_->animation.sample_rate; }
+
+Motion detail::WrapMotion(vox::runtime::Animation animation) {
+  auto impl = std::make_unique<Motion::Impl>();
+  impl->animation = std::move(animation);
+  return Motion(std::move(impl));
+}
+
+}  // namespace voxface

@@ -1,0 +1,31 @@
+// The MP4 preview as an exporter (pipeline/animate_video.h): the model's reference face warped
+// per frame, the input's audio muxed in. It needs OpenCV and video encoding, so it lives in the
+// training library, which registers it when loaded; the runtime library alone offers json and csv.
+#include "api/api_impl.h"
+#include "audio/audio_source.h"
+#include "pipeline/animate_video.h"
+
+namespace voxface {
+namespace {
+
+class Mp4Exporter final : public Exporter {
+ public:
+  std::string name() const override { return "mp4"; }
+  std::vector<std::string> extensions() const override { return {".mp4"}; }
+  void Write(const Motion& motion, const ExportContext& context, const std::string& path) const override {
+    detail::Guard([&] {
+      if (context.model == nullptr) vox::Fail("{}: the MP4 preview needs the model (its reference face)", path);
+      if (context.audio_path.empty()) vox::Fail("{}: the MP4 preview needs the audio the motion came from", path);
+      auto source = vox::audio::OpenAudio(context.audio_path, vox::audio::OpenAudioOptions{});
+      vox::pipeline::WriteAnimationVideo(context.model->impl().model, motion.impl().animation, *source, path);
+    });
+  }
+};
+
+const bool kRegistered = [] {
+  RegisterExporter(std::make_shared<Mp4Exporter>());
+  return true;
+}();
+
+}  // namespace
+}  // namespace voxface
