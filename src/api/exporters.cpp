@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "api/api_impl.h"
+#include "core/file_format.h"
 #include "runtime/motion_writer.h"
 
 namespace voxface {
@@ -68,7 +69,7 @@ std::shared_ptr<const Exporter> FindExporter(const std::string& name_or_path) {
   const std::lock_guard lock(r.mutex);
   const std::string key = Lower(name_or_path);
   if (const auto it = r.by_name.find(key); it != r.by_name.end()) return it->second;
-  const std::string ext = Lower(std::filesystem::path(name_or_path).extension().string());
+  const std::string ext = vox::LowerExtension(name_or_path);
   std::string known;
   for (const auto& [name, e] : r.by_name)
     for (const std::string& x : e->extensions()) {

@@ -41,7 +41,7 @@ Model Model::Default() {
 }
 
 const std::string& Model::name() const { return impl_->name; }
-FrameRate Model::fps() const { return {impl_->model.fps_num, impl_->model.fps_den}; }
+FrameRate Model::fps() const { return {impl_->model.frame_rate.num, impl_->model.frame_rate.den}; }
 const std::vector<std::string>& Model::point_names() const { return impl_->point_names; }
 int Model::components() const { return impl_->model.face_space.components(); }
 int Model::states() const { return impl_->model.vocal.States(); }

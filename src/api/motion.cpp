@@ -28,7 +28,7 @@ Motion& Motion::operator=(Motion&& other) noexcept {
 }
 
 int Motion::frames() const { return impl_->animation.frames(); }
-FrameRate Motion::fps() const { return {impl_->animation.fps_num, impl_->animation.fps_den}; }
+FrameRate Motion::fps() const { return {impl_->animation.frame_rate.num, impl_->animation.frame_rate.den}; }
 double Motion::time(int frame) const { return impl_->animation.time(frame); }
 const std::vector<std::string>& Motion::point_names() const { return impl_->animation.point_names; }
 int Motion::point_count() const { return static_cast<int>(impl_->animation.point_names.size()); }

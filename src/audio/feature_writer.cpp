@@ -9,19 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/file_format.h"
 
 namespace vox::audio {
 
 FeatureFormat FeatureFormatForPath(const std::string& path) {
-  std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  auto ends_with = [&](const std::string& s) {
-    return lower.size() >= s.size() && lower.compare(lower.size() - s.size(), s.size(), s) == 0;
-  };
-  if (ends_with(".csv")) return FeatureFormat::kCsv;
-  if (ends_with(".json")) return FeatureFormat::kJson;
-  Fail("{}: output must end in .csv or .json", path);
+  return ChooseFormat(path, {".csv", ".json"}) == 0 ? FeatureFormat::kCsv : FeatureFormat::kJson;
 }
 
 FeatureWriter::FeatureWriter(std::ostream* out, FeatureFormat format, std::string frame_rate,

@@ -15,6 +15,7 @@
 #include "audio/raw_pcm_source.h"
 #include "audio/sndfile_source.h"
 #include "core/error.h"
+#include "core/file_format.h"
 
 namespace vox::audio {
 namespace {
@@ -27,9 +28,7 @@ constexpr std::array<std::string_view, 16> kContainerExtensions = {
     ".avi", ".ts",   ".mts", ".flv", ".3gp", ".wmv", ".wma", ".aac"};
 
 bool IsContainer(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = LowerExtension(path);
   return std::find(kContainerExtensions.begin(), kContainerExtensions.end(), ext) !=
          kContainerExtensions.end();
 }

@@ -17,19 +17,9 @@
 #include <vector>
 
 #include "audio/frame_analysis.h"
+#include "core/rational.h"
 
 namespace vox::audio {
-
-// A frame rate as an exact fraction (30000/1001, not 29.97).
-struct Rational {
-  std::int64_t num = 25;
-  std::int64_t den = 1;
-  double value() const { return static_cast<double>(num) / den; }
-  std::string ToString() const;
-  // "25", "30000/1001", "29.97" (read as the NTSC 30000/1001, likewise 23.976 and 59.94), "12.5".
-  // Throws vox::Error on anything else or a rate outside (0, 1000].
-  static Rational Parse(const std::string& text);
-};
 
 // Number of video frames a user expects for `num_samples` at `sample_rate`: every frame whose
 // centre t/fps lies inside the audio, ceil(duration * fps), in exact integers. A GRID clip's

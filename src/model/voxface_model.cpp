@@ -77,8 +77,8 @@ void CheckHmm(const hmm::GaussianHmm& m, const std::string& what) {
 }  // namespace
 
 void VoxfaceModel::Validate() const {
-  if (fps_num <= 0 || fps_den <= 0)
-    Fail("model frame rate {}/{} is not positive", fps_num, fps_den);
+  if (frame_rate.num <= 0 || frame_rate.den <= 0)
+    Fail("model frame rate {}/{} is not positive", frame_rate.num, frame_rate.den);
   const int p = face_space.points();
   if (p == 0) Fail("model face space has no points");
   if (face_space.components() == 0) Fail("model face space has no PCA components");
@@ -126,7 +126,7 @@ void SaveModel(const VoxfaceModel& model, const std::filesystem::path& path) {
     model.Validate();
     ModelWriter w;
     w.PutInts("model.schema", {kSchema});
-    w.PutInts("model.fps", {model.fps_num, model.fps_den});
+    w.PutInts("model.fps", {model.frame_rate.num, model.frame_rate.den});
     std::vector<std::int64_t> edges;
     edges.reserve(model.mesh_edges.size() * 2);
     for (const auto& [a, b] : model.mesh_edges) {
@@ -170,8 +170,8 @@ VoxfaceModel ReadModel(const ModelReader& r) {
   const std::vector<std::int64_t> fps = r.GetInts("model.fps");
   if (fps.size() != 2) Fail("{}: section 'model.fps' holds {} values, expected 2", r.source(),
                             fps.size());
-  m.fps_num = fps[0];
-  m.fps_den = fps[1];
+  m.frame_rate.num = fps[0];
+  m.frame_rate.den = fps[1];
   const std::vector<std::int64_t> edges = r.GetInts("mesh.edges");
   if (edges.size() % 2 != 0)
     Fail("{}: section 'mesh.edges' holds an odd number of indices", r.source());

@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "core/rational.h"
+#include "core/mesh_edge.h"
 #include "face/face_vectors.h"
 #include "hmm/gaussian_hmm.h"
 
@@ -21,10 +23,9 @@ namespace vox::model {
 
 struct VoxfaceModel {
   // Frame rate of the training video, which is also the rate `animate` produces (num/den).
-  int64_t fps_num = 25;
-  int64_t fps_den = 1;
+  Rational frame_rate{25, 1};
   // Mesh edges between point indices (the tracker's springs), for overlays and warps.
-  std::vector<std::array<int, 2>> mesh_edges;
+  std::vector<MeshEdge> mesh_edges;
   // Point names (in order) and the PCA face space over registered coordinates (pixels).
   face::FaceSpace face_space;
   // Audio features: the options the feature pipeline was run with (JSON, written and read by the
@@ -45,7 +46,7 @@ struct VoxfaceModel {
   // Free-form provenance: training clips, seed, estimator, diagnostics, data credit.
   nlohmann::json provenance;
 
-  double fps() const { return static_cast<double>(fps_num) / static_cast<double>(fps_den); }
+  double fps() const { return frame_rate.value(); }
   // Throws vox::Error naming the first inconsistency (sizes, state counts, names).
   void Validate() const;
 };

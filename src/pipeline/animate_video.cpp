@@ -47,7 +47,7 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animat
   render::VideoWriterOptions options;
   options.width = reference.cols;
   options.height = reference.rows;
-  options.fps = video::Rational{a.fps_num, a.fps_den};
+  options.fps = a.frame_rate;
   options.audio_rate = audio.sample_rate();
   render::VideoWriter writer(path, options);
   std::vector<float> block(4096);
@@ -72,7 +72,7 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animat
     if (mouth) mouth->Draw(inner_ring(points), frame, patch);
     writer.WriteFrame(frame);
     // The audio of frame t's interval, so the muxer never buffers far ahead of the video.
-    write_audio_until(static_cast<int64_t>(t + 1) * audio.sample_rate() * a.fps_den / a.fps_num);
+    write_audio_until(static_cast<int64_t>(t + 1) * audio.sample_rate() * a.frame_rate.den / a.frame_rate.num);
   }
   write_audio_until(INT64_MAX);
   if (a.samples != 0 && written != a.samples)

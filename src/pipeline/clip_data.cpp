@@ -53,16 +53,13 @@ namespace {
 
 // The template's springs when an imported file names exactly the template's points (a voxface
 // tracks.csv read back); imports of other point sets have no mesh.
-std::vector<std::array<int, 2>> EdgesFor(const track::Tracks& tr) {
-  std::vector<std::array<int, 2>> edges;
-  for (const auto& [a, b] : tr.edges) edges.push_back({a, b});
-  if (!edges.empty()) return edges;
+std::vector<MeshEdge> EdgesFor(const track::Tracks& tr) {
+  if (!tr.edges.empty()) return tr.edges;
   const track::FaceTemplate& face = track::DefaultFaceTemplate();
-  if (tr.points() != face.size()) return edges;
+  if (tr.points() != face.size()) return {};
   for (int k = 0; k < face.size(); ++k)
-    if (tr.names[k] != face.points[k].name) return edges;
-  for (const auto& [a, b] : face.edges) edges.push_back({a, b});
-  return edges;
+    if (tr.names[k] != face.points[k].name) return {};
+  return face.edges;
 }
 
 audio::FeatureTable ExtractClipFeatures(const std::string& video, const audio::FeaturePipelineOptions& o) {
@@ -90,8 +87,7 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
     const video::VideoInfo info = video::OpenVideo(input.video)->info();
     if (!info.has_audio) Fail("no audio track (training and evaluation need the speech)");
     if (info.fps.num <= 0 || info.fps.den <= 0) Fail("unknown frame rate");
-    clip.fps_num = info.fps.num;
-    clip.fps_den = info.fps.den;
+    clip.frame_rate = info.fps;
 
     // A tracks file goes through the import backend, so every clip comes from a Tracker.
     std::unique_ptr<track::Tracker> importer;
@@ -111,7 +107,7 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
     if (!clip.points.allFinite()) Fail("tracked points are not finite");
 
     audio::FeaturePipelineOptions fo = options.features;
-    fo.fps = audio::Rational{info.fps.num, info.fps.den};
+    fo.fps = info.fps;
     fo.num_video_frames = 0;  // the audio's own count, so a mismatch can be seen
     audio::FeatureTable table = ExtractClipFeatures(input.video, fo);
     clip.feature_columns = table.columns;
@@ -189,9 +185,9 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
     if (c.point_names != first.point_names)
       Fail("clip {}: its points differ from those of {} ({} vs {} points)", c.name, first.name,
            c.point_names.size(), first.point_names.size());
-    if (c.fps_num * first.fps_den != first.fps_num * c.fps_den)
-      Fail("clip {}: frame rate {}/{} differs from {}'s {}/{}", c.name, c.fps_num, c.fps_den, first.name,
-           first.fps_num, first.fps_den);
+    if (c.frame_rate.num * first.frame_rate.den != first.frame_rate.num * c.frame_rate.den)
+      Fail("clip {}: frame rate {}/{} differs from {}'s {}/{}", c.name, c.frame_rate.num, c.frame_rate.den, first.name,
+           first.frame_rate.num, first.frame_rate.den);
     if (c.feature_columns != first.feature_columns)
       Fail("clip {}: audio feature columns differ from {}'s", c.name, first.name);
     if (progress) progress(i, inputs.size(), c);

@@ -18,6 +18,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "core/rational.h"
+#include "core/mesh_edge.h"
 #include "audio/feature_pipeline.h"
 #include "track/track_video.h"
 #include "track/tracker.h"
@@ -55,9 +57,9 @@ struct ClipInput {
 struct ClipData {
   std::string name;              // the video path as given, for messages and provenance
   std::string tracks_file;       // the imported tracks file, or empty when tracked here
-  int64_t fps_num = 25, fps_den = 1;  // the video's frame rate
+  Rational frame_rate{25, 1};  // the video's frame rate
   std::vector<std::string> point_names;
-  std::vector<std::array<int, 2>> mesh_edges;  // the tracker's springs (template edges on import)
+  std::vector<MeshEdge> mesh_edges;  // the tracker's springs (template edges on import)
   Eigen::MatrixXd points;        // T x 2P registered coordinates, pixels (Tracks::rx, ry)
   Eigen::MatrixXd image_points;  // T x 2P image coordinates, pixels (Tracks::x, y)
   Eigen::VectorXd confidence;    // T: mean point confidence per frame
@@ -66,7 +68,7 @@ struct ClipData {
   int audio_frames = 0;          // rows the audio gave before trimming/padding to T
 
   int frames() const { return static_cast<int>(points.rows()); }
-  double fps() const { return static_cast<double>(fps_num) / static_cast<double>(fps_den); }
+  double fps() const { return frame_rate.value(); }
 };
 
 // Tracks (or imports), extracts features, aligns the two. Every error names the clip: a video

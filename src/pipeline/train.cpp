@@ -103,8 +103,7 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
   TrainedModel out;
   model::VoxfaceModel& m = out.model;
   const ClipData& first = clips.front();
-  m.fps_num = first.fps_num;
-  m.fps_den = first.fps_den;
+  m.frame_rate = first.frame_rate;
   m.mesh_edges = first.mesh_edges;
 
   std::vector<Eigen::MatrixXd> points;

@@ -47,7 +47,7 @@ void DrawMeshOverlay(const MeshView& mesh, const MeshOverlayOptions& options, cv
   if (!mesh.labels.empty() && mesh.labels.size() != n)
     Fail("mesh overlay: {} labels for {} points", mesh.labels.size(), n);
   for (size_t e = 0; e < mesh.edges.size(); ++e)
-    for (int i : mesh.edges[e])
+    for (int i : {mesh.edges[e].a, mesh.edges[e].b})
       if (i < 0 || static_cast<size_t>(i) >= n)
         Fail("mesh overlay: edge {} refers to point {}, but there are {} points", e, i, n);
 

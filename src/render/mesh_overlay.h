@@ -8,6 +8,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/mesh_edge.h"
+
 namespace vox::render {
 
 struct MeshOverlayOptions {
@@ -28,7 +30,7 @@ struct MeshOverlayOptions {
 struct MeshView {
   std::span<const cv::Point2f> points;  // pixel coordinates; non-finite = lost, not drawn
   std::span<const float> confidence;    // empty, or one per point in [0, 1] (clamped)
-  std::span<const std::array<int, 2>> edges;  // pairs of 0-based point indices
+  std::span<const MeshEdge> edges;  // pairs of 0-based point indices
   std::span<const std::string> labels;        // empty, or one per point
 };
 

@@ -20,7 +20,7 @@ struct VideoWriterOptions {
   int width = 0;
   int height = 0;
   // Output rate, exact (30000/1001 stays NTSC); 25 fps is GRID's and the paper's PAL video.
-  video::Rational fps{25, 1};
+  Rational fps{25, 1};
   // Rate of the mono samples given to WriteAudio; 0 writes no audio track. 16 kHz is what the
   // audio stage analyses, and AAC encodes it directly.
   int audio_rate = 0;

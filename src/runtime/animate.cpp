@@ -19,7 +19,7 @@ const model::VoxfaceModel& Validated(const model::VoxfaceModel& m) {
 audio::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
   audio::FeaturePipelineOptions o = audio::FeatureConfigFromJson(m.feature_config);
   o.analysis_rate = false;
-  o.fps = audio::Rational{m.fps_num, m.fps_den};
+  o.fps = m.frame_rate;
   o.num_video_frames = 0;  // ceil(duration * fps): every frame centred inside the audio
   o.Validate();
   return o;
@@ -59,11 +59,11 @@ Animation Animator::Run(audio::AudioSource& source) const {
     total += static_cast<int64_t>(n);
   }
   // One frame lasts den/num s; anything shorter cannot carry even the first frame's interval.
-  const int64_t one_frame = (static_cast<int64_t>(rate) * model_.fps_den + model_.fps_num - 1) /
-                            model_.fps_num;
+  const int64_t one_frame = (static_cast<int64_t>(rate) * model_.frame_rate.den + model_.frame_rate.num - 1) /
+                            model_.frame_rate.num;
   if (total < one_frame)
     Fail("{}: audio is {:.3f} s long, shorter than one frame ({:.3f} s at {} fps)", source.name(),
-         static_cast<double>(total) / rate, static_cast<double>(model_.fps_den) / model_.fps_num,
+         static_cast<double>(total) / rate, static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num,
          model_.fps());
   pipeline.Finish(sink);
   if (table.columns != model_.feature_columns)
@@ -110,8 +110,7 @@ Animation Animator::Decode(AnimateScratch& s) const {
   // ... and the state posteriors, for the per-frame confidence (and the soft trajectory).
   hmm::ForwardBackward(vocal.initial, vocal.transition, s.log_b, s.posteriors, s.forward_backward);
   Animation a;
-  a.fps_num = model_.fps_num;
-  a.fps_den = model_.fps_den;
+  a.frame_rate = model_.frame_rate;
   a.point_names = model_.face_space.point_names();
   a.states = s.path.states;
   a.confidence.resize(frames);

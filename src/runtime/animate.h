@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "core/rational.h"
 #include "audio/audio_source.h"
 #include "audio/feature_pipeline.h"
 #include "hmm/forward_backward.h"
@@ -40,7 +41,7 @@ struct AnimateOptions {
 };
 
 struct Animation {
-  int64_t fps_num = 25, fps_den = 1;     // the model's frame rate; frame t is at t * den / num s
+  Rational frame_rate{25, 1};            // the model's frame rate; frame t is at t * den / num s
   std::vector<std::string> point_names;  // P names, the order of the point columns
   std::vector<int> states;               // T vocal-HMM Viterbi states
   Eigen::VectorXd confidence;            // T: P(s_t = states[t] | audio), forward-backward
@@ -51,7 +52,7 @@ struct Animation {
 
   int frames() const { return static_cast<int>(points.rows()); }
   double time(int64_t frame) const {
-    return static_cast<double>(frame) * static_cast<double>(fps_den) / static_cast<double>(fps_num);
+    return static_cast<double>(frame) * static_cast<double>(frame_rate.den) / static_cast<double>(frame_rate.num);
   }
 };
 

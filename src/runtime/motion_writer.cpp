@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_format.h"
 
 namespace vox::runtime {
 namespace {
@@ -38,19 +39,14 @@ std::string CsvCell(const std::string& s) {
 }  // namespace
 
 MotionFormat MotionFormatForPath(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".json") return MotionFormat::kJson;
-  if (ext == ".csv") return MotionFormat::kCsv;
-  Fail("{}: unknown output format '{}' (use .json or .csv)", path.string(), ext);
+  return ChooseFormat(path, {".json", ".csv"}) == 0 ? MotionFormat::kJson : MotionFormat::kCsv;
 }
 
 void WriteMotionJson(const Animation& a, std::ostream& out) {
   Check(a);
   std::string buf;
   auto it = std::back_inserter(buf);
-  fmt::format_to(it, "{{\"fps\": {}, \"point_names\": [", static_cast<double>(a.fps_num) / a.fps_den);
+  fmt::format_to(it, "{{\"fps\": {}, \"point_names\": [", static_cast<double>(a.frame_rate.num) / a.frame_rate.den);
   for (std::size_t p = 0; p < a.point_names.size(); ++p)
     fmt::format_to(it, "{}{}", p ? ", " : "", Quoted(a.point_names[p]));
   buf += "],\n\"frames\": [";

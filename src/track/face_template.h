@@ -11,6 +11,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/mesh_edge.h"
+
 namespace vox::track {
 
 struct TemplatePoint {
@@ -22,7 +24,7 @@ struct TemplatePoint {
 
 struct FaceTemplate {
   std::vector<TemplatePoint> points;
-  std::vector<std::pair<int, int>> edges;  // mesh springs, indices into points, first < second
+  std::vector<MeshEdge> edges;  // mesh springs, indices into points, first < second
 
   int size() const { return static_cast<int>(points.size()); }
   // Index of `name`, or -1 when the template has no such point.

@@ -41,13 +41,13 @@ const std::vector<int>& StableIndices() {
 
 namespace {
 
-void Chain(int first, int last, bool closed, std::vector<std::pair<int, int>>* e) {
+void Chain(int first, int last, bool closed, std::vector<MeshEdge>* e) {
   for (int i = first; i < last; ++i) e->emplace_back(i, i + 1);
   if (closed) e->emplace_back(first, last);
 }
 
-std::vector<std::pair<int, int>> MakeEdges() {
-  std::vector<std::pair<int, int>> e;
+std::vector<MeshEdge> MakeEdges() {
+  std::vector<MeshEdge> e;
   Chain(0, 16, false, &e);   // contour
   Chain(17, 21, false, &e);  // left brow
   Chain(22, 26, false, &e);  // right brow
@@ -57,7 +57,7 @@ std::vector<std::pair<int, int>> MakeEdges() {
   Chain(42, 47, true, &e);   // right eye
   Chain(48, 59, true, &e);   // outer lips
   Chain(60, 67, true, &e);   // inner lips
-  const std::pair<int, int> links[] = {
+  const MeshEdge links[] = {
       {17, 36}, {19, 37}, {21, 39}, {21, 22}, {22, 42}, {24, 44}, {26, 45},            // brows - eyes
       {39, 27}, {42, 27}, {39, 42}, {30, 33}, {31, 30}, {35, 30},                      // eyes - nose
       {0, 36},  {16, 45}, {2, 31},  {14, 35},                                          // contour - face
@@ -72,8 +72,8 @@ std::vector<std::pair<int, int>> MakeEdges() {
 
 }  // namespace
 
-const std::vector<std::pair<int, int>>& Edges() {
-  static const std::vector<std::pair<int, int>> edges = MakeEdges();
+const std::vector<MeshEdge>& Edges() {
+  static const std::vector<MeshEdge> edges = MakeEdges();
   return edges;
 }
 

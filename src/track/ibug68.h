@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/mesh_edge.h"
 #include "track/face_template.h"
 
 namespace vox::track::ibug68 {
@@ -52,7 +53,7 @@ const std::vector<int>& StableIndices();
 // bridge and base, both eyes and both lip contours closed), plus links that join them into one
 // mesh (brows to eyes, eyes to the nose, nose to the upper lip, inner to outer lips, mouth
 // corners to the jaw) for overlays and for springs.
-const std::vector<std::pair<int, int>>& Edges();
+const std::vector<MeshEdge>& Edges();
 
 // Parts of the face, for per-part settings (the smoother's noise levels): contour, brows, the
 // skull-fixed registration points (StableIndices), the rest of the nose, eyelids (blink),

@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_format.h"
 #include "core/numeric.h"
 
 namespace vox::track {
@@ -115,10 +116,8 @@ void WriteTracksJson(const Tracks& tr, const std::filesystem::path& path) {
 }
 
 void WriteTracks(const Tracks& tr, const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext == ".csv") return WriteTracksCsv(tr, path);
-  if (ext == ".json") return WriteTracksJson(tr, path);
-  Fail("{}: output must end in .csv or .json", path.string());
+  if (ChooseFormat(path, {".csv", ".json"}) == 0) return WriteTracksCsv(tr, path);
+  WriteTracksJson(tr, path);
 }
 
 }  // namespace vox::track

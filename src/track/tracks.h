@@ -9,13 +9,14 @@
 
 #include <Eigen/Core>
 
+#include "core/mesh_edge.h"
 #include "track/registration.h"
 
 namespace vox::track {
 
 struct Tracks {
   std::vector<std::string> names;          // one per point, in column order
-  std::vector<std::pair<int, int>> edges;  // mesh edges (empty for imports without one)
+  std::vector<MeshEdge> edges;  // mesh edges (empty for imports without one)
   double fps = 0;
   std::vector<double> time_s;  // presentation time of each frame
   // T x K matrices (one row per frame, glossary.h). x, y: image pixels; rx, ry: the same points

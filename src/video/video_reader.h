@@ -7,18 +7,14 @@
 
 #include <opencv2/core.hpp>
 
-namespace vox::video {
+#include "core/rational.h"
 
-struct Rational {
-  int64_t num = 0;
-  int64_t den = 1;
-  double value() const { return den ? static_cast<double>(num) / static_cast<double>(den) : 0.0; }
-};
+namespace vox::video {
 
 struct VideoInfo {
   int width = 0;
   int height = 0;
-  Rational fps;              // nominal frame rate, e.g. 25/1 or 30000/1001
+  Rational fps{0, 1};        // nominal frame rate, e.g. 25/1 or 30000/1001; 0 when unknown
   int64_t frame_count = -1;  // from the container; -1 when unknown
   double duration_s = 0.0;
   bool has_audio = false;

@@ -39,8 +39,8 @@ VoxfaceModel SampleModel() {
   for (int t = 0; t < 60; ++t)
     for (int c = 0; c < 8; ++c) clip(t, c) = 50 + 7 * c + g(rng) * (c + 1);
   VoxfaceModel m;
-  m.fps_num = 30000;
-  m.fps_den = 1001;
+  m.frame_rate.num = 30000;
+  m.frame_rate.den = 1001;
   m.mesh_edges = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
   m.face_space = face::FaceSpace::Fit({clip}, {"jaw", "lip_top", "lip_bottom", "corner_l"},
                                       face::PcaOptions{});
@@ -75,8 +75,8 @@ TEST(VoxfaceModel, RoundTripsEveryFieldExactly) {
   const fs::path path = TempPath("roundtrip.vxf");
   SaveModel(m, path);
   const VoxfaceModel b = LoadModel(path);
-  EXPECT_EQ(b.fps_num, 30000);
-  EXPECT_EQ(b.fps_den, 1001);
+  EXPECT_EQ(b.frame_rate.num, 30000);
+  EXPECT_EQ(b.frame_rate.den, 1001);
   EXPECT_EQ(b.mesh_edges, m.mesh_edges);
   EXPECT_EQ(b.face_space.point_names(), m.face_space.point_names());
   EXPECT_EQ(b.face_space.pca().basis(), m.face_space.pca().basis());

@@ -67,8 +67,8 @@ model::VoxfaceModel Train() {
         60 + noise(rng), 75 + 0.5 * gap + noise(rng);
   }
   model::VoxfaceModel m;
-  m.fps_num = 25;
-  m.fps_den = 1;
+  m.frame_rate.num = 25;
+  m.frame_rate.den = 1;
   m.mesh_edges = {{0, 1}, {1, 2}};
   m.face_space = face::FaceSpace::Fit({points}, {"lip_top", "lip_bottom", "jaw"}, face::PcaOptions{});
   const std::vector<Eigen::MatrixXd> obs = m.face_space.Observations({points});

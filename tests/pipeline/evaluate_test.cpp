@@ -76,7 +76,7 @@ TEST(PipelineShared, ClipsHaveTracksAndFeaturesOnOneFrameGrid) {
     EXPECT_EQ(clip.features.rows(), 75) << clip.name;
     EXPECT_EQ(clip.points.cols(), 2 * static_cast<int>(clip.point_names.size()));
     EXPECT_EQ(clip.feature_columns.size(), static_cast<size_t>(clip.features.cols()));
-    EXPECT_EQ(clip.fps_num, 25);
+    EXPECT_EQ(clip.frame_rate.num, 25);
     EXPECT_FALSE(clip.mesh_edges.empty());
     EXPECT_TRUE(clip.features.allFinite());
     EXPECT_LE(std::abs(clip.audio_frames - clip.frames()), 1);

@@ -26,7 +26,7 @@ TEST(ConfidenceColor, RunsGreenYellowRed) {
 TEST(MeshOverlay, DrawsPointsByConfidenceEdgesAndLabels) {
   const std::vector<cv::Point2f> points = {{20.25f, 30.0f}, {80.0f, 30.0f}, {NAN, 5.0f}};
   const std::vector<float> confidence = {1.0f, 0.0f, 1.0f};
-  const std::vector<std::array<int, 2>> edges = {{0, 1}, {1, 2}};
+  const std::vector<MeshEdge> edges = {{0, 1}, {1, 2}};
   const std::vector<std::string> labels = {"lip_l", "lip_r", "lost"};
   MeshView mesh{points, confidence, edges, labels};
   MeshOverlayOptions options;
@@ -62,7 +62,7 @@ TEST(MeshOverlay, WithoutConfidencePointsAreGreen) {
 TEST(MeshOverlay, RejectsInconsistentInput) {
   const std::vector<cv::Point2f> points = {{1.0f, 1.0f}, {2.0f, 2.0f}};
   const std::vector<float> one_confidence = {0.5f};
-  const std::vector<std::array<int, 2>> bad_edge = {{0, 2}};
+  const std::vector<MeshEdge> bad_edge = {{0, 2}};
   const std::vector<std::string> one_label = {"a"};
   cv::Mat frame(10, 10, CV_8UC3, cv::Scalar::all(0));
   MeshOverlayOptions options;

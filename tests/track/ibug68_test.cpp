@@ -50,7 +50,7 @@ TEST(Ibug68, StablePointsAreTheTemplatesStableSet) {
 
 TEST(Ibug68, MeshIsOneConnectedSimpleGraph) {
   const auto& edges = ibug68::Edges();
-  std::set<std::pair<int, int>> seen;
+  std::set<MeshEdge> seen;
   std::vector<int> parent(ibug68::kPoints);
   std::iota(parent.begin(), parent.end(), 0);
   auto root = [&](int a) {

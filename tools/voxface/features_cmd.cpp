@@ -41,7 +41,7 @@ void RunFeatures(const FeaturesArgs& args) {
   if (args.rate != "video" && args.rate != "analysis")
     Fail("--rate: '{}' must be 'video' or 'analysis'", args.rate);
   options.analysis_rate = args.rate == "analysis";
-  if (!options.analysis_rate) options.fps = audio::Rational::Parse(args.fps);
+  if (!options.analysis_rate) options.fps = Rational::Parse(args.fps);
   options.num_video_frames = args.frames;
   options.deltas = args.deltas;
   options.normalize = args.normalize;

@@ -10,6 +10,7 @@
 #include "audio/audio_source.h"
 #include "command.h"
 #include "core/error.h"
+#include "core/file_format.h"
 #include "render/mesh_overlay.h"
 #include "render/video_writer.h"
 #include "track/track_video.h"
@@ -46,8 +47,6 @@ void WriteOverlay(const std::string& video_path, const track::Tracks& tr, const 
     std::vector<float> buf(1 << 14);
     while (size_t n = sound->Read(buf.data(), buf.size())) writer.WriteAudio(buf.data(), n);
   }
-  std::vector<std::array<int, 2>> edges;
-  for (const auto& [a, b] : tr.edges) edges.push_back({a, b});
   std::vector<cv::Point2f> pts(tr.points());
   std::vector<float> conf(tr.points());
   render::MeshOverlayOptions mo;
@@ -61,7 +60,7 @@ void WriteOverlay(const std::string& video_path, const track::Tracks& tr, const 
     }
     cv::copyMakeBorder(frame.bgr, canvas, 0, wo.height - info.height, 0, wo.width - info.width,
                        cv::BORDER_REPLICATE);
-    render::DrawMeshOverlay({pts, conf, edges, {}}, mo, &canvas);
+    render::DrawMeshOverlay({pts, conf, tr.edges, {}}, mo, &canvas);
     writer.WriteFrame(canvas);
   }
   writer.Finish();
@@ -76,8 +75,7 @@ RunFunction Setup(CLI::App* app) {
                   "mesh: points.json giving frame-0 pixel positions by name; missing names are fitted");
   app->add_option("--overlay", args->overlay, "Also write the video with the points drawn (MP4)");
   return [args] {
-    const std::string ext = std::filesystem::path(args->output).extension().string();
-    if (ext != ".csv" && ext != ".json") Fail("{}: output must end in .csv or .json", args->output);
+    ChooseFormat(args->output, {".csv", ".json"});  // before the work, so a typo costs nothing
     args->options.init_points = args->init;
     const track::Tracks tracks = track::TrackVideo(args->video, args->options);
     track::WriteTracks(tracks, args->output);
