@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "audio/audio_source.h"
 #include "audio/frame_sink.h"
@@ -198,18 +197,6 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
     RecentreOnFace(reference, &clips[i]);
   }
   return clips;
-}
-
-std::vector<uint8_t> EncodeFramePng(const std::string& path, int frame) {
-  return WithContext("reference frame of " + path, [&] {
-    auto reader = video::OpenVideo(path);
-    video::VideoFrame f;
-    for (int t = 0; t <= frame; ++t)
-      if (!reader->Next(&f)) Fail("video has no frame {}", frame);
-    std::vector<uint8_t> png;
-    if (!cv::imencode(".png", f.bgr, png)) Fail("PNG encoding failed");
-    return png;
-  });
 }
 
 }  // namespace vox::pipeline

@@ -113,7 +113,5 @@ Eigen::MatrixXd RegisteredPoints(const track::Tracks& tracks);
 // Image coordinates in the same layout.
 Eigen::MatrixXd ImagePoints(const track::Tracks& tracks);
 
-// Frame `frame` of a video as PNG bytes (cv::imencode), for the model's reference image.
-std::vector<uint8_t> EncodeFramePng(const std::string& video, int frame);
 
 }  // namespace vox::pipeline

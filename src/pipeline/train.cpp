@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "video/frame_grab.h"
 
 namespace vox::pipeline {
 
@@ -126,7 +127,7 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
   m.feature_columns = first.feature_columns;
 
   const int ref = ReferenceFrame(first);
-  m.reference_png = EncodeFramePng(first.name, ref);
+  m.reference_png = video::EncodeFramePng(first.name, ref);
   m.reference_points.resize(first.point_names.size(), 2);
   for (size_t k = 0; k < first.point_names.size(); ++k) {
     m.reference_points(static_cast<Eigen::Index>(k), 0) = first.image_points(ref, static_cast<Eigen::Index>(2 * k));

@@ -1,0 +1,25 @@
+# Every C++ block in docs/api.md that follows an `<!-- example: NAME -->` line becomes an
+# executable linked to libvoxface alone and a CTest test DocExample.NAME, so the page's examples
+# cannot rot. Re-extracted whenever the page changes (CMAKE_CONFIGURE_DEPENDS).
+function(vox_doc_examples doc)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${doc})
+  file(READ ${doc} text)
+  # C++ is full of ';', CMake's list separator: hide them while the blocks are a list.
+  string(REPLACE ";" "<vox-semicolon>" text "${text}")
+  string(REGEX MATCHALL "<!-- example: [a-z0-9_]+ -->\n```cpp\n[^`]*```" blocks "${text}")
+  foreach(block IN LISTS blocks)
+    string(REGEX MATCH "<!-- example: ([a-z0-9_]+) -->" _ "${block}")
+    set(name ${CMAKE_MATCH_1})
+    string(REGEX REPLACE "^<!-- example: [a-z0-9_]+ -->\n```cpp\n" "" code "${block}")
+    string(REGEX REPLACE "```$" "" code "${code}")
+    string(REPLACE "<vox-semicolon>" ";" code "${code}")
+    set(src ${CMAKE_BINARY_DIR}/doc_examples/${name}.cpp)
+    file(WRITE ${src}.new "${code}")
+    file(COPY_FILE ${src}.new ${src} ONLY_IF_DIFFERENT)
+    add_executable(doc_example_${name} ${src})
+    target_link_libraries(doc_example_${name} PRIVATE voxface::voxface)
+    set_target_properties(doc_example_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/doc_examples)
+    add_test(NAME DocExample.${name} COMMAND doc_example_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/doc_examples)
+    set_tests_properties(DocExample.${name} PROPERTIES LABELS api)
+  endforeach()
+endfunction()
