@@ -107,14 +107,19 @@ KMeansResult KMeans(const Eigen::MatrixXd& x, int k, int iterations, unsigned lo
   return out;
 }
 
-GaussianHmm KMeansInitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options) {
+Eigen::MatrixXd InitialFrames(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options) {
   options.Validate();
   ValidateSequences(data);
-  const Eigen::MatrixXd x = StackFrames(data);
-  const int n = options.states;
-  if (x.rows() < n)
+  Eigen::MatrixXd x = StackFrames(data);
+  if (x.rows() < options.states)
     Fail("training: {} frames in total but {} states requested; need at least one frame per "
-         "state", x.rows(), n);
+         "state", x.rows(), options.states);
+  return x;
+}
+
+GaussianHmm KMeansInitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options) {
+  const Eigen::MatrixXd x = InitialFrames(data, options);
+  const int n = options.states;
   const double floor = AbsoluteVarianceFloor(x, options.variance_floor);
   const KMeansResult km = KMeans(x, n, options.kmeans_iterations, options.seed);
   Eigen::MatrixXd onehot = Eigen::MatrixXd::Zero(x.rows(), n);

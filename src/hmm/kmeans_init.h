@@ -24,6 +24,9 @@ KMeansResult KMeans(const Eigen::MatrixXd& frames, int k, int iterations, unsign
 
 // All frames of all sequences stacked (sum T_s x D).
 Eigen::MatrixXd StackFrames(const std::vector<Eigen::MatrixXd>& data);
+// What every initialisation starts from: the options and sequences validated (non-empty,
+// finite) and the frames stacked, with at least one frame per requested state.
+Eigen::MatrixXd InitialFrames(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options);
 
 // The absolute variance floor: options.variance_floor times the mean per-dimension variance of
 // the stacked frames (or times 1 if every dimension is constant).

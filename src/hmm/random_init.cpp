@@ -40,13 +40,8 @@ std::vector<Eigen::Index> DrawDistinctFrames(const Eigen::MatrixXd& x, int count
 }
 
 GaussianHmm RandomInitialHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options) {
-  options.Validate();
-  ValidateSequences(data);
-  const Eigen::MatrixXd x = StackFrames(data);
+  const Eigen::MatrixXd x = InitialFrames(data, options);
   const int n = options.states;
-  if (x.rows() < n)
-    Fail("training: {} frames in total but {} states requested; need at least one frame per "
-         "state", x.rows(), n);
   // Its own stream, so a random start and a k-means start from one seed are unrelated draws.
   std::mt19937_64 rng(options.seed ^ 0x5851f42d4c957f2dULL);
 
