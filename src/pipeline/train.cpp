@@ -1,12 +1,13 @@
 // TR-98-20 §2 training pipeline: clips -> face space -> facial HMM -> vocal HMM -> model.
-#include "audio/feature_config_json.h"
 #include "pipeline/train.h"
 
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "audio/feature_config_json.h"
 #include "core/error.h"
+#include "pipeline/train_option_fields.h"
 #include "video/frame_grab.h"
 
 namespace vox::pipeline {
@@ -147,31 +148,8 @@ nlohmann::json TrainingProvenance(const std::vector<ClipData>& clips, const Trai
   nlohmann::json clip_list = nlohmann::json::array();
   for (const ClipData& c : clips)
     clip_list.push_back({{"video", c.name}, {"tracks", c.tracks_file}, {"frames", c.frames()}});
-  const hmm::TrainOptions& h = o.hmm;
-  nlohmann::json options = {
-      {"states", h.states},
-      {"estimator", hmm::EstimatorName(h.estimator)},
-      {"seed", h.seed},
-      {"max_iterations", h.max_iterations},
-      {"tolerance", h.tolerance},
-      {"z_start", h.z.z_start},
-      {"z_final", h.z.z_final},
-      {"anneal_iterations", h.z.anneal_iterations},
-      {"trimming", h.trimming},
-      {"trim_interval", h.trim_interval},
-      {"covariance_prior", h.covariance_prior},
-      {"variance_floor", h.variance_floor},
-      {"remap", synth::RemapModeName(o.remap.mode)},
-      {"remap_variance_floor", o.remap.variance_floor},
-      {"pca_variance", o.pca.variance_fraction},
-      {"pca_max_components", o.pca.max_components},
-      {"tracker", o.clips.track.tracker},
-      {"track_passes", o.clips.track.track.passes},
-      {"track_lip_channel", track::LipChannelName(o.clips.track.track.lip_channel)},
-      {"track_smooth", o.clips.track.smooth},
-      {"landmark_subpixel", o.clips.track.landmarks.subpixel},
-      {"hybrid_prior_sd_iod", o.clips.track.hybrid.prior_sd_iod},
-      {"max_frame_mismatch", o.clips.max_frame_mismatch}};
+  nlohmann::json options = nlohmann::json::object();
+  for (const TrainOptionField& f : TrainOptionFields()) options[f.key] = f.get(o);
   const hmm::IterationRecord& last = trained.report.history.back();
   nlohmann::json out = {
       {"software", std::string("voxface ") + VOX_VERSION},
@@ -195,39 +173,14 @@ TrainModelOptions OptionsFromProvenance(const nlohmann::json& p) {
     if (!p.is_object() || !p.contains("options") || !p["options"].is_object())
       Fail("no training options recorded");
     const nlohmann::json& j = p["options"];
-    auto get = [&](const char* key) -> const nlohmann::json& {
-      if (!j.contains(key)) Fail("options lack '{}'", key);
-      return j.at(key);
-    };
     TrainModelOptions o;
-    try {
-      o.hmm.states = get("states").get<int>();
-      o.hmm.estimator = hmm::ParseEstimator(get("estimator").get<std::string>());
-      o.hmm.seed = get("seed").get<unsigned long long>();
-      o.hmm.max_iterations = get("max_iterations").get<int>();
-      o.hmm.tolerance = get("tolerance").get<double>();
-      o.hmm.z.z_start = get("z_start").get<double>();
-      o.hmm.z.z_final = get("z_final").get<double>();
-      o.hmm.z.anneal_iterations = get("anneal_iterations").get<int>();
-      o.hmm.trimming = get("trimming").get<bool>();
-      o.hmm.trim_interval = get("trim_interval").get<int>();
-      o.hmm.covariance_prior = get("covariance_prior").get<bool>();
-      o.hmm.variance_floor = get("variance_floor").get<double>();
-      o.remap.mode = synth::ParseRemapMode(get("remap").get<std::string>());
-      o.remap.variance_floor = get("remap_variance_floor").get<double>();
-      o.pca.variance_fraction = get("pca_variance").get<double>();
-      o.pca.max_components = get("pca_max_components").get<int>();
-      o.clips.track.track.passes = get("track_passes").get<int>();
-      o.clips.max_frame_mismatch = get("max_frame_mismatch").get<int>();
-      // Models from before the tracker choice were all tracked by the mesh.
-      o.clips.track.tracker = j.value("tracker", std::string("mesh"));
-      o.clips.track.smooth = j.value("track_smooth", true);
-      // Models from before the lip channel tracked the mesh's lips in grey.
-      o.clips.track.track.lip_channel = track::ParseLipChannel(j.value("track_lip_channel", std::string("gray")));
-      o.clips.track.landmarks.subpixel = j.value("landmark_subpixel", o.clips.track.landmarks.subpixel);
-      o.clips.track.hybrid.prior_sd_iod = j.value("hybrid_prior_sd_iod", o.clips.track.hybrid.prior_sd_iod);
-    } catch (const nlohmann::json::exception& e) {
-      Fail("options have a value of the wrong type ({})", e.what());
+    for (const TrainOptionField& f : TrainOptionFields()) {
+      if (!j.contains(f.key) && !f.legacy) Fail("options lack '{}'", f.key);
+      try {
+        f.set(j.contains(f.key) ? j.at(f.key) : *f.legacy, o);
+      } catch (const nlohmann::json::exception& e) {
+        Fail("option '{}' has a value of the wrong type ({})", f.key, e.what());
+      }
     }
     return o;
   });

@@ -13,6 +13,7 @@
 #include "common/shell_util.h"
 #include "core/error.h"
 #include "pipeline/train.h"
+#include "pipeline/train_option_fields.h"
 #include "track/face_template.h"
 
 namespace vox::pipeline {
@@ -237,6 +238,52 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
   EXPECT_EQ(p["clips"][1]["frames"], 6);
   EXPECT_THROW(OptionsFromProvenance(nlohmann::json::object()), Error);
   EXPECT_THROW(ClipsFromProvenance(nlohmann::json::object()), Error);
+}
+
+// Every option the provenance records, set away from its default by hand: each entry of the
+// field table must see the change (a table entry pointing at the wrong member, or a field this
+// list forgets, fails here) and get it back from the provenance.
+TEST(Provenance, EveryRecordedOptionRoundTrips) {
+  TrainModelOptions o;
+  o.hmm.states = 7;
+  o.hmm.estimator = hmm::Estimator::kMaximumLikelihood;
+  o.hmm.seed = 99;
+  o.hmm.max_iterations = 41;
+  o.hmm.tolerance = 3e-5;
+  o.hmm.z.z_start = -0.5;
+  o.hmm.z.z_final = 0.75;
+  o.hmm.z.anneal_iterations = 3;
+  o.hmm.trimming = false;
+  o.hmm.trim_interval = 9;
+  o.hmm.covariance_prior = !o.hmm.covariance_prior;
+  o.hmm.variance_floor = 2e-3;
+  o.remap.mode = synth::RemapMode::kSoft;
+  o.remap.variance_floor = 0.02;
+  o.pca.variance_fraction = 0.9;
+  o.pca.max_components = 5;
+  o.clips.track.tracker = "hybrid";
+  o.clips.track.track.passes = 2;
+  o.clips.track.track.lip_channel = track::LipChannel::kRedGreen;
+  o.clips.track.smooth = false;
+  o.clips.track.landmarks.subpixel = 8;
+  o.clips.track.hybrid.prior_sd_iod = 0.02;
+  o.clips.max_frame_mismatch = 4;
+  TrainedModel t;
+  t.report.history.push_back({});
+  const std::vector<ClipData> clips = {SyntheticClip(5, 1)};
+  t.model.face_space = face::FaceSpace::Fit({clips[0].points}, clips[0].point_names, {});
+  const nlohmann::json p = TrainingProvenance(clips, o, t);
+  const TrainModelOptions back = OptionsFromProvenance(p);
+  const TrainModelOptions defaults;
+  ASSERT_EQ(p["options"].size(), TrainOptionFields().size());
+  for (const TrainOptionField& f : TrainOptionFields()) {
+    EXPECT_NE(f.get(o), f.get(defaults)) << f.key << ": not set away from its default above";
+    EXPECT_EQ(f.get(back), f.get(o)) << f.key;
+    EXPECT_EQ(p["options"][f.key], f.get(o)) << f.key;
+  }
+  nlohmann::json bad = p;
+  bad["options"]["states"] = "seven";
+  EXPECT_NE(ErrorOf([&] { OptionsFromProvenance(bad); }).find("'states'"), std::string::npos);
 }
 
 }  // namespace
