@@ -18,6 +18,7 @@ option(VOX_BUILD_BENCHMARKS "Build the Google Benchmark binaries in bench/" ${PR
 option(VOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(VOX_SANITIZE_ADDRESS "Build with AddressSanitizer" OFF)
 option(VOX_SANITIZE_UNDEFINED "Build with UndefinedBehaviorSanitizer" OFF)
+option(VOX_BUILD_PYTHON "Build the Python bindings in python/ (pybind11; docs/python.md)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VOX_WARNINGS_AS_ERRORS)
@@ -64,4 +65,8 @@ endif()
 if(VOX_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+# Last, so that its pytest suite is registered with CTest once testing is enabled.
+if(VOX_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

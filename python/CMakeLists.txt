@@ -1,0 +1,59 @@
+# The Python bindings (docs/python.md): a package `voxface` built into build/python/voxface/, so
+# `PYTHONPATH=build/python python3 -c "import voxface"` works without installing. Two extension
+# modules, so that `import voxface` loads libvoxface alone (no OpenCV, dlib or FFmpeg video):
+#   _voxface        Model, Motion, animate, features  -> voxface_runtime
+#   _voxface_track  track                             -> voxface_train, imported on first use
+# Everything comes from Debian packages (pybind11-dev python3-dev python3-numpy python3-pytest);
+# the Debian ones are for /usr/bin/python3, not a pyenv or venv interpreter earlier on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the bindings are built and tested for")
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(FATAL_ERROR "VOX_BUILD_PYTHON is ON but pybind11 was not found: install pybind11-dev "
+                      "(scripts/install-deps) or configure with -DVOX_BUILD_PYTHON=OFF")
+endif()
+message(STATUS "voxface Python bindings for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
+
+set(VOX_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/voxface)
+
+pybind11_add_module(_voxface MODULE
+  src/module.cpp src/errors.cpp src/model.cpp src/motion.cpp src/samples.cpp src/features.cpp)
+target_link_libraries(_voxface PRIVATE voxface_runtime Python3::NumPy)
+# features() calls the audio stage inside libvoxface (every symbol of the stages it is built
+# from is visible). Its headers need the stage's include paths and definitions (EIGEN_FFTW_DEFAULT
+# changes the scratch structs' layout) but not its objects, which libvoxface already holds:
+# linking vox_audio_objects would put a second copy of the stage into the module.
+target_include_directories(_voxface PRIVATE $<TARGET_PROPERTY:vox_audio_objects,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(_voxface PRIVATE $<TARGET_PROPERTY:vox_audio_objects,INTERFACE_COMPILE_DEFINITIONS>)
+target_link_libraries(_voxface PRIVATE Eigen3::Eigen fmt::fmt)
+
+pybind11_add_module(_voxface_track MODULE src/track_module.cpp)
+target_link_libraries(_voxface_track PRIVATE voxface_train)
+
+set_target_properties(_voxface _voxface_track PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${VOX_PYTHON_PACKAGE_DIR}
+  # The build tree's libvoxface*.so, found without LD_LIBRARY_PATH.
+  BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+
+# The pure-Python part of the package, copied next to the extensions at build time.
+file(GLOB py_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxface/*.py)
+set(copied "")
+foreach(f IN LISTS py_files)
+  get_filename_component(n ${f} NAME)
+  add_custom_command(OUTPUT ${VOX_PYTHON_PACKAGE_DIR}/${n}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${VOX_PYTHON_PACKAGE_DIR}/${n}
+    DEPENDS ${f} COMMENT "python/voxface/${n}")
+  list(APPEND copied ${VOX_PYTHON_PACKAGE_DIR}/${n})
+endforeach()
+add_custom_target(voxface_python ALL DEPENDS ${copied} _voxface _voxface_track)
+
+if(VOX_BUILD_TESTS)
+  # pytest from the source tree on the built package; tests that need ../shared say "shared" in
+  # their name and skip without it; VOXFACE_CLI is the CLI they compare numbers with.
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/tests
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VOXFACE_CLI=$<TARGET_FILE:voxface>;VOX_SHARED_DIR=${VOX_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,95 @@
+"""Model.animate on files and numpy arrays: shapes, options, and arrays vs files."""
+import subprocess
+
+import numpy as np
+import pytest
+from conftest import read_wav
+
+
+def test_motion_arrays(model, speech_motion):
+    m = speech_motion
+    T, P = m.frames, len(model.point_names)
+    assert T == len(m) > 50
+    assert m.point_names == model.point_names
+    assert m.fps == 25.0 and m.fps_ratio == (25, 1)
+    assert m.points.shape == (T, P, 2) and m.points.dtype == np.float64
+    assert m.states.shape == (T,) and np.issubdtype(m.states.dtype, np.integer)
+    assert ((m.states >= 0) & (m.states < model.states)).all()
+    assert m.confidence.shape == (T,) and ((m.confidence >= 0) & (m.confidence <= 1)).all()
+    assert np.allclose(m.times, np.arange(T) / 25.0)
+    assert m.coefficients.shape == (T, model.components)
+    assert m.sample_rate == 16000 and m.samples > 0
+    assert np.isfinite(m.points).all()
+
+
+def test_pathlike_is_accepted(model, speech_wav, speech_motion):
+    assert np.array_equal(model.animate(speech_wav).points, speech_motion.points)
+
+
+def test_samples_give_the_file_numbers(model, speech_wav, speech_motion):
+    pcm, rate = read_wav(speech_wav)
+    assert rate == 22050  # espeak-ng's own rate: the array path must resample like the file
+    floats = model.animate((pcm[:, 0] / 32768.0).astype(np.float32), rate)
+    ints = model.animate(pcm[:, 0], rate)  # int16 PCM is scaled by 1/32768, as libsndfile does
+    for m in (floats, ints):
+        assert np.array_equal(m.points, speech_motion.points)
+        assert np.array_equal(m.states, speech_motion.states)
+        assert np.array_equal(m.confidence, speech_motion.confidence)
+
+
+def test_float64_and_noncontiguous_are_converted(model, speech_wav, speech_motion):
+    pcm, rate = read_wav(speech_wav)
+    x = pcm[:, 0] / 32768.0  # float64
+    assert np.array_equal(model.animate(x, rate).points, speech_motion.points)
+    doubled = np.repeat(x.astype(np.float32), 2)[::2]  # a strided view
+    assert not doubled.flags["C_CONTIGUOUS"]
+    assert np.array_equal(model.animate(doubled, rate).points, speech_motion.points)
+
+
+def test_stereo_frames_by_channels_matches_the_stereo_file(model, speech_wav, tmp_path):
+    stereo = tmp_path / "stereo.wav"
+    # Left: the speech; right: the speech at half level, so a wrong interleaving would show.
+    subprocess.run(["sox", str(speech_wav), str(stereo), "remix", "1", "1v0.5"], check=True)
+    pcm, rate = read_wav(stereo)
+    assert pcm.shape[1] == 2
+    from_file = model.animate(str(stereo))
+    from_array = model.animate(pcm, rate)
+    from_floats = model.animate(pcm.astype(np.float32) / 32768, rate)
+    assert np.array_equal(from_array.points, from_file.points)
+    assert np.array_equal(from_floats.points, from_file.points)
+
+
+def test_soft_changes_the_trajectory_not_the_states(model, speech_wav, speech_motion):
+    soft = model.animate(str(speech_wav), soft=True)
+    assert soft.frames == speech_motion.frames
+    assert np.array_equal(soft.states, speech_motion.states)
+    assert not np.allclose(soft.points, speech_motion.points)
+    assert np.abs(soft.points - speech_motion.points).max() < 20  # same face, smoother path
+
+
+def test_gain_scales_the_motion_linearly(model, speech_wav, speech_motion):
+    g2 = model.animate(str(speech_wav), gain=2.0)
+    g3 = model.animate(str(speech_wav), gain=3.0)
+    step1 = g2.points - speech_motion.points
+    step2 = g3.points - g2.points
+    assert np.abs(step1).max() > 0.1
+    assert np.allclose(step1, step2, atol=1e-6)
+    assert np.allclose(g2.coefficients, 2 * speech_motion.coefficients, atol=1e-9)
+    assert np.array_equal(g2.states, speech_motion.states)
+
+
+def test_velocity_weight_changes_the_trajectory(model, speech_wav, speech_motion):
+    v = model.animate(str(speech_wav), velocity_weight=4.0)
+    assert v.points.shape == speech_motion.points.shape
+    assert not np.allclose(v.points, speech_motion.points)
+
+
+def test_save_json_and_csv(speech_motion, tmp_path):
+    speech_motion.save(tmp_path / "m.json")
+    speech_motion.save(str(tmp_path / "m.csv"))
+    speech_motion.save(tmp_path / "m.txt", "csv")
+    assert (tmp_path / "m.json").read_bytes() == speech_motion.to_json()
+    lines = (tmp_path / "m.csv").read_text().splitlines()
+    assert lines[0].startswith("frame,time,state,confidence,")
+    assert len(lines) == speech_motion.frames + 1
+    assert (tmp_path / "m.txt").read_bytes() == (tmp_path / "m.csv").read_bytes()
