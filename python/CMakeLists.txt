@@ -8,7 +8,11 @@
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the bindings are built and tested for")
 endif()
-find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
+find_package(Python3 COMPONENTS Interpreter Development NumPy)
+if(NOT Python3_FOUND)
+  message(FATAL_ERROR "VOX_BUILD_PYTHON is ON but ${Python3_EXECUTABLE} lacks its headers or numpy: "
+                      "install python3-dev python3-numpy (scripts/install-deps) or configure with -DVOX_BUILD_PYTHON=OFF")
+endif()
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND)
   message(FATAL_ERROR "VOX_BUILD_PYTHON is ON but pybind11 was not found: install pybind11-dev "
@@ -18,8 +22,10 @@ message(STATUS "voxface Python bindings for ${Python3_EXECUTABLE} (${Python3_VER
 
 set(VOX_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/voxface)
 
-pybind11_add_module(_voxface MODULE
-  src/module.cpp src/errors.cpp src/model.cpp src/motion.cpp src/samples.cpp src/features.cpp)
+# NO_EXTRAS: no LTO or stripping; the modules are thin shells whose work is in libvoxface, and
+# LTO only doubles their link time on a 2-core box.
+pybind11_add_module(_voxface MODULE NO_EXTRAS
+  src/module.cpp src/model.cpp src/motion.cpp src/samples.cpp src/features.cpp)
 target_link_libraries(_voxface PRIVATE voxface_runtime Python3::NumPy)
 # features() calls the audio stage inside libvoxface (every symbol of the stages it is built
 # from is visible). Its headers need the stage's include paths and definitions (EIGEN_FFTW_DEFAULT
@@ -29,7 +35,7 @@ target_include_directories(_voxface PRIVATE $<TARGET_PROPERTY:vox_audio_objects,
 target_compile_definitions(_voxface PRIVATE $<TARGET_PROPERTY:vox_audio_objects,INTERFACE_COMPILE_DEFINITIONS>)
 target_link_libraries(_voxface PRIVATE Eigen3::Eigen fmt::fmt)
 
-pybind11_add_module(_voxface_track MODULE src/track_module.cpp)
+pybind11_add_module(_voxface_track MODULE NO_EXTRAS src/track_module.cpp)
 target_link_libraries(_voxface_track PRIVATE voxface_train)
 
 set_target_properties(_voxface _voxface_track PROPERTIES

@@ -1,8 +1,37 @@
 // The _voxface extension: the runtime API (libvoxface) for Python. The package's __init__.py
-// re-exports it and adds track(), which loads the training library only when called.
+// re-exports it and adds track(), which loads the training library only when called. Also
+// voxface.Error and the mapping of C++ exceptions to it.
+#include <exception>
+#include <string>
+
 #include "bindings.h"
+#include "core/error.h"
 
 namespace voxface::python {
+
+std::string Describe(const std::exception& e) {
+  // voxface::Error is already one line; vox::Error and the standard ones may carry nested
+  // context (WithContext), which DescribeException flattens exactly as the CLI's main() does.
+  if (dynamic_cast<const Error*>(&e) != nullptr) return e.what();
+  return vox::DescribeException(e);
+}
+
+void BindErrors(py::module_& m) {
+  // A RuntimeError subclass, so `except RuntimeError` callers keep working; the message is the
+  // library's one line ("x.wav: not an audio file ..."), never a C++ type name or a trace.
+  static py::exception<Error>& error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
+  error.doc() = "Bad input, a missing or corrupt file, or an invalid option; the message names it.";
+  // Internal errors that reach Python without passing through Guarded (none should): the same
+  // class and the same flattened one-line message.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const vox::Error& e) {
+      PyErr_SetString(error.ptr(), Describe(e).c_str());
+    }
+  });
+}
+
 namespace {
 
 LogLevel ParseLevel(const std::string& level) {
