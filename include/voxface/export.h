@@ -1,4 +1,5 @@
-// VOXFACE_API marks what libvoxface exports: the public classes and functions of voxface.hpp.
+/* VOXFACE_API marks what libvoxface exports: the public classes and functions of voxface.hpp and
+ * voxface.h. C-compatible (voxface.h includes it). */
 #pragma once
 
 #if defined(_WIN32)

@@ -1,0 +1,222 @@
+/* The C API (include/voxface/voxface.h) from a C program, compiled as C: the default model, a
+ * synthetic buffer, a WAV written here (and one spoken by espeak-ng when it is installed), and
+ * the bad inputs a C caller can pass. Usage: vox_capi_test WORK_DIR. The comparison with the C++
+ * API is in tests/api/capi_match_test.cpp (it needs a C++ compiler). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "voxface/voxface.h"
+
+static int failures = 0;
+
+#define CHECK(cond)                                                         \
+  do {                                                                      \
+    if (!(cond)) {                                                          \
+      fprintf(stderr, "%s:%d: CHECK(%s) failed; vf_last_error: %s\n",      \
+              __FILE__, __LINE__, #cond, vf_last_error());                  \
+      ++failures;                                                           \
+    }                                                                       \
+  } while (0)
+
+/* 1 s of a 220 Hz tone with its harmonics plus a little noise: voiced enough to move the face. */
+static float* Synthetic(int rate, int channels, size_t* count) {
+  size_t frames = (size_t)rate, i;
+  int c;
+  float* s = (float*)malloc(frames * (size_t)channels * sizeof(float));
+  srand(1);
+  for (i = 0; i < frames; ++i) {
+    double t = (double)i / rate, v = 0;
+    int h;
+    for (h = 1; h <= 5; ++h) v += 0.3 / h * sin(2 * 3.14159265358979 * 220.0 * h * t);
+    v += 0.02 * ((double)rand() / RAND_MAX - 0.5);
+    for (c = 0; c < channels; ++c) s[i * (size_t)channels + (size_t)c] = (float)v;
+  }
+  *count = frames * (size_t)channels;
+  return s;
+}
+
+static void Put16(FILE* f, unsigned v) { fputc((int)(v & 255), f); fputc((int)((v >> 8) & 255), f); }
+static void Put32(FILE* f, unsigned long v) { Put16(f, (unsigned)(v & 65535)); Put16(f, (unsigned)(v >> 16)); }
+
+/* A 16-bit PCM WAV of `samples` (rounded the way the decoder reads them back, /32768). */
+static int WriteWav(const char* path, const float* samples, size_t count, int rate, int channels) {
+  FILE* f = fopen(path, "wb");
+  size_t i;
+  if (f == NULL) return 0;
+  fwrite("RIFF", 1, 4, f); Put32(f, 36 + 2 * (unsigned long)count); fwrite("WAVEfmt ", 1, 8, f);
+  Put32(f, 16); Put16(f, 1); Put16(f, (unsigned)channels); Put32(f, (unsigned long)rate);
+  Put32(f, (unsigned long)rate * 2 * (unsigned long)channels); Put16(f, 2 * (unsigned)channels); Put16(f, 16);
+  fwrite("data", 1, 4, f); Put32(f, 2 * (unsigned long)count);
+  for (i = 0; i < count; ++i) {
+    long v = (long)floor(samples[i] * 32768.0 + 0.5);
+    Put16(f, (unsigned)(v < -32768 ? -32768 : v > 32767 ? 32767 : v) & 65535u);
+  }
+  return fclose(f) == 0;
+}
+
+/* Frames as the audio's length says, every value finite, states and confidences sane. */
+static void CheckMotion(const vf_motion* m, double seconds, int points) {
+  int t, frames = vf_motion_frames(m), k = vf_motion_components(m);
+  const double* p = vf_motion_points(m);
+  const double* conf = vf_motion_confidence(m);
+  const double* coef = vf_motion_coefficients(m);
+  const int* states = vf_motion_states(m);
+  double time;
+  CHECK(frames >= (int)(seconds * 25) - 1 && frames <= (int)(seconds * 25) + 1);
+  CHECK(vf_motion_point_count(m) == points && k > 0);
+  CHECK(p != NULL && conf != NULL && coef != NULL && states != NULL);
+  if (p == NULL || conf == NULL || coef == NULL || states == NULL) return;
+  for (t = 0; t < frames * points * 2; ++t) CHECK(isfinite(p[t]));
+  for (t = 0; t < frames * k; ++t) CHECK(isfinite(coef[t]));
+  for (t = 0; t < frames; ++t) CHECK(conf[t] >= 0 && conf[t] <= 1 && states[t] >= 0);
+  CHECK(vf_motion_time(m, frames - 1, &time) == VF_OK && fabs(time - (frames - 1) / 25.0) < 1e-12);
+  CHECK(vf_motion_time(m, frames, &time) == VF_INVALID_ARGUMENT && strstr(vf_last_error(), "frame") != NULL);
+}
+
+static double MaxDiff(const vf_motion* a, const vf_motion* b) {
+  int i, n = vf_motion_frames(a) * vf_motion_point_count(a) * 2;
+  double d = 0;
+  if (vf_motion_frames(a) != vf_motion_frames(b)) return 1e9;
+  for (i = 0; i < n; ++i) d = fmax(d, fabs(vf_motion_points(a)[i] - vf_motion_points(b)[i]));
+  return d;
+}
+
+static int log_lines = 0;
+static void OnLog(int level, const char* message, void* user) {
+  /* One line naming the file and what was skipped; count only those. */
+  if (level == 1 && strstr(message, "capi_damaged.aac: skipped") != NULL) *(int*)user += 1;
+}
+
+int main(int argc, char** argv) {
+  char wav[1024], bad[1024], json[1024], spoken[1024], command[2200];
+  vf_model* model = NULL;
+  vf_motion *a = NULL, *b = NULL, *m = NULL;
+  vf_animate_options options;
+  size_t count;
+  float* mono;
+  float* stereo;
+  int64_t num = 0, den = 0;
+  FILE* f;
+  if (argc != 2) return fprintf(stderr, "usage: %s WORK_DIR\n", argv[0]), 2;
+  sprintf(wav, "%.900s/capi_stereo.wav", argv[1]);
+  sprintf(bad, "%.900s/capi_corrupt.wav", argv[1]);
+  sprintf(json, "%.900s/capi_motion.JSON", argv[1]);
+  sprintf(spoken, "%.900s/capi_spoken.wav", argv[1]);
+
+  CHECK(strcmp(vf_version(), "0.1.0") == 0);
+  CHECK(vf_model_load_default(&model) == VF_OK);
+  CHECK(vf_model_fps(model, &num, &den) == VF_OK && num == 25 && den == 1);
+  CHECK(vf_model_point_count(model) == 68 && vf_model_point_name(model, 0) != NULL);
+  CHECK(vf_model_point_name(model, 68) == NULL && strstr(vf_last_error(), "68") != NULL);
+  CHECK(strcmp(vf_model_name(model), "<default>") == 0 && vf_model_states(model) > 0);
+
+  /* A buffer at 16 kHz mono, and the same signal at 44.1 kHz stereo through a WAV file. */
+  mono = Synthetic(16000, 1, &count);
+  CHECK(vf_animate_samples(model, mono, count, 16000, 1, NULL, &a) == VF_OK);
+  CheckMotion(a, 1.0, 68);
+  stereo = Synthetic(44100, 2, &count);
+  CHECK(WriteWav(wav, stereo, count, 44100, 2));
+  CHECK(vf_animate_file(model, wav, NULL, &b) == VF_OK);
+  CheckMotion(b, 1.0, 68);
+  vf_motion_free(b);
+  CHECK(vf_animate_samples(model, stereo, count, 44100, 2, NULL, &b) == VF_OK);
+  CHECK(MaxDiff(a, b) < 0.5); /* the same signal, resampled from another rate */
+  CHECK(vf_animate_file(model, wav, NULL, &m) == VF_OK);
+  CHECK(m != NULL && MaxDiff(b, m) < 1e-3); /* the file holds the buffer at 16 bits */
+  vf_motion_free(m);
+  m = NULL;
+
+  /* Options: a larger gain moves the points further from the default motion. */
+  vf_animate_options_init(&options);
+  CHECK(options.gain == 1 && options.velocity_weight == 1 && options.soft == 0);
+  options.gain = 2;
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK && MaxDiff(a, m) > 0);
+  vf_motion_free(m);
+  options.gain = 0;
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);
+  CHECK(strstr(vf_last_error(), "gain") != NULL);
+
+  /* Saving by extension (case-insensitive), and an unknown one naming the known formats. */
+  CHECK(vf_motion_save(a, json) == VF_OK);
+  CHECK((f = fopen(json, "rb")) != NULL && fgetc(f) == '{');
+  if (f != NULL) fclose(f);
+  CHECK(vf_motion_save(a, "out.xyz") == VF_ERROR && strstr(vf_last_error(), ".json") != NULL);
+
+  /* espeak-ng speech, when the machine has it (scripts/install-deps installs it). */
+  if (system("command -v espeak-ng >/dev/null 2>&1") == 0) {
+    sprintf(command, "espeak-ng -w '%s' 'Place blue at F two now.'", spoken);
+    CHECK(system(command) == 0);
+    CHECK(vf_animate_file(model, spoken, NULL, &m) == VF_OK);
+    if (m != NULL) CheckMotion(m, vf_motion_frames(m) / 25.0, 68);
+    vf_motion_free(m);
+    m = NULL;
+  } else {
+    printf("espeak-ng not installed: the spoken-file case is skipped\n");
+  }
+
+  /* Bad input: each a status, a message naming the culprit, and no object. */
+  vf_model_free(model);
+  CHECK(vf_model_load("/nonexistent/speaker.vxf", &model) == VF_ERROR && model == NULL);
+  CHECK(strstr(vf_last_error(), "/nonexistent/speaker.vxf") != NULL);
+  CHECK(vf_model_from_bytes("not a model", 11, "junk.vxf", &model) == VF_ERROR && model == NULL);
+  CHECK(strstr(vf_last_error(), "junk.vxf") != NULL);
+  CHECK(vf_model_load(NULL, &model) == VF_INVALID_ARGUMENT && model == NULL && strstr(vf_last_error(), "path") != NULL);
+  CHECK(vf_model_load_default(NULL) == VF_INVALID_ARGUMENT);
+  CHECK(vf_model_load_default(&model) == VF_OK);
+  f = fopen(bad, "wb");
+  CHECK(f != NULL);
+  if (f != NULL) fputs("RIFF\x10\0\0\0WAVEfmt this is not audio at all", f), fclose(f);
+  CHECK(vf_animate_file(model, bad, NULL, &m) == VF_ERROR && m == NULL && strstr(vf_last_error(), bad) != NULL);
+  CHECK(vf_animate_file(model, "/nonexistent.wav", NULL, &m) == VF_ERROR && strstr(vf_last_error(), "/nonexistent.wav"));
+  CHECK(vf_animate_samples(NULL, mono, 16000, 16000, 1, NULL, &m) == VF_INVALID_ARGUMENT && m == NULL);
+  CHECK(vf_animate_samples(model, NULL, 16000, 16000, 1, NULL, &m) == VF_INVALID_ARGUMENT);
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, NULL, NULL) == VF_INVALID_ARGUMENT);
+  CHECK(vf_animate_samples(model, mono, 0, 16000, 1, NULL, &m) == VF_ERROR && m == NULL);
+  CHECK(strstr(vf_last_error(), "shorter than one frame") != NULL);
+  CHECK(vf_animate_samples(model, mono, 16000, 0, 1, NULL, &m) == VF_INVALID_ARGUMENT);
+  CHECK(strstr(vf_last_error(), "rate") != NULL);
+  CHECK(vf_animate_samples(model, mono, 15999, 16000, 2, NULL, &m) == VF_INVALID_ARGUMENT);
+  CHECK(vf_motion_frames(NULL) == -1 && vf_motion_points(NULL) == NULL && vf_motion_save(NULL, json) != VF_OK);
+  CHECK(vf_motion_save(a, NULL) == VF_INVALID_ARGUMENT && vf_set_log_level(7) == VF_INVALID_ARGUMENT);
+
+  /* The log callback receives the library's messages: an AAC file with damaged packets makes
+   * the decoder report the ones it skipped. Needs the ffmpeg CLI to write the file. */
+  if (system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+    long off;
+    sprintf(spoken, "%.900s/capi_damaged.aac", argv[1]);
+    sprintf(command, "ffmpeg -v error -y -f lavfi -i sine=frequency=220:duration=1 -ar 16000 -c:a aac '%s'", spoken);
+    CHECK(system(command) == 0);
+    f = fopen(spoken, "r+b");
+    CHECK(f != NULL);
+    /* Inverted bytes every 500: FFmpeg's AAC decoder rejects those packets and goes on (other
+     * damage can make it fail outright with EPERM, which the library reports as an error). */
+    for (off = 2000; f != NULL && off < 6000; off += 500) {
+      int c;
+      fseek(f, off, SEEK_SET);
+      c = fgetc(f);
+      fseek(f, off, SEEK_SET);
+      fputc(c ^ 0xff, f);
+    }
+    if (f != NULL) fclose(f);
+    vf_set_log_callback(OnLog, &log_lines);
+    CHECK(vf_animate_file(model, spoken, NULL, &m) == VF_OK);
+    vf_set_log_callback(NULL, NULL);
+    CHECK(log_lines >= 1);
+  } else {
+    printf("ffmpeg not installed: the log callback case is skipped\n");
+  }
+
+  vf_motion_free(m);
+  vf_motion_free(a);
+  vf_motion_free(b);
+  vf_model_free(model);
+  vf_model_free(NULL);
+  vf_motion_free(NULL);
+  free(mono);
+  free(stereo);
+  if (failures > 0) return fprintf(stderr, "%d check(s) failed\n", failures), 1;
+  printf("capi: all checks passed\n");
+  return 0;
+}
