@@ -1,0 +1,154 @@
+// voxface::Animator, Stream and Motion: file and buffer agree, a pushed stream equals the batch
+// result frame for frame, and the accessors keep to their bounds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "api/api_test_util.h"
+
+namespace voxface {
+namespace {
+
+const Animator& DefaultAnimator() {
+  static const Animator animator(Model::Default());
+  return animator;
+}
+
+TEST(ApiAnimate, BufferFramesAndFiniteValues) {
+  const std::vector<float> audio = testing::Tone(16000, 1, 1.0);
+  const Motion m = DefaultAnimator().Animate(audio.data(), audio.size(), 16000);
+  EXPECT_NEAR(m.frames(), 25, 1);
+  EXPECT_EQ(m.point_count(), 68);
+  EXPECT_EQ(m.point_names(), Model::Default().point_names());
+  EXPECT_EQ(m.components(), Model::Default().components());
+  EXPECT_EQ(m.sample_rate(), 16000);
+  EXPECT_EQ(m.samples(), 16000);
+  const std::vector<double> p = m.points();
+  ASSERT_EQ(p.size(), static_cast<std::size_t>(m.frames() * 68 * 2));
+  EXPECT_TRUE(std::all_of(p.begin(), p.end(), [](double v) { return std::isfinite(v); }));
+  for (int t = 0; t < m.frames(); ++t) {
+    EXPECT_DOUBLE_EQ(m.time(t), t / 25.0);
+    EXPECT_GE(m.confidence(t), 0.0);
+    EXPECT_LE(m.confidence(t), 1.0);
+    EXPECT_GE(m.state(t), 0);
+    EXPECT_LT(m.state(t), Model::Default().states());
+  }
+}
+
+TEST(ApiAnimate, FileAndStereoBufferAt44kAgree) {
+  const std::vector<float> stereo = testing::Tone(44100, 2, 1.2);
+  const auto wav = testing::Scratch() / "tone_44k_stereo.wav";
+  testing::WriteFloatWav(wav, stereo, 44100, 2);
+  const Motion file = DefaultAnimator().AnimateFile(wav.string());
+  const Motion buffer = DefaultAnimator().Animate(stereo.data(), stereo.size(), 44100, 2);
+  EXPECT_NEAR(file.frames(), 30, 1);
+  EXPECT_LT(testing::MaxPointDiff(file, buffer), 1e-9);
+  EXPECT_EQ(file.states(), buffer.states());
+  // The same tone at 16 kHz mono: resampling changes the features a little, not the motion.
+  const std::vector<float> mono = testing::Tone(16000, 1, 1.2);
+  const Motion native = DefaultAnimator().Animate(mono.data(), mono.size(), 16000, 1);
+  EXPECT_LT(testing::MaxPointDiff(native, buffer), 0.5);
+}
+
+TEST(ApiAnimate, StreamInPiecesEqualsAnimateAndDeliversEveryFrame) {
+  const std::vector<float> stereo = testing::Tone(44100, 2, 1.0);
+  std::vector<Frame> frames;
+  std::vector<std::vector<double>> rows;
+  Stream stream = DefaultAnimator().Start(44100, 2, [&](const Frame& f) {
+    frames.push_back(f);
+    rows.emplace_back(f.points, f.points + 2 * f.point_count);
+  });
+  // Uneven pieces (whole stereo frames each), as an audio callback delivers them.
+  std::size_t at = 0;
+  for (std::size_t piece = 2; at < stereo.size(); piece = piece * 3 % 4099 * 2) {
+    const std::size_t n = std::min(piece, stereo.size() - at);
+    stream.Push(stereo.data() + at, n);
+    at += n;
+  }
+  const Motion streamed = stream.Finish();
+  const Motion batch = DefaultAnimator().Animate(stereo.data(), stereo.size(), 44100, 2);
+  EXPECT_EQ(streamed.points(), batch.points());
+  ASSERT_EQ(static_cast<int>(frames.size()), batch.frames());
+  for (int t = 0; t < batch.frames(); ++t) {
+    EXPECT_EQ(frames[t].index, t);
+    EXPECT_DOUBLE_EQ(frames[t].time, batch.time(t));
+    EXPECT_EQ(frames[t].state, batch.state(t));
+    EXPECT_DOUBLE_EQ(frames[t].confidence, batch.confidence(t));
+    ASSERT_EQ(frames[t].point_count, 68);
+    for (int p = 0; p < 68; ++p) {
+      EXPECT_EQ(rows[t][2 * p], batch.x(t, p));
+      EXPECT_EQ(rows[t][2 * p + 1], batch.y(t, p));
+    }
+  }
+  EXPECT_THROW(stream.Push(stereo.data(), 2), Error);
+  EXPECT_THROW(stream.Finish(), Error);
+}
+
+TEST(ApiAnimate, StreamRejectsABadRateAtStart) {
+  EXPECT_THROW(DefaultAnimator().Start(0, 1, {}), Error);
+  EXPECT_THROW(DefaultAnimator().Start(16000, 0, {}), Error);
+}
+
+TEST(ApiAnimate, MotionAccessorsKeepToTheirBounds) {
+  const std::vector<float> audio = testing::Tone(16000, 1, 0.5);
+  const Motion m = DefaultAnimator().Animate(audio.data(), audio.size(), 16000);
+  const int T = m.frames(), K = m.components();
+  const std::vector<double> p = m.points(), c = m.coefficients();
+  EXPECT_EQ(m.x(T - 1, 67), p[((T - 1) * 68 + 67) * 2]);
+  EXPECT_EQ(m.y(T - 1, 67), p[((T - 1) * 68 + 67) * 2 + 1]);
+  EXPECT_EQ(m.coefficient(T - 1, K - 1), c[(T - 1) * K + K - 1]);
+  EXPECT_EQ(m.confidences().size(), static_cast<std::size_t>(T));
+  EXPECT_THROW(m.x(T, 0), Error);
+  EXPECT_THROW(m.y(-1, 0), Error);
+  EXPECT_THROW(m.x(0, 68), Error);
+  EXPECT_THROW(m.state(T), Error);
+  EXPECT_THROW(m.confidence(-1), Error);
+  EXPECT_THROW(m.coefficient(0, K), Error);
+  try {
+    m.state(T);
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(T)), std::string::npos) << e.what();
+  }
+  // Copies are deep, moves leave an empty motion.
+  Motion copy = m;
+  EXPECT_EQ(copy.points(), p);
+  Motion moved = std::move(copy);
+  EXPECT_EQ(moved.frames(), T);
+  EXPECT_EQ(Motion().frames(), 0);
+}
+
+TEST(ApiAnimate, OptionsChangeTheMotionAndAreChecked) {
+  const std::vector<float> audio = testing::Tone(16000, 1, 1.0);
+  const Motion plain = DefaultAnimator().Animate(audio.data(), audio.size(), 16000);
+  const Motion soft = Animator(Model::Default(), {.soft = true}).Animate(audio.data(), audio.size(), 16000);
+  const Motion loud = Animator(Model::Default(), {.gain = 2.0}).Animate(audio.data(), audio.size(), 16000);
+  EXPECT_GT(testing::MaxPointDiff(plain, soft), 0.0);
+  EXPECT_GT(testing::MaxPointDiff(plain, loud), 0.0);
+  EXPECT_THROW(Animator(Model::Default(), {.gain = 0.0}), Error);
+  EXPECT_THROW(Animator(Model::Default(), {.velocity_weight = -1.0}), Error);
+}
+
+TEST(ApiAnimate, BadInputNamesTheSource) {
+  const std::vector<float> audio = testing::Tone(16000, 1, 0.01);
+  for (auto* body : {+[](const std::vector<float>& a) { DefaultAnimator().Animate(a.data(), a.size(), 16000, 1, "tiny"); },
+                     +[](const std::vector<float>& a) { DefaultAnimator().Animate(a.data(), 0, 16000, 1, "tiny"); },
+                     +[](const std::vector<float>& a) { DefaultAnimator().Animate(a.data(), a.size(), 0, 1, "tiny"); }}) {
+    try {
+      body(audio);
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("tiny"), std::string::npos) << e.what();
+    }
+  }
+  const std::string missing = (testing::Scratch() / "missing.wav").string();
+  try {
+    DefaultAnimator().AnimateFile(missing);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace voxface
