@@ -1,0 +1,64 @@
+#!/bin/sh
+# Installs a build tree into a scratch prefix and uses it as an outsider would: a CMake project
+# with find_package(voxface), a C program with pkg-config, and the installed CLI after the prefix
+# is moved (the default model is embedded, the libraries are found through RPATH $ORIGIN).
+# Usage: consumer_test.sh BUILD_DIR SOURCE_DIR
+set -eu
+build=$(cd "$1" && pwd)
+src=$(cd "$2" && pwd)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/voxface-install.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "consumer_test: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$tmp/p" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "install failed"; }
+for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0 bin/voxface \
+         include/voxface/voxface.hpp include/voxface/voxface.h include/voxface/export.h \
+         share/voxface/default.vxf share/voxface/ATTRIBUTION.md lib/cmake/voxface/voxfaceConfig.cmake \
+         lib/cmake/voxface/voxfaceConfigVersion.cmake lib/cmake/voxface/voxfaceTargets.cmake lib/pkgconfig/voxface.pc; do
+  [ -e "$tmp/p/$f" ] || fail "$f is not installed"
+done
+# Only the public headers: nothing of src/ leaks into include/.
+[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 3 ] || fail "include/voxface holds more than the 3 public headers"
+objdump -p "$tmp/p/lib/libvoxface.so.0.1.0" | grep -q 'SONAME *libvoxface.so.0$' || fail "libvoxface's SONAME is not libvoxface.so.0"
+# Nothing installed points back at the build tree (the build RPATH is stripped on install).
+for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
+  if objdump -p "$tmp/p/$f" | grep -E 'R(UN)?PATH' | grep -q "$build"; then fail "$f keeps the build tree in its RPATH"; fi
+done
+if grep -rq "$build" "$tmp/p/lib/cmake" "$tmp/p/lib/pkgconfig"; then fail "the package files name the build tree"; fi
+
+# CMake: only find_package(voxface) and the prefix.
+cmake -S "$src/tests/install/consumer" -B "$tmp/cmake-consumer" -DCMAKE_PREFIX_PATH="$tmp/p" \
+  -DCMAKE_BUILD_TYPE=Release >"$tmp/consumer.log" 2>&1 || { cat "$tmp/consumer.log"; fail "consumer configure failed"; }
+cmake --build "$tmp/cmake-consumer" >>"$tmp/consumer.log" 2>&1 || { cat "$tmp/consumer.log"; fail "consumer build failed"; }
+out=$("$tmp/cmake-consumer/consumer") || fail "consumer failed: $out"
+echo "$out"
+echo "$out" | grep -q 'frames of 68 points' || fail "consumer printed '$out'"
+deps=$(ldd "$tmp/cmake-consumer/consumer")
+echo "$deps" | grep -q "libvoxface.so.0 => $tmp/p/lib/" || fail "consumer does not load the installed libvoxface: $deps"
+if echo "$deps" | grep -q libopencv; then fail "the runtime pulls in OpenCV: $deps"; fi
+if echo "$deps" | grep -q libvoxface_train; then fail "the runtime pulls in libvoxface_train"; fi
+
+# C with pkg-config.
+export PKG_CONFIG_PATH="$tmp/p/lib/pkgconfig"
+flags=$(pkg-config --cflags --libs voxface) || fail "pkg-config does not know voxface"
+libdir=$(pkg-config --variable=libdir voxface)
+# shellcheck disable=SC2086 # the flags are several words
+cc -std=c99 -Wall -Wextra -pedantic -Werror -o "$tmp/c-consumer" "$src/tests/install/consumer/main.c" $flags -lm \
+  -Wl,-rpath,"$libdir" || fail "C consumer build failed (flags: $flags)"
+out=$("$tmp/c-consumer") || fail "C consumer failed: $out"
+echo "$out"
+echo "$out" | grep -q 'frames of 68 points' || fail "C consumer printed '$out'"
+
+# The installed CLI, moved: nothing points back at the build tree or the first prefix.
+mv "$tmp/p" "$tmp/moved"
+if command -v espeak-ng >/dev/null 2>&1; then
+  espeak-ng -w "$tmp/speech.wav" "Place blue at F two now."
+elif command -v ffmpeg >/dev/null 2>&1; then
+  ffmpeg -v error -f lavfi -i sine=frequency=220:duration=1 "$tmp/speech.wav"
+else
+  fail "neither espeak-ng nor ffmpeg is installed to write a WAV (scripts/install-deps installs both)"
+fi
+ldd "$tmp/moved/bin/voxface" | grep -q "libvoxface.so.0 => $tmp/moved/" || fail "bin/voxface does not find the moved libvoxface"
+(cd "$tmp" && env -u LD_LIBRARY_PATH "$tmp/moved/bin/voxface" animate speech.wav -o speech.json) || fail "moved bin/voxface animate failed"
+head -c 40 "$tmp/speech.json" | grep -q '"fps": 25' || fail "speech.json does not look like a motion"
+echo "consumer_test: installed, consumed by CMake and pkg-config, relocated CLI animated speech.wav"
