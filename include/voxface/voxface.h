@@ -41,9 +41,12 @@ typedef struct vf_model vf_model;
 typedef struct vf_animator vf_animator;
 typedef struct vf_motion vf_motion;
 
-/* How the motion is synthesised (voxface::AnimateOptions). Fill with vf_animate_options_init so
- * that fields added later get their defaults; a NULL options pointer means the defaults. */
+/* How the motion is synthesised (voxface::AnimateOptions). Fill with vf_animate_options_init,
+ * then change fields: `size` tells the library which fields the caller's header had, so fields
+ * added in later versions take their defaults for programs built earlier. A NULL options
+ * pointer means the defaults. */
 typedef struct vf_animate_options {
+  size_t size;            /* sizeof(vf_animate_options), set by vf_animate_options_init */
   int soft;               /* 0: eq. 3 through the Viterbi state path; 1: posterior-weighted */
   double velocity_weight; /* weight of eq. 3's velocity term, in (0, 1000]; 1 as trained */
   double gain;            /* scale of the motion about the rest face, in (0, 10]; 1 as learned */
@@ -91,7 +94,8 @@ VOXFACE_API int vf_model_states(const vf_model* model);
 
 /* ---- animating ------------------------------------------------------------------------- */
 
-/* The defaults: soft 0, velocity_weight 1, gain 1. */
+/* The defaults: soft 0, velocity_weight 1, gain 1 (and size). Options whose size is 0 or too
+ * small for the fields below (a struct not filled by this function) give VF_INVALID_ARGUMENT. */
 VOXFACE_API void vf_animate_options_init(vf_animate_options* options);
 
 /* An animator precomputes the model's densities once for many inputs; the vf_animate_*

@@ -2,6 +2,8 @@
 // (the motion's accessors are in c_api_motion.cpp). Every entry point catches everything: an
 // exception crossing an extern "C" frame is undefined behaviour for a C caller, so each failure
 // becomes a status plus a thread-local message instead.
+#include <cstddef>
+
 #include "api/c_api_impl.h"
 
 namespace voxface::capi {
@@ -24,13 +26,19 @@ namespace {
 
 using namespace voxface::capi;
 
-voxface::AnimateOptions Options(const vf_animate_options* o) {
+// The three fields of version 0.1; a later version reads its new fields only when o->size
+// covers them, so programs built against this header keep working.
+constexpr size_t kOptionsSize01 = offsetof(vf_animate_options, gain) + sizeof(double);
+
+voxface::AnimateOptions Options(const vf_animate_options* o, const char* function) {
   voxface::AnimateOptions r;
-  if (o != nullptr) {
-    r.soft = o->soft != 0;
-    r.velocity_weight = o->velocity_weight;
-    r.gain = o->gain;
-  }
+  if (o == nullptr) return r;
+  if (o->size < kOptionsSize01)
+    throw InvalidArgument{std::string(function) + ": options.size " + std::to_string(o->size) +
+                          " is too small (fill the options with vf_animate_options_init)"};
+  r.soft = o->soft != 0;
+  r.velocity_weight = o->velocity_weight;
+  r.gain = o->gain;
   return r;
 }
 
@@ -77,13 +85,14 @@ vf_status NewAnimator(const vf_model* model, const vf_animate_options* options, 
     Require(out, function, "out");
     *out = nullptr;
     Require(model, function, "model");
+    const voxface::AnimateOptions internal = Options(options, function);
     if (options != nullptr && !(options->gain > 0.0 && options->gain <= 10.0))
       throw InvalidArgument{std::string(function) + ": gain " + std::to_string(options->gain) + " is outside (0, 10]"};
     // The ranges of voxface::AnimateOptions (runtime/animate.h, synth/trajectory_solver.cpp).
     if (options != nullptr && !(options->velocity_weight > 0.0 && options->velocity_weight <= 1e3))
       throw InvalidArgument{std::string(function) + ": velocity_weight " + std::to_string(options->velocity_weight) +
                             " is outside (0, 1000]"};
-    *out = new vf_animator{voxface::Animator(model->model, Options(options))};
+    *out = new vf_animator{voxface::Animator(model->model, internal)};
   });
 }
 
@@ -195,6 +204,7 @@ int vf_model_states(const vf_model* model) {
 void vf_animate_options_init(vf_animate_options* options) {
   if (options == nullptr) return;
   const voxface::AnimateOptions d;
+  options->size = sizeof(vf_animate_options);
   options->soft = d.soft ? 1 : 0;
   options->velocity_weight = d.velocity_weight;
   options->gain = d.gain;

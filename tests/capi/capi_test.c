@@ -130,13 +130,17 @@ int main(int argc, char** argv) {
 
   /* Options: a larger gain moves the points further from the default motion. */
   vf_animate_options_init(&options);
-  CHECK(options.gain == 1 && options.velocity_weight == 1 && options.soft == 0);
+  CHECK(options.size == sizeof options && options.gain == 1 && options.velocity_weight == 1 && options.soft == 0);
   options.gain = 2;
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK && MaxDiff(a, m) > 0);
   vf_motion_free(m);
   options.gain = 0;
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);
   CHECK(strstr(vf_last_error(), "gain") != NULL);
+  memset(&options, 0, sizeof options); /* not filled by vf_animate_options_init */
+  options.gain = 1;
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);
+  CHECK(strstr(vf_last_error(), "vf_animate_options_init") != NULL);
 
   /* Saving by extension (case-insensitive), and an unknown one naming the known formats. */
   CHECK(vf_motion_save(a, json) == VF_OK);
