@@ -54,6 +54,8 @@ set(VOX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the sha
 include(cmake/VoxStage.cmake)
 add_subdirectory(src)
 add_subdirectory(tools/voxface)
+# `cmake --install`: the libraries, the CLI, the public headers, the CMake and pkg-config files.
+include(cmake/VoxInstall.cmake)
 
 if(VOX_BUILD_TESTS)
   enable_testing()
@@ -65,4 +67,3 @@ if(VOX_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
-include(cmake/VoxInstall.cmake)
