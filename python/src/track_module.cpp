@@ -66,7 +66,9 @@ py::dict Track(const std::string& video, const std::string& tracker, int threads
   d["points"] = Pairs(tr.x, tr.y);
   d["registered"] = Pairs(tr.rx, tr.ry);
   d["confidence"] = Matrix(tr.conf);
-  d["edges"] = tr.edges;
+  py::list edges;  // (a, b) point-index pairs
+  for (const vox::MeshEdge& e : tr.edges) edges.append(py::make_tuple(e.a, e.b));
+  d["edges"] = edges;
   return d;
 }
 
