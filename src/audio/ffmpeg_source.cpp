@@ -12,6 +12,7 @@ extern "C" {
 #include <libswresample/swresample.h>
 }
 
+#include "audio/ffmpeg_log.h"
 #include "core/error.h"
 #include "core/log.h"
 
@@ -43,6 +44,7 @@ class FfmpegDecoder final : public FrameDecoder {
     // repeat what our one-line errors already say. Quieten them only while the level is still
     // FFmpeg's default, so a program that chose a level (e.g. --verbose) keeps it.
     if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
+    RouteFfmpegLog();
     // The "file:" prefix pins the file protocol, so a name with a colon is never taken for a
     // URL and FFmpeg never opens the network on our behalf.
     AVFormatContext* raw = nullptr;

@@ -2,6 +2,8 @@
 // the log callback.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <iterator>
 #include <mutex>
@@ -83,8 +85,8 @@ TEST(ApiExport, RegisteredFormatIsFoundByExtension) {
   EXPECT_THROW(RegisterExporter(nullptr), Error);
 }
 
-// The one message the runtime logs: FFmpeg's decoder skipping damaged packets, reported once
-// when the file is closed. The damaged file is an AAC stream with bytes overwritten.
+// What the runtime logs on a damaged file: FFmpeg's decoder errors and our count of skipped
+// packets, reported once when the file is closed. The damaged file is an AAC stream with bytes overwritten.
 TEST(ApiLog, CallbackReceivesTheDecodersMessage) {
   if (!vox::testutil::HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
   const auto aac = testing::Scratch() / "damaged.aac";
@@ -112,8 +114,13 @@ TEST(ApiLog, CallbackReceivesTheDecodersMessage) {
   SetLogCallback({});
   EXPECT_GT(m.frames(), 0);
   ASSERT_FALSE(messages.empty());
-  EXPECT_EQ(messages.front().first, LogLevel::kInfo);
-  EXPECT_NE(messages.front().second.find(aac.string() + ": skipped"), std::string::npos) << messages.front().second;
+  // Ours, once, when the file is closed...
+  EXPECT_EQ(messages.back().first, LogLevel::kInfo);
+  EXPECT_NE(messages.back().second.find(aac.string() + ": skipped"), std::string::npos) << messages.back().second;
+  // ... and FFmpeg's own lines ("[aac @ 0x...] ..."), through the callback instead of stderr.
+  EXPECT_TRUE(std::any_of(messages.begin(), messages.end(), [](const auto& m) {
+    return m.second.find(" @ ") != std::string::npos && m.second.back() != '\n';
+  }));
   // Quiet: the message is not produced at all.
   messages.clear();
   SetLogLevel(LogLevel::kQuiet);
