@@ -209,7 +209,9 @@ TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
           // to 4 px. At 6 px the row is lip or teeth on 4 of the 13 clips, the band a thicker
           // lip, and dlib rightly reads little of it (docs/landmarks.md).
           EXPECT_NEAR(median, 1.0, 0.15) << d << " px";
-          if (d <= 4) EXPECT_NEAR(mean, 1.0, 0.15) << d << " px";
+          if (d <= 4) {
+            EXPECT_NEAR(mean, 1.0, 0.15) << d << " px";
+          }
         } else if (name == "dlib") {
           // The cavity: the mean within the 15 % at every size (104 / 114.9 / 114 %), the
           // median over-reading (105 / 119 / 119 %). Bounds: 16 % on the mean (114.9 % sits at
