@@ -16,7 +16,6 @@ namespace voxface {
 struct Model::Impl {
   std::string name;
   vox::model::VoxfaceModel model;
-  std::vector<std::string> point_names;
 };
 
 struct Motion::Impl {

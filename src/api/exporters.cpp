@@ -1,6 +1,4 @@
 // The exporter registry and the two formats the runtime writes itself (runtime/motion_writer.h).
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -12,10 +10,6 @@
 namespace voxface {
 namespace {
 
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 class MotionFileExporter final : public Exporter {
  public:
@@ -53,7 +47,7 @@ void RegisterExporter(std::shared_ptr<const Exporter> exporter) {
   if (!exporter) throw Error("RegisterExporter: no exporter");
   Registry& r = TheRegistry();
   const std::lock_guard lock(r.mutex);
-  r.by_name[Lower(exporter->name())] = std::move(exporter);
+  r.by_name[vox::ToLower(exporter->name())] = std::move(exporter);
 }
 
 std::vector<std::string> ExporterNames() {
@@ -67,13 +61,13 @@ std::vector<std::string> ExporterNames() {
 std::shared_ptr<const Exporter> FindExporter(const std::string& name_or_path) {
   Registry& r = TheRegistry();
   const std::lock_guard lock(r.mutex);
-  const std::string key = Lower(name_or_path);
+  const std::string key = vox::ToLower(name_or_path);
   if (const auto it = r.by_name.find(key); it != r.by_name.end()) return it->second;
   const std::string ext = vox::LowerExtension(name_or_path);
   std::string known;
   for (const auto& [name, e] : r.by_name)
     for (const std::string& x : e->extensions()) {
-      if (!ext.empty() && Lower(x) == ext) return e;
+      if (!ext.empty() && vox::ToLower(x) == ext) return e;
       known += (known.empty() ? "" : ", ") + x;
     }
   throw Error(name_or_path + ": unknown output format '" + (ext.empty() ? name_or_path : ext) + "' (known: " +

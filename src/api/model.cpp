@@ -9,7 +9,6 @@ namespace {
 std::shared_ptr<const Model::Impl> MakeImpl(std::string name, vox::model::VoxfaceModel model) {
   auto impl = std::make_shared<Model::Impl>();
   impl->name = std::move(name);
-  impl->point_names = model.face_space.point_names();
   impl->model = std::move(model);
   return impl;
 }
@@ -42,7 +41,7 @@ Model Model::Default() {
 
 const std::string& Model::name() const { return impl_->name; }
 FrameRate Model::fps() const { return {impl_->model.frame_rate.num, impl_->model.frame_rate.den}; }
-const std::vector<std::string>& Model::point_names() const { return impl_->point_names; }
+const std::vector<std::string>& Model::point_names() const { return impl_->model.face_space.point_names(); }
 int Model::components() const { return impl_->model.face_space.components(); }
 int Model::states() const { return impl_->model.vocal.States(); }
 std::string Model::provenance_json() const { return impl_->model.provenance.dump(); }

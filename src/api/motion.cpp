@@ -11,6 +11,17 @@ void CheckFrame(const vox::runtime::Animation& a, int t) {
                                             std::to_string(a.frames() - 1));
 }
 
+void CheckIndex(const char* what, int i, int count) {
+  if (i < 0 || i >= count) throw Error("motion: " + std::string(what) + " " + std::to_string(i) + " is out of range");
+}
+
+// An Eigen (column-major) matrix as the row-major array the API hands out.
+std::vector<double> RowMajor(const Eigen::MatrixXd& m) {
+  std::vector<double> out(static_cast<std::size_t>(m.size()));
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.data(), m.rows(), m.cols()) = m;
+  return out;
+}
+
 }  // namespace
 
 Motion::Motion() : impl_(std::make_unique<Impl>()) {}
@@ -35,22 +46,17 @@ int Motion::point_count() const { return static_cast<int>(impl_->animation.point
 
 double Motion::x(int frame, int point) const {
   CheckFrame(impl_->animation, frame);
-  if (point < 0 || point >= point_count()) throw Error("motion: point " + std::to_string(point) + " is out of range");
+  CheckIndex("point", point, point_count());
   return impl_->animation.points(frame, 2 * point);
 }
 
 double Motion::y(int frame, int point) const {
   CheckFrame(impl_->animation, frame);
-  if (point < 0 || point >= point_count()) throw Error("motion: point " + std::to_string(point) + " is out of range");
+  CheckIndex("point", point, point_count());
   return impl_->animation.points(frame, 2 * point + 1);
 }
 
-std::vector<double> Motion::points() const {
-  const Eigen::MatrixXd& p = impl_->animation.points;
-  std::vector<double> out(static_cast<std::size_t>(p.size()));
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.data(), p.rows(), p.cols()) = p;
-  return out;
-}
+std::vector<double> Motion::points() const { return RowMajor(impl_->animation.points); }
 
 int Motion::state(int frame) const {
   CheckFrame(impl_->animation, frame);
@@ -70,16 +76,10 @@ std::vector<double> Motion::confidences() const {
 int Motion::components() const { return static_cast<int>(impl_->animation.coefficients.cols()); }
 double Motion::coefficient(int frame, int component) const {
   CheckFrame(impl_->animation, frame);
-  if (component < 0 || component >= components())
-    throw Error("motion: component " + std::to_string(component) + " is out of range");
+  CheckIndex("component", component, components());
   return impl_->animation.coefficients(frame, component);
 }
-std::vector<double> Motion::coefficients() const {
-  const Eigen::MatrixXd& c = impl_->animation.coefficients;
-  std::vector<double> out(static_cast<std::size_t>(c.size()));
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.data(), c.rows(), c.cols()) = c;
-  return out;
-}
+std::vector<double> Motion::coefficients() const { return RowMajor(impl_->animation.coefficients); }
 
 int64_t Motion::samples() const { return impl_->animation.samples; }
 int Motion::sample_rate() const { return impl_->animation.sample_rate; }

@@ -7,11 +7,12 @@
 
 namespace vox {
 
-std::string LowerExtension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
+std::string ToLower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
 }
+
+std::string LowerExtension(const std::filesystem::path& path) { return ToLower(path.extension().string()); }
 
 int ChooseFormat(const std::filesystem::path& path, std::initializer_list<std::string_view> extensions) {
   const std::string ext = LowerExtension(path);

@@ -10,6 +10,9 @@
 
 namespace vox {
 
+// `s` in lower case (ASCII), as names and extensions are compared.
+std::string ToLower(std::string s);
+
 // The extension of `path` in lower case with its dot (".json"); "" when it has none.
 std::string LowerExtension(const std::filesystem::path& path);
 

@@ -14,7 +14,7 @@ namespace {
 template <typename Ref>
 TrainOptionField Plain(const char* key, Ref ref, std::optional<nlohmann::json> legacy = std::nullopt) {
   using T = std::decay_t<decltype(ref(std::declval<TrainModelOptions&>()))>;
-  return {key, [ref](const TrainModelOptions& o) { return nlohmann::json(ref(const_cast<TrainModelOptions&>(o))); },
+  return {key, [ref](const TrainModelOptions& o) { return nlohmann::json(ref(o)); },
           [ref](const nlohmann::json& j, TrainModelOptions& o) { ref(o) = j.get<T>(); }, std::move(legacy)};
 }
 
@@ -22,12 +22,13 @@ TrainOptionField Plain(const char* key, Ref ref, std::optional<nlohmann::json> l
 template <typename Ref, typename Name, typename Parse>
 TrainOptionField Named(const char* key, Ref ref, Name name, Parse parse,
                        std::optional<nlohmann::json> legacy = std::nullopt) {
-  return {key, [ref, name](const TrainModelOptions& o) { return nlohmann::json(name(ref(const_cast<TrainModelOptions&>(o)))); },
+  return {key, [ref, name](const TrainModelOptions& o) { return nlohmann::json(name(ref(o))); },
           [ref, parse](const nlohmann::json& j, TrainModelOptions& o) { ref(o) = parse(j.get<std::string>()); },
           std::move(legacy)};
 }
 
-#define VOX_FIELD(member) [](TrainModelOptions& o) -> auto& { return o.member; }
+// Generic, so one accessor reads a const options struct and writes a mutable one.
+#define VOX_FIELD(member) [](auto& o) -> auto& { return o.member; }
 
 std::vector<TrainOptionField> MakeFields() {
   const TrainModelOptions d;  // defaults, for the keys older models lack

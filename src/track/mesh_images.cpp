@@ -22,26 +22,18 @@ int MeshImages::max_radius() const { return std::max(o_.patch_radius, o_.lip_pat
 void MeshImages::Start(const std::string& name, const cv::Mat& bgr, const std::vector<cv::Point2d>& points) {
   colour_ = !lips_.empty() && !bgr.empty();
   if (!lips_.empty() && !colour_) LogDebug("track: {}: gray frames only, the lip points track gray", name);
-  for (PatchScales& s : scales_) {
-    s.lip = false;
-    s.radius = o_.patch_radius;
-    s.info = 1.0 / ((2 * s.radius + 1) * (2 * s.radius + 1) * o_.intensity_sigma * o_.intensity_sigma);
-    s.clip = o_.residual_clip;
-    s.texture_half = o_.texture_half;
-    s.ncc_zero = o_.ncc_zero;
-    s.ncc_full = o_.ncc_full;
-  }
+  const auto scales = [](bool lip, int radius, double sigma, double clip, double texture_half, double ncc_zero,
+                          double ncc_full) {
+    return PatchScales{lip, radius, 1.0 / ((2 * radius + 1) * (2 * radius + 1) * sigma * sigma), clip,
+                       texture_half, ncc_zero, ncc_full};
+  };
+  for (PatchScales& s : scales_)
+    s = scales(false, o_.patch_radius, o_.intensity_sigma, o_.residual_clip, o_.texture_half, o_.ncc_zero,
+               o_.ncc_full);
   if (!colour_) return;
-  for (int i : lips_) {
-    PatchScales& s = scales_[i];
-    s.lip = true;
-    s.radius = o_.lip_patch_radius;
-    s.info = 1.0 / ((2 * s.radius + 1) * (2 * s.radius + 1) * o_.lip_intensity_sigma * o_.lip_intensity_sigma);
-    s.clip = o_.lip_residual_clip;
-    s.texture_half = o_.lip_texture_half;
-    s.ncc_zero = o_.lip_ncc_zero;
-    s.ncc_full = o_.lip_ncc_full;
-  }
+  for (int i : lips_)
+    scales_[i] = scales(true, o_.lip_patch_radius, o_.lip_intensity_sigma, o_.lip_residual_clip,
+                        o_.lip_texture_half, o_.lip_ncc_zero, o_.lip_ncc_full);
   // Room around the lip points for their coarsest patches (radius + a pixel for the bilinear
   // taps and one for pyrDown's border reach, 25 % for the head's rotation and scale) and for
   // 12 px of motion since the frame the region was placed on.
