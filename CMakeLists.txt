@@ -12,6 +12,11 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Every stage's objects also go into the shared libraries of the public API.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Only what is marked VOXFACE_API (include/voxface/export.h) leaves a shared library: the stages'
+# internals stay private to libvoxface and libvoxface_train, which each hold the objects they use.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 option(VOX_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(VOX_BUILD_BENCHMARKS "Build the Google Benchmark binaries in bench/" ${PROJECT_IS_TOP_LEVEL})

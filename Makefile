@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test demo bench clean default-model
+.PHONY: all deps configure build test demo bench clean default-model docs-options
 
 all: build
 
@@ -43,6 +43,10 @@ default-model: build
 	mkdir -p models
 	$(BUILD)/bin/voxface train $(sort $(wildcard $(SHARED)/data/grid-s1/video/*.mpg)) --seed 1 -o models/default.vxf
 	@ls -l models/default.vxf
+
+# docs/options.md from the option tables (a test checks the committed page equals this).
+docs-options: build
+	$(BUILD)/bin/voxface options --markdown > docs/options.md.tmp && mv docs/options.md.tmp docs/options.md
 
 clean:
 	rm -rf $(BUILD)

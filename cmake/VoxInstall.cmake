@@ -1,7 +1,7 @@
 # `cmake --install build --prefix P`: the two shared libraries, the CLI, the public headers, the
 # default model with its credit, and what lets other builds find libvoxface: a CMake package
-# (find_package(voxface) -> voxface::voxface) and a pkg-config file (voxface.pc). Only the
-# runtime is a package target: libvoxface_train's users need the stages' internal headers.
+# (find_package(voxface) -> voxface::voxface, and voxface::train for the training API) and a
+# pkg-config file (voxface.pc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -13,16 +13,19 @@ set_target_properties(voxface_runtime PROPERTIES EXPORT_NAME voxface)
 # voxface.hpp needs no more than C++17 from its users (the library itself is built as C++20).
 target_compile_features(voxface_runtime INTERFACE cxx_std_17)
 # libvoxface_train finds libvoxface beside itself wherever the prefix is copied.
-set_target_properties(voxface_train PROPERTIES INSTALL_RPATH "$ORIGIN")
+set_target_properties(voxface_train PROPERTIES INSTALL_RPATH "$ORIGIN" EXPORT_NAME train)
+target_compile_features(voxface_train INTERFACE cxx_std_17)
 
 install(TARGETS voxface_runtime EXPORT voxfaceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS voxface_train LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS voxface_train EXPORT voxfaceTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS voxface RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES
   ${PROJECT_SOURCE_DIR}/include/voxface/voxface.hpp
   ${PROJECT_SOURCE_DIR}/include/voxface/voxface.h
   ${PROJECT_SOURCE_DIR}/include/voxface/export.h
+  ${PROJECT_SOURCE_DIR}/include/voxface/features.hpp
+  ${PROJECT_SOURCE_DIR}/include/voxface/train.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/voxface)
 # The embedded model's file too (for `voxface animate --model`, inspection, retraining), with the
 # licence notice and credit that must travel with it (CC BY 4.0).

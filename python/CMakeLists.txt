@@ -27,14 +27,6 @@ set(VOX_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/voxface)
 pybind11_add_module(_voxface MODULE NO_EXTRAS
   src/module.cpp src/model.cpp src/motion.cpp src/samples.cpp src/features.cpp)
 target_link_libraries(_voxface PRIVATE voxface_runtime Python3::NumPy)
-# features() calls the audio stage inside libvoxface (every symbol of the stages it is built
-# from is visible). Its headers need the stage's include paths and definitions (EIGEN_FFTW_DEFAULT
-# changes the scratch structs' layout) but not its objects, which libvoxface already holds:
-# linking vox_audio_objects would put a second copy of the stage into the module.
-target_include_directories(_voxface PRIVATE $<TARGET_PROPERTY:vox_audio_objects,INTERFACE_INCLUDE_DIRECTORIES>)
-target_compile_definitions(_voxface PRIVATE $<TARGET_PROPERTY:vox_audio_objects,INTERFACE_COMPILE_DEFINITIONS>)
-target_link_libraries(_voxface PRIVATE Eigen3::Eigen fmt::fmt)
-
 pybind11_add_module(_voxface_track MODULE NO_EXTRAS src/track_module.cpp)
 target_link_libraries(_voxface_track PRIVATE voxface_train)
 

@@ -45,17 +45,22 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/api/default_model.cpp PROP
   OBJECT_DEPENDS ${VOX_DEFAULT_MODEL_FILE})
 add_library(voxface::voxface ALIAS voxface_runtime)
 
-# The training library, libvoxface_train: clips, tracking, video, rendering, training and
-# evaluation, above libvoxface. It adds the MP4 exporter to the registry when loaded.
+# The training library, libvoxface_train: the public training API (include/voxface/train.hpp)
+# over clips, tracking, video, rendering, training and evaluation, above libvoxface. It adds the
+# MP4 exporter to the registry when loaded. libvoxface exports only its public API, so this
+# library holds its own copy of the runtime stages' objects it uses (core/log.h: why the log's
+# state is still one per process).
 file(GLOB api_train_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api_train/*.cpp)
 add_library(voxface_train SHARED ${api_train_srcs})
 set_target_properties(voxface_train PROPERTIES
   OUTPUT_NAME voxface_train VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-target_include_directories(voxface_train PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(voxface_train
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(voxface_train PRIVATE VOXFACE_BUILDING)
-# PUBLIC: its users (the CLI) include the training stages' headers; an object library's
-# objects still go only into this library, its users get its include paths and packages.
 target_link_libraries(voxface_train PUBLIC voxface_runtime
-  vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_pipeline_objects)
+  PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects vox_face_objects vox_synth_objects
+          vox_model_objects vox_runtime_objects
+          vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_pipeline_objects)
 add_library(voxface::train ALIAS voxface_train)

@@ -43,6 +43,10 @@ using LogCallback = std::function<void(LogLevel level, const std::string& messag
 VOXFACE_API void SetLogCallback(LogCallback callback);
 // Messages above this level are not produced at all (default kInfo).
 VOXFACE_API void SetLogLevel(LogLevel level);
+VOXFACE_API LogLevel GetLogLevel();
+// Sends one line through the library's log (to the callback, or stderr) unless `level` is above
+// the current one: an application's messages then share the library's stream.
+VOXFACE_API void Log(LogLevel level, const std::string& message);
 
 // A frame rate as an exact ratio (25/1, 30000/1001).
 struct FrameRate {
@@ -74,11 +78,17 @@ class VOXFACE_API Model {
   // How it was trained (clips, options, software) as a JSON text.
   std::string provenance_json() const;
 
+  // Writes the model as a .vxf file (replacing `path` only once the whole file is written).
+  void Save(const std::string& path) const;
+  // The .vxf file's bytes (what Save writes; FromBytes reads them back).
+  std::string ToBytes() const;
+
+  // The libraries' own (the type is opaque to callers).
   struct Impl;
   const Impl& impl() const { return *impl_; }
+  explicit Model(std::shared_ptr<const Impl> impl);
 
  private:
-  explicit Model(std::shared_ptr<const Impl> impl);
   std::shared_ptr<const Impl> impl_;
 };
 

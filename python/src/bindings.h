@@ -20,8 +20,8 @@ void BindModel(py::module_& m);
 void BindMotion(py::module_& m);
 void BindFeatures(py::module_& m);
 
-// The message of any exception the library lets out, as the CLI prints it: a voxface::Error's
-// what(), or an internal vox::Error's nested context chain flattened into one line.
+// The message of any exception the library lets out, as the CLI prints it (a voxface::Error's
+// what() is one line with its context chained).
 std::string Describe(const std::exception& e);
 
 // Runs body() with the GIL released (the library never calls back into Python here), and

@@ -5,15 +5,13 @@
 #include <string>
 
 #include "bindings.h"
-#include "core/error.h"
 
 namespace voxface::python {
 
 std::string Describe(const std::exception& e) {
-  // voxface::Error is already one line; vox::Error and the standard ones may carry nested
-  // context (WithContext), which DescribeException flattens exactly as the CLI's main() does.
-  if (dynamic_cast<const Error*>(&e) != nullptr) return e.what();
-  return vox::DescribeException(e);
+  // The public API lets out only voxface::Error, whose what() is already the one line with its
+  // context chained; anything else (bad_alloc aside) is described by its own what().
+  return e.what();
 }
 
 void BindErrors(py::module_& m) {
@@ -21,15 +19,6 @@ void BindErrors(py::module_& m) {
   // library's one line ("x.wav: not an audio file ..."), never a C++ type name or a trace.
   static py::exception<Error>& error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
   error.doc() = "Bad input, a missing or corrupt file, or an invalid option; the message names it.";
-  // Internal errors that reach Python without passing through Guarded (none should): the same
-  // class and the same flattened one-line message.
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const vox::Error& e) {
-      PyErr_SetString(error.ptr(), Describe(e).c_str());
-    }
-  });
 }
 
 namespace {

@@ -92,3 +92,14 @@ def test_bad_feature_and_track_inputs(tmp_path):
         voxface.track(tmp_path / "absent.mpg")
     with pytest.raises(voxface.Error, match="nosuchtracker"):
         voxface.track(tmp_path / "absent.mpg", tracker="nosuchtracker")
+
+
+def test_track_options_by_key(tmp_path):
+    # Keywords are the tracking table's keys (docs/options.md); a wrong key or value names it.
+    with pytest.raises(voxface.Error, match="unknown option 'no_such_option'"):
+        voxface.track(tmp_path / "absent.mpg", no_such_option=3)
+    with pytest.raises(voxface.Error, match="option 'track_passes': 'many'"):
+        voxface.track(tmp_path / "absent.mpg", tracker="mesh", track_passes="many")
+    # A valid set of options gets as far as the missing video.
+    with pytest.raises(voxface.Error, match="absent.mpg"):
+        voxface.track(tmp_path / "absent.mpg", tracker="mesh", track_passes=2, track_smooth=False)

@@ -20,4 +20,11 @@ void SetLogCallback(LogCallback callback) {
 
 void SetLogLevel(LogLevel level) { vox::SetVerbosity(static_cast<vox::Verbosity>(level)); }
 
+LogLevel GetLogLevel() { return static_cast<LogLevel>(vox::GetVerbosity()); }
+
+void Log(LogLevel level, const std::string& message) {
+  if (level == LogLevel::kQuiet || level > GetLogLevel()) return;
+  vox::EmitLog(static_cast<vox::Verbosity>(level), message);
+}
+
 }  // namespace voxface

@@ -46,4 +46,12 @@ int Model::components() const { return impl_->model.face_space.components(); }
 int Model::states() const { return impl_->model.vocal.States(); }
 std::string Model::provenance_json() const { return impl_->model.provenance.dump(); }
 
+void Model::Save(const std::string& path) const {
+  detail::Guard([&] { vox::model::SaveModel(impl_->model, path); });
+}
+
+std::string Model::ToBytes() const {
+  return detail::Guard([&] { return vox::model::SerializeModel(impl_->model); });
+}
+
 }  // namespace voxface

@@ -121,33 +121,43 @@ void VoxfaceModel::Validate() const {
   }
 }
 
+namespace {
+
+ModelWriter WriteModel(const VoxfaceModel& model) {
+  model.Validate();
+  ModelWriter w;
+  w.PutInts("model.schema", {kSchema});
+  w.PutInts("model.fps", {model.frame_rate.num, model.frame_rate.den});
+  std::vector<std::int64_t> edges;
+  edges.reserve(model.mesh_edges.size() * 2);
+  for (const auto& [a, b] : model.mesh_edges) {
+    edges.push_back(a);
+    edges.push_back(b);
+  }
+  w.PutInts("mesh.edges", edges);
+  PutFaceSpace(w, "face", model.face_space);
+  w.PutJson("audio.config", model.feature_config);
+  w.PutLines("audio.columns", model.feature_columns);
+  PutHmm(w, "hmm.facial", model.facial);
+  PutHmm(w, "hmm.vocal", model.vocal);
+  w.Put("hmm.remap", model.remap);
+  w.PutBytes("reference.png", model.reference_png);
+  Eigen::MatrixXd points = model.reference_points;
+  if (points.size() == 0) points.resize(0, 2);
+  w.Put("reference.points", points);
+  w.PutJson("provenance", model.provenance.is_null() ? nlohmann::json::object()
+                                                     : model.provenance);
+  return w;
+}
+
+}  // namespace
+
 void SaveModel(const VoxfaceModel& model, const std::filesystem::path& path) {
-  WithContext("saving model " + path.string(), [&] {
-    model.Validate();
-    ModelWriter w;
-    w.PutInts("model.schema", {kSchema});
-    w.PutInts("model.fps", {model.frame_rate.num, model.frame_rate.den});
-    std::vector<std::int64_t> edges;
-    edges.reserve(model.mesh_edges.size() * 2);
-    for (const auto& [a, b] : model.mesh_edges) {
-      edges.push_back(a);
-      edges.push_back(b);
-    }
-    w.PutInts("mesh.edges", edges);
-    PutFaceSpace(w, "face", model.face_space);
-    w.PutJson("audio.config", model.feature_config);
-    w.PutLines("audio.columns", model.feature_columns);
-    PutHmm(w, "hmm.facial", model.facial);
-    PutHmm(w, "hmm.vocal", model.vocal);
-    w.Put("hmm.remap", model.remap);
-    w.PutBytes("reference.png", model.reference_png);
-    Eigen::MatrixXd points = model.reference_points;
-    if (points.size() == 0) points.resize(0, 2);
-    w.Put("reference.points", points);
-    w.PutJson("provenance", model.provenance.is_null() ? nlohmann::json::object()
-                                                       : model.provenance);
-    w.Save(path);
-  });
+  WithContext("saving model " + path.string(), [&] { WriteModel(model).Save(path); });
+}
+
+std::string SerializeModel(const VoxfaceModel& model) {
+  return WithContext("serialising model", [&] { return WriteModel(model).Serialize(); });
 }
 
 namespace {

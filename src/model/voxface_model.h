@@ -53,6 +53,8 @@ struct VoxfaceModel {
 
 // Atomic write; throws vox::Error naming the path.
 void SaveModel(const VoxfaceModel& model, const std::filesystem::path& path);
+// The bytes SaveModel writes.
+std::string SerializeModel(const VoxfaceModel& model);
 // Throws vox::Error naming the path on a missing, truncated, corrupt or other-version file.
 VoxfaceModel LoadModel(const std::filesystem::path& path);
 // The same from a file's bytes in memory; `source` names it in errors.

@@ -149,7 +149,8 @@ nlohmann::json TrainingProvenance(const std::vector<ClipData>& clips, const Trai
   for (const ClipData& c : clips)
     clip_list.push_back({{"video", c.name}, {"tracks", c.tracks_file}, {"frames", c.frames()}});
   nlohmann::json options = nlohmann::json::object();
-  for (const TrainOptionField& f : TrainOptionFields()) options[f.key] = f.get(o);
+  for (const TrainOptionField& f : TrainOptionFields())
+    if (f.recorded) options[f.key] = f.get(o);
   const hmm::IterationRecord& last = trained.report.history.back();
   nlohmann::json out = {
       {"software", std::string("voxface ") + VOX_VERSION},
@@ -175,6 +176,7 @@ TrainModelOptions OptionsFromProvenance(const nlohmann::json& p) {
     const nlohmann::json& j = p["options"];
     TrainModelOptions o;
     for (const TrainOptionField& f : TrainOptionFields()) {
+      if (!f.recorded) continue;
       if (!j.contains(f.key) && !f.legacy) Fail("options lack '{}'", f.key);
       try {
         f.set(j.contains(f.key) ? j.at(f.key) : *f.legacy, o);

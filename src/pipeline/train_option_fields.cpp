@@ -1,65 +1,90 @@
 #include "pipeline/train_option_fields.h"
 
 #include <string>
-#include <type_traits>
 
 #include "hmm/baum_welch.h"
 #include "synth/vocal_hmm.h"
-#include "track/lip_channel.h"
+#include "track/track_option_fields.h"
 
 namespace vox::pipeline {
 namespace {
 
-// A plain field: `ref` maps the options to the member (nested members included).
-template <typename Ref>
-TrainOptionField Plain(const char* key, Ref ref, std::optional<nlohmann::json> legacy = std::nullopt) {
-  using T = std::decay_t<decltype(ref(std::declval<TrainModelOptions&>()))>;
-  return {key, [ref](const TrainModelOptions& o) { return nlohmann::json(ref(o)); },
-          [ref](const nlohmann::json& j, TrainModelOptions& o) { ref(o) = j.get<T>(); }, std::move(legacy)};
-}
-
-// An enumerated field, stored by name.
-template <typename Ref, typename Name, typename Parse>
-TrainOptionField Named(const char* key, Ref ref, Name name, Parse parse,
-                       std::optional<nlohmann::json> legacy = std::nullopt) {
-  return {key, [ref, name](const TrainModelOptions& o) { return nlohmann::json(name(ref(o))); },
-          [ref, parse](const nlohmann::json& j, TrainModelOptions& o) { ref(o) = parse(j.get<std::string>()); },
-          std::move(legacy)};
-}
+using Options = TrainModelOptions;
 
 // Generic, so one accessor reads a const options struct and writes a mutable one.
 #define VOX_FIELD(member) [](auto& o) -> auto& { return o.member; }
 
+TrainOptionField Negated(TrainOptionField f) {
+  f.negated_flag = true;
+  return f;
+}
+
 std::vector<TrainOptionField> MakeFields() {
-  const TrainModelOptions d;  // defaults, for the keys older models lack
-  return {
-      Plain("states", VOX_FIELD(hmm.states)),
-      Named("estimator", VOX_FIELD(hmm.estimator), hmm::EstimatorName, hmm::ParseEstimator),
-      Plain("seed", VOX_FIELD(hmm.seed)),
-      Plain("max_iterations", VOX_FIELD(hmm.max_iterations)),
-      Plain("tolerance", VOX_FIELD(hmm.tolerance)),
-      Plain("z_start", VOX_FIELD(hmm.z.z_start)),
-      Plain("z_final", VOX_FIELD(hmm.z.z_final)),
-      Plain("anneal_iterations", VOX_FIELD(hmm.z.anneal_iterations)),
-      Plain("trimming", VOX_FIELD(hmm.trimming)),
-      Plain("trim_interval", VOX_FIELD(hmm.trim_interval)),
-      Plain("covariance_prior", VOX_FIELD(hmm.covariance_prior)),
-      Plain("variance_floor", VOX_FIELD(hmm.variance_floor)),
-      Named("remap", VOX_FIELD(remap.mode), synth::RemapModeName, synth::ParseRemapMode),
-      Plain("remap_variance_floor", VOX_FIELD(remap.variance_floor)),
-      Plain("pca_variance", VOX_FIELD(pca.variance_fraction)),
-      Plain("pca_max_components", VOX_FIELD(pca.max_components)),
-      // Models from before the tracker choice were all tracked by the mesh.
-      Plain("tracker", VOX_FIELD(clips.track.tracker), "mesh"),
-      Plain("track_passes", VOX_FIELD(clips.track.track.passes)),
-      // Models from before the lip channel tracked the mesh's lips in grey.
-      Named("track_lip_channel", VOX_FIELD(clips.track.track.lip_channel), track::LipChannelName,
-            track::ParseLipChannel, "gray"),
-      Plain("track_smooth", VOX_FIELD(clips.track.smooth), true),
-      Plain("landmark_subpixel", VOX_FIELD(clips.track.landmarks.subpixel), d.clips.track.landmarks.subpixel),
-      Plain("hybrid_prior_sd_iod", VOX_FIELD(clips.track.hybrid.prior_sd_iod), d.clips.track.hybrid.prior_sd_iod),
-      Plain("max_frame_mismatch", VOX_FIELD(clips.max_frame_mismatch)),
+  std::vector<TrainOptionField> fields = {
+      PlainField<Options>("states", "--states",
+                          "Initial (over-complete) facial HMM states; entropic training trims them (TR-98-20 "
+                          "§3.1's 24-state HMM)",
+                          VOX_FIELD(hmm.states)),
+      NamedField<Options>("estimator", "--estimator",
+                          "entropic (Brand's entropic prior, trimming and annealing: the point of TR-98-20) or ml "
+                          "(conventional Baum-Welch, the paper's baseline)",
+                          VOX_FIELD(hmm.estimator), hmm::EstimatorName, hmm::ParseEstimator, {"entropic", "ml"}),
+      PlainField<Options>("seed", "--seed",
+                          "Seed of every random choice of the HMM's start: same seed and clips, same model",
+                          VOX_FIELD(hmm.seed)),
+      PlainField<Options>("max_iterations", "--iterations",
+                          "Most EM iterations; with 20 of annealing training usually converges well before 100",
+                          VOX_FIELD(hmm.max_iterations)),
+      PlainField<Options>("tolerance", "--tolerance",
+                          "Stop when the log-posterior changes by at most this fraction at the final Z",
+                          VOX_FIELD(hmm.tolerance)),
+      PlainField<Options>("z_start", "--z-start",
+                          "Entropic prior weight Z at iteration 0 (0: start as maximum likelihood)",
+                          VOX_FIELD(hmm.z.z_start)),
+      PlainField<Options>("z_final", "--z-final",
+                          "Z after annealing (1: Brand's entropic prior)", VOX_FIELD(hmm.z.z_final)),
+      PlainField<Options>("anneal_iterations", "--anneal-iterations",
+                          "Iterations over which Z rises from z_start to z_final (the low end of the 20-50 the "
+                          "estimator's derivation recommends)",
+                          VOX_FIELD(hmm.z.anneal_iterations)),
+      Negated(PlainField<Options>("trimming", "--no-trimming",
+                                  "Parameter extinction and state trimming while Z > 0 (off: entropic MAP only)",
+                                  VOX_FIELD(hmm.trimming))),
+      PlainField<Options>("trim_interval", "--trim-interval",
+                          "State trimming every this many iterations (each costs one forward pass per state)",
+                          VOX_FIELD(hmm.trim_interval)),
+      Negated(PlainField<Options>("covariance_prior", "--no-covariance-prior",
+                                  "The entropic prior on the covariances too (off: ML Gaussians even when Z > 0)",
+                                  VOX_FIELD(hmm.covariance_prior))),
+      PlainField<Options>("variance_floor", "--variance-floor",
+                          "Smallest facial covariance eigenvalue relative to the mean variance (1e-4: 1 % of a "
+                          "typical s.d., keeps tiny states usable)",
+                          VOX_FIELD(hmm.variance_floor)),
+      NamedField<Options>("remap", "--remap",
+                          "Vocal HMM outputs from the facial Viterbi path (hard, TR-98-20 §2.2) or the state "
+                          "posteriors (soft, Voice Puppetry)",
+                          VOX_FIELD(remap.mode), synth::RemapModeName, synth::ParseRemapMode, {"hard", "soft"}),
+      PlainField<Options>("remap_variance_floor", "--remap-variance-floor",
+                          "Smallest audio covariance eigenvalue per state, in global variances (1e-3 keeps "
+                          "rare states from near-singular Gaussians)",
+                          VOX_FIELD(remap.variance_floor)),
+      PlainField<Options>("pca_variance", "--pca-variance",
+                          "Fraction of the face's variance the PCA keeps (TR-98-20 §3: 98 %; the tail is "
+                          "mostly tracker noise)",
+                          VOX_FIELD(pca.variance_fraction)),
+      PlainField<Options>("pca_max_components", "--pca-max-components",
+                          "Most PCA components (0: no cap); bounds each state's covariance on short data",
+                          VOX_FIELD(pca.max_components)),
   };
+  for (const OptionField<track::TrackVideoOptions>& f : track::TrackOptionFields())
+    if (f.key != "init_points")  // the mesh's frame-0 placement belongs to one video, not to training
+      fields.push_back(LiftField<Options>(f, VOX_FIELD(clips.track)));
+  fields.push_back(PlainField<Options>(
+      "max_frame_mismatch", "--max-frame-mismatch",
+      "Most frames the video and its audio may disagree by and be mended (1: an audio track a few ms "
+      "short or long)",
+      VOX_FIELD(clips.max_frame_mismatch)));
+  return fields;
 }
 
 #undef VOX_FIELD

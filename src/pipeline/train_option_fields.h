@@ -1,29 +1,20 @@
-// The training options, described once: each field's provenance key, how to read it from and
-// write it to TrainModelOptions, and the value a model trained before the field existed implies.
-// The model's provenance is written and read through this one table (train.cpp), so a field
-// added here round-trips; tests/pipeline/train_test.cpp sets every recorded option away from
-// its default and checks each entry sees the change and gets it back.
+// The training options described once (core/option_table.h): the flags of `voxface train`, the
+// model's provenance (written and read through this table, train.cpp) and docs/options.md. The
+// tracker's fields are track/track_option_fields.h's, lifted. tests/pipeline/train_test.cpp sets
+// every recorded option away from its default and checks it round-trips through a model.
 #pragma once
 
-#include <functional>
-#include <optional>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "core/option_table.h"
 #include "pipeline/train.h"
 
 namespace vox::pipeline {
 
-struct TrainOptionField {
-  const char* key;
-  std::function<nlohmann::json(const TrainModelOptions&)> get;
-  std::function<void(const nlohmann::json&, TrainModelOptions&)> set;  // throws on a wrong type
-  // What a model without the key was trained with (empty: the key is required).
-  std::optional<nlohmann::json> legacy;
-};
+using TrainOptionField = OptionField<TrainModelOptions>;
 
-// In the provenance's order.
+// In the order the CLI lists them. Fields with recorded = false (thread counts, file locations)
+// are not in the provenance.
 const std::vector<TrainOptionField>& TrainOptionFields();
 
 }  // namespace vox::pipeline

@@ -15,6 +15,20 @@
 
 namespace voxface::testing {
 
+// The message of the voxface::Error `body` throws ("" when it throws nothing, a marker when it
+// throws anything else): tests check that messages name the file or option.
+template <typename Body>
+std::string ErrorOf(Body&& body) {
+  try {
+    body();
+  } catch (const Error& e) {
+    return e.what();
+  } catch (...) {
+    return "<not a voxface::Error>";
+  }
+  return "";
+}
+
 // `seconds` of a 220 Hz tone with harmonics and a little deterministic noise at `rate` Hz,
 // the same value on every channel (interleaved): voiced enough to move the face.
 inline std::vector<float> Tone(int rate, int channels, double seconds) {

@@ -14,18 +14,7 @@ std::string DefaultModelFileBytes() {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
-// The message of the Error `body` throws ("" when it throws nothing or something else).
-template <typename Body>
-std::string ErrorOf(Body&& body) {
-  try {
-    body();
-  } catch (const Error& e) {
-    return e.what();
-  } catch (...) {
-    return "<not a voxface::Error>";
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST(ApiModel, DefaultProperties) {
   const Model m = Model::Default();
@@ -97,6 +86,22 @@ TEST(ApiModel, CopiesShareTheData) {
   const Model a = Model::Default();
   const Model b = a;  // NOLINT(performance-unnecessary-copy-initialization): the copy is the point
   EXPECT_EQ(&a.point_names(), &b.point_names());
+}
+
+TEST(ApiModel, ToBytesIsTheFileAndSaveRoundTrips) {
+  // Serialisation is deterministic: the embedded model's bytes are the file it was built from.
+  const std::string file = DefaultModelFileBytes();
+  const std::string bytes = Model::Default().ToBytes();
+  ASSERT_EQ(bytes.size(), file.size());
+  EXPECT_TRUE(bytes == file);
+  const std::string path = ::testing::TempDir() + "/api_model_save.vxf";
+  Model::Default().Save(path);
+  const Model back = Model::Load(path);
+  EXPECT_EQ(back.ToBytes(), bytes);
+  EXPECT_EQ(back.point_names(), Model::Default().point_names());
+  // A folder that does not exist: the error names the path.
+  const std::string bad = ::testing::TempDir() + "/no-such-dir/m.vxf";
+  EXPECT_NE(ErrorOf([&] { Model::Default().Save(bad); }).find(bad), std::string::npos);
 }
 
 }  // namespace

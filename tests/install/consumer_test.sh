@@ -13,12 +13,20 @@ fail() { echo "consumer_test: $*" >&2; exit 1; }
 cmake --install "$build" --prefix "$tmp/p" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "install failed"; }
 for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0 bin/voxface \
          include/voxface/voxface.hpp include/voxface/voxface.h include/voxface/export.h \
+         include/voxface/features.hpp include/voxface/train.hpp \
          share/voxface/default.vxf share/voxface/ATTRIBUTION.md lib/cmake/voxface/voxfaceConfig.cmake \
          lib/cmake/voxface/voxfaceConfigVersion.cmake lib/cmake/voxface/voxfaceTargets.cmake lib/pkgconfig/voxface.pc; do
   [ -e "$tmp/p/$f" ] || fail "$f is not installed"
 done
 # Only the public headers: nothing of src/ leaks into include/.
-[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 3 ] || fail "include/voxface holds more than the 3 public headers"
+[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 5 ] || fail "include/voxface holds more than the 5 public headers"
+# Only the public API leaves the libraries: of the internal vox:: namespace, only the log's
+# process-wide state (src/core/log.h says why).
+for f in lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
+  leaked=$(nm -D --defined-only "$tmp/p/$f" | c++filt | grep ' vox::' |
+           grep -Ev ' vox::(GetVerbosity|SetVerbosity|SetLogSink|EmitLog)\(' || true)
+  [ -z "$leaked" ] || fail "$f exports internal symbols: $(echo "$leaked" | head -3)"
+done
 objdump -p "$tmp/p/lib/libvoxface.so.0.1.0" | grep -q 'SONAME *libvoxface.so.0$' || fail "libvoxface's SONAME is not libvoxface.so.0"
 # Nothing installed points back at the build tree (the build RPATH is stripped on install).
 for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
@@ -33,6 +41,10 @@ cmake --build "$tmp/cmake-consumer" >>"$tmp/consumer.log" 2>&1 || { cat "$tmp/co
 out=$("$tmp/cmake-consumer/consumer") || fail "consumer failed: $out"
 echo "$out"
 echo "$out" | grep -q 'frames of 68 points' || fail "consumer printed '$out'"
+out=$("$tmp/cmake-consumer/train_consumer") || fail "train consumer failed: $out"
+echo "$out"
+echo "$out" | grep -q 'training options, states 30' || fail "train consumer printed '$out'"
+echo "$out" | grep -q "option 'states': 'many' is not valid" || fail "train consumer printed '$out'"
 deps=$(ldd "$tmp/cmake-consumer/consumer")
 echo "$deps" | grep -q "libvoxface.so.0 => $tmp/p/lib/" || fail "consumer does not load the installed libvoxface: $deps"
 if echo "$deps" | grep -q libopencv; then fail "the runtime pulls in OpenCV: $deps"; fi

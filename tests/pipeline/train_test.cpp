@@ -275,12 +275,18 @@ TEST(Provenance, EveryRecordedOptionRoundTrips) {
   const nlohmann::json p = TrainingProvenance(clips, o, t);
   const TrainModelOptions back = OptionsFromProvenance(p);
   const TrainModelOptions defaults;
-  ASSERT_EQ(p["options"].size(), TrainOptionFields().size());
+  size_t recorded = 0;
   for (const TrainOptionField& f : TrainOptionFields()) {
+    if (!f.recorded) {
+      EXPECT_FALSE(p["options"].contains(f.key)) << f.key << ": how the work runs, not recorded";
+      continue;
+    }
+    ++recorded;
     EXPECT_NE(f.get(o), f.get(defaults)) << f.key << ": not set away from its default above";
     EXPECT_EQ(f.get(back), f.get(o)) << f.key;
     EXPECT_EQ(p["options"][f.key], f.get(o)) << f.key;
   }
+  EXPECT_EQ(p["options"].size(), recorded);
   nlohmann::json bad = p;
   bad["options"]["states"] = "seven";
   EXPECT_NE(ErrorOf([&] { OptionsFromProvenance(bad); }).find("'states'"), std::string::npos);

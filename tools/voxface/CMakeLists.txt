@@ -1,8 +1,9 @@
 # The voxface CLI: main.cpp plus one file per subcommand, each a thin shell over the libraries.
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(voxface ${srcs})
-# The CLI is a user of the two shared libraries: animate of the public API (libvoxface), the
-# training commands of libvoxface_train. The default model is the one embedded in libvoxface.
-target_link_libraries(voxface PRIVATE voxface_train voxface_runtime CLI11::CLI11)
+# The CLI is the public API's first user: animate and features of libvoxface (voxface.hpp,
+# features.hpp), the training commands of libvoxface_train (train.hpp). It sees no internal
+# header. The default model is the one embedded in libvoxface.
+target_link_libraries(voxface PRIVATE voxface_train voxface_runtime CLI11::CLI11 fmt::fmt)
 # Found next to the binary after installation ($ORIGIN/../lib) and in the build tree.
 set_target_properties(voxface PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")

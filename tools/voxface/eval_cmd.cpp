@@ -1,17 +1,16 @@
 // `voxface eval --model MODEL VIDEO... [--report r.json] [--no-baselines] [--soft]
-// [--velocity-weight W]`: TR-98-20 §3.1's
-// reconstruction table on held-out clips (state sequence, vocal, action units) with the
-// conventional-HMM and ridge baselines, as a table on stdout and optionally JSON
-// (docs/train-eval.md).
+// [--velocity-weight W]`: TR-98-20 §3.1's reconstruction table on held-out clips (state
+// sequence, vocal, action units) with the conventional-HMM and ridge baselines, as a table on
+// stdout and optionally JSON (voxface::Evaluate; docs/train-eval.md).
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "command.h"
-#include "core/atomic_file.h"
-#include "core/error.h"
-#include "model/voxface_model.h"
-#include "pipeline/evaluate.h"
+#include "voxface/train.hpp"
 
 namespace vox::cli {
 namespace {
@@ -22,26 +21,22 @@ struct EvalArgs {
   std::vector<std::string> tracks;
   std::string report;
   bool no_baselines = false;
-  bool soft = false;
-  double velocity_weight = 1.0;
+  voxface::EvaluateOptions options;
 };
 
-void RunEval(const EvalArgs& a) {
+void RunEval(EvalArgs& a) {
   if (!a.tracks.empty() && a.tracks.size() != a.videos.size())
-    Fail("--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
-         a.tracks.size(), a.videos.size());
-  const model::VoxfaceModel model = model::LoadModel(a.model);
-  pipeline::EvaluateOptions options;
-  options.metrics = pipeline::MetricsFor(model.face_space.point_names());
-  options.baselines = !a.no_baselines;
-  options.animate.soft = a.soft;  // the vocal rows synthesised as `voxface animate --soft` does
-  options.animate.trajectory.velocity_weight = a.velocity_weight;
-  std::vector<pipeline::ClipInput> inputs;
+    throw voxface::Error(fmt::format(
+        "--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
+        a.tracks.size(), a.videos.size()));
+  const voxface::Model model = voxface::Model::Load(a.model);
+  a.options.baselines = !a.no_baselines;
+  std::vector<voxface::ClipInput> clips;
   for (size_t i = 0; i < a.videos.size(); ++i)
-    inputs.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
-  const pipeline::EvaluationReport report = pipeline::EvaluateModelOnVideos(model, inputs, options);
-  if (!a.report.empty()) WriteFileAtomically(a.report, report.ToJson().dump(2) + "\n");
-  std::fputs(report.Table().c_str(), stdout);
+    clips.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
+  const voxface::Evaluation report = voxface::Evaluate(model, clips, a.options);
+  if (!a.report.empty()) report.Save(a.report);
+  std::fputs(report.table().c_str(), stdout);
 }
 
 RunFunction Setup(CLI::App* app) {
@@ -52,9 +47,9 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--report", a->report, "Also write the table as JSON");
   app->add_flag("--no-baselines", a->no_baselines,
                 "Skip vocal_conventional and ridge (they re-track the model's training clips)");
-  app->add_flag("--soft", a->soft,
+  app->add_flag("--soft", a->options.soft,
                 "Score the vocal rows with the posterior-weighted trajectory (animate --soft)");
-  app->add_option("--velocity-weight", a->velocity_weight,
+  app->add_option("--velocity-weight", a->options.velocity_weight,
                   "Eq. 3's velocity term weighted by this (animate --velocity-weight)")->capture_default_str();
   return [a] { RunEval(*a); };
 }

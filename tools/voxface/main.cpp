@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <string>
 
 #include "command.h"
-#include "core/error.h"
-#include "core/log.h"
+#include "voxface/voxface.hpp"
 
 namespace vox::cli {
 std::vector<CommandSpec>& Commands() {
@@ -17,9 +17,10 @@ std::vector<CommandSpec>& Commands() {
 
 int main(int argc, char** argv) {
   using namespace vox::cli;
-  CLI::App app{"voxface " VOX_VERSION ": voice-driven facial animation (Brand & Shan, TR-98-20)"};
+  const std::string version = voxface::Version();
+  CLI::App app{"voxface " + version + ": voice-driven facial animation (Brand & Shan, TR-98-20)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", VOX_VERSION);
+  app.set_version_flag("--version", version);
   bool quiet = false;
   bool verbose = false;
   app.add_flag("-q,--quiet", quiet, "Print errors only");
@@ -38,13 +39,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  vox::SetVerbosity(quiet ? vox::Verbosity::kQuiet
-                          : verbose ? vox::Verbosity::kDebug : vox::Verbosity::kInfo);
+  voxface::SetLogLevel(quiet ? voxface::LogLevel::kQuiet
+                             : verbose ? voxface::LogLevel::kDebug : voxface::LogLevel::kInfo);
   try {
     for (auto& [sub, run] : runs)
       if (sub->parsed() && run) run();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "voxface: error: %s\n", vox::DescribeException(e).c_str());
+    // The library's errors arrive as voxface::Error with their context chained in one line.
+    std::fprintf(stderr, "voxface: error: %s\n", e.what());
     return 1;
   }
   return 0;

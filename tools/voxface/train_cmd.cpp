@@ -1,15 +1,18 @@
-// `voxface train VIDEO... [--tracks FILE ...] [--tracker dlib|mesh|hybrid] -o MODEL [--states 24] [--estimator entropic|ml]
-// [--remap hard|soft] [--pca-variance 0.98] [--seed S]`: TR-98-20 §2 learning (Figure 1) from
-// synchronised speech video to a model for `voxface animate` (docs/train-eval.md).
+// `voxface train VIDEO... [--tracks FILE ...] -o MODEL [--states 24] [--estimator entropic|ml]
+// [--remap hard|soft] [--pca-variance 0.98] [--seed S] [--tracker dlib|mesh|hybrid] ...`: TR-98-20
+// §2 learning (Figure 1) from synchronised speech video to a model for `voxface animate`
+// (voxface::Train; docs/train-eval.md). Every training flag comes from
+// voxface::TrainOptions::Describe() (docs/options.md).
 #include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "command.h"
-#include "core/error.h"
-#include "core/log.h"
-#include "pipeline/train.h"
-#include "tracker_flags.h"
+#include "option_flags.h"
+#include "voxface/train.hpp"
 
 namespace vox::cli {
 namespace {
@@ -18,46 +21,45 @@ struct TrainArgs {
   std::vector<std::string> videos;
   std::vector<std::string> tracks;
   std::string output;
-  std::string estimator = "entropic";
-  std::string remap = "hard";
-  pipeline::TrainModelOptions options;
+  std::shared_ptr<GivenOptions> given = std::make_shared<GivenOptions>();
 };
 
-void RunTrain(TrainArgs& a) {
-  const auto start = std::chrono::steady_clock::now();
-  pipeline::TrainModelOptions& o = a.options;
-  o.hmm.estimator = hmm::ParseEstimator(a.estimator);
-  o.remap.mode = synth::ParseRemapMode(a.remap);
-  o.Validate();
-  if (!a.tracks.empty() && a.tracks.size() != a.videos.size())
-    Fail("--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
-         a.tracks.size(), a.videos.size());
-  std::vector<pipeline::ClipInput> inputs;
-  for (size_t i = 0; i < a.videos.size(); ++i)
-    inputs.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
+void Info(const std::string& line) { voxface::Log(voxface::LogLevel::kInfo, line); }
 
-  const std::vector<pipeline::ClipData> clips = pipeline::LoadClips(
-      inputs, o.clips, [](size_t i, size_t n, const pipeline::ClipData& c) {
-        LogInfo("train: clip {}/{} {}: {} frames, mean point confidence {:.2f}", i + 1, n, c.name,
-                c.frames(), c.confidence.size() ? c.confidence.mean() : 0.0);
-      });
-  LogInfo("train: {} {} facial HMM, {} initial states, seed {}", hmm::EstimatorName(o.hmm.estimator),
-          "Baum-Welch", o.hmm.states, o.hmm.seed);
-  const pipeline::TrainedModel trained =
-      pipeline::TrainModel(clips, o, [](const hmm::IterationRecord& it) {
-        LogInfo("train: EM iteration {:>3}  Z {:.2f}  log-posterior {:.2f}  log-likelihood {:.2f}  "
-                "states {}  transitions {}",
-                it.iteration, it.z, it.log_posterior, it.log_likelihood, it.states, it.transitions);
-      });
-  model::SaveModel(trained.model, a.output);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const hmm::HmmDiagnostics& d = trained.diagnostics;
-  LogInfo("train: wrote {}: {} clips, {} frames, {} PCA components ({:.1f}% variance), {} states, "
-          "{} transitions, perplexity {:.2f}, H(S|X)/T {:.4f} bits/frame, {:.1f} s",
-          a.output, clips.size(), trained.frames, trained.model.face_space.components(),
-          100 * trained.model.face_space.pca().kept_fraction(), trained.model.facial.States(),
-          d.markov.transitions, d.markov.perplexity, d.entropy_rate_bits, seconds);
+void RunTrain(const TrainArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  voxface::TrainOptions options;
+  ApplyOptions(*a.given, &options);
+  options.Validate();
+  if (!a.tracks.empty() && a.tracks.size() != a.videos.size())
+    throw voxface::Error(fmt::format(
+        "--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
+        a.tracks.size(), a.videos.size()));
+  std::vector<voxface::ClipInput> clips;
+  for (size_t i = 0; i < a.videos.size(); ++i)
+    clips.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
+
+  voxface::TrainProgress progress;
+  progress.on_clip = [&](const voxface::ClipProgress& c) {
+    Info(fmt::format("train: clip {}/{} {}: {} frames, mean point confidence {:.2f}", c.index + 1, c.count,
+                     c.name, c.frames, c.mean_confidence));
+    if (c.index + 1 == c.count)
+      Info(fmt::format("train: {} Baum-Welch facial HMM, {} initial states, seed {}", options.Get("estimator"),
+                       options.Get("states"), options.Get("seed")));
+  };
+  progress.on_iteration = [](const voxface::IterationProgress& it) {
+    Info(fmt::format("train: EM iteration {:>3}  Z {:.2f}  log-posterior {:.2f}  log-likelihood {:.2f}  "
+                     "states {}  transitions {}",
+                     it.iteration, it.z, it.log_posterior, it.log_likelihood, it.states, it.transitions));
+  };
+  const voxface::TrainResult trained = voxface::Train(clips, options, progress);
+  trained.model.Save(a.output);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const voxface::TrainSummary& s = trained.summary;
+  Info(fmt::format("train: wrote {}: {} clips, {} frames, {} PCA components ({:.1f}% variance), {} states, "
+                   "{} transitions, perplexity {:.2f}, H(S|X)/T {:.4f} bits/frame, {:.1f} s",
+                   a.output, s.clips, s.frames, s.components, 100 * s.kept_variance, s.states, s.transitions,
+                   s.perplexity, s.entropy_rate_bits, seconds));
 }
 
 RunFunction Setup(CLI::App* app) {
@@ -66,17 +68,7 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--tracks", a->tracks,
                   "Tracks file per video, in order (OpenFace or points CSV; '-' = track it)");
   app->add_option("-o,--output", a->output, "Model file to write (.vxf)")->required();
-  AddTrackerFlags(app, &a->options.clips.track);
-  app->add_option("--states", a->options.hmm.states, "Initial facial HMM states")->capture_default_str();
-  app->add_option("--estimator", a->estimator, "entropic or ml (conventional Baum-Welch)")
-      ->capture_default_str();
-  app->add_option("--remap", a->remap, "Vocal HMM outputs from the facial Viterbi path (hard) "
-                  "or state posteriors (soft)")->capture_default_str();
-  app->add_option("--pca-variance", a->options.pca.variance_fraction,
-                  "Fraction of face variance the PCA keeps")->capture_default_str();
-  app->add_option("--seed", a->options.hmm.seed, "Seed of the HMM initialisation")->capture_default_str();
-  app->add_option("--iterations", a->options.hmm.max_iterations, "Most EM iterations")
-      ->capture_default_str();
+  AddOptionFlags<voxface::TrainOptions>(app, voxface::TrainOptions::Describe(), a->given);
   return [a] { RunTrain(*a); };
 }
 

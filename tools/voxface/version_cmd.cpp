@@ -2,12 +2,13 @@
 #include <fmt/format.h>
 
 #include "command.h"
+#include "voxface/voxface.hpp"
 
 namespace vox::cli {
 namespace {
 
 RunFunction Setup(CLI::App*) {
-  return [] { fmt::print("voxface {}\n", VOX_VERSION); };
+  return [] { fmt::print("voxface {}\n", voxface::Version()); };
 }
 
 const CommandRegistrar kRegistrar({"version", "Print the version", Setup});

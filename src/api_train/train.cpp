@@ -1,0 +1,47 @@
+// voxface::Train: TR-98-20 §2 learning (pipeline/train.h) behind the public API, as `voxface
+// train` runs it.
+#include <memory>
+
+#include "api/api_impl.h"
+#include "api_train/train_impl.h"
+#include "core/error.h"
+
+namespace voxface {
+
+TrainResult Train(const std::vector<ClipInput>& clips, const TrainOptions& options, const TrainProgress& progress) {
+  return detail::Guard([&] {
+    const vox::pipeline::TrainModelOptions& o = options.impl().options;
+    o.Validate();
+    if (clips.empty()) vox::Fail("train: no clips");
+    std::vector<vox::pipeline::ClipInput> inputs;
+    for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks});
+
+    const std::vector<vox::pipeline::ClipData> data = vox::pipeline::LoadClips(
+        inputs, o.clips, [&](size_t i, size_t n, const vox::pipeline::ClipData& c) {
+          if (progress.on_clip)
+            progress.on_clip({static_cast<int>(i), static_cast<int>(n), c.name, c.frames(),
+                              c.confidence.size() ? c.confidence.mean() : 0.0});
+        });
+    vox::pipeline::TrainedModel trained =
+        vox::pipeline::TrainModel(data, o, [&](const vox::hmm::IterationRecord& it) {
+          if (progress.on_iteration)
+            progress.on_iteration(
+                {it.iteration, it.z, it.log_posterior, it.log_likelihood, it.states, it.transitions});
+        });
+    TrainSummary s;
+    s.clips = static_cast<int>(data.size());
+    s.frames = trained.frames;
+    s.components = trained.model.face_space.components();
+    s.kept_variance = trained.model.face_space.pca().kept_fraction();
+    s.states = trained.model.facial.States();
+    s.transitions = trained.diagnostics.markov.transitions;
+    s.perplexity = trained.diagnostics.markov.perplexity;
+    s.entropy_rate_bits = trained.diagnostics.entropy_rate_bits;
+    auto impl = std::make_shared<Model::Impl>();
+    impl->name = "<trained>";
+    impl->model = std::move(trained.model);
+    return TrainResult{Model(std::move(impl)), s};
+  });
+}
+
+}  // namespace voxface

@@ -1,0 +1,92 @@
+// voxface::TrackOptions / TrainOptions: the option tables through the public API — every
+// described option can be read and set back, bad keys and values name the key, and the
+// described defaults are what a default-constructed options object holds.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "api/api_test_util.h"
+#include "voxface/train.hpp"
+
+namespace voxface {
+namespace {
+
+using testing::ErrorOf;
+
+template <typename Options>
+void CheckTable() {
+  const std::vector<OptionInfo>& table = Options::Describe();
+  ASSERT_FALSE(table.empty());
+  std::set<std::string> keys, flags;
+  const Options defaults;
+  for (const OptionInfo& o : table) {
+    EXPECT_TRUE(keys.insert(o.key).second) << o.key << " twice";
+    if (!o.flag.empty()) {
+      EXPECT_EQ(o.flag.rfind("--", 0), 0u) << o.flag;
+      EXPECT_TRUE(flags.insert(o.flag).second) << o.flag << " twice";
+    }
+    EXPECT_FALSE(o.help.empty()) << o.key << ": every option says why its default is what it is";
+    EXPECT_EQ(defaults.Get(o.key), o.default_value) << o.key;
+    // Setting the default's text back is accepted and changes nothing.
+    Options copy;
+    copy.Set(o.key, o.default_value);
+    EXPECT_EQ(copy.Get(o.key), o.default_value) << o.key;
+    if (o.negated_flag) {
+      EXPECT_TRUE(o.is_boolean) << o.key;
+    }
+    for (const std::string& c : o.choices) {
+      copy.Set(o.key, c);
+      EXPECT_EQ(copy.Get(o.key), c) << o.key;
+    }
+  }
+  Options o;
+  EXPECT_NE(ErrorOf([&] { o.Set("no_such_key", "1"); }).find("unknown option 'no_such_key'"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { o.Get("no_such_key"); }).find("no_such_key"), std::string::npos);
+}
+
+TEST(ApiTrackOptions, TableIsComplete) { CheckTable<TrackOptions>(); }
+TEST(ApiTrainOptions, TableIsComplete) { CheckTable<TrainOptions>(); }
+
+TEST(ApiTrainOptions, SetParsesByTypeAndNamesTheKey) {
+  TrainOptions o;
+  o.Set("states", "30");
+  EXPECT_EQ(o.Get("states"), "30");
+  o.Set("pca_variance", "0.9");
+  EXPECT_EQ(o.Get("pca_variance"), "0.9");
+  o.Set("trimming", "false");
+  EXPECT_EQ(o.Get("trimming"), "false");
+  o.Set("estimator", "ml");
+  EXPECT_EQ(o.Get("estimator"), "ml");
+  o.Set("tracker", "mesh");  // a tracking field, lifted into training
+  EXPECT_EQ(o.Get("tracker"), "mesh");
+  EXPECT_NE(ErrorOf([&] { o.Set("states", "3.5"); }).find("option 'states': '3.5' is not valid: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] { o.Set("states", ""); }).find("'states'"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { o.Set("pca_variance", "nan"); }).find("expected a finite number"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { o.Set("trimming", "perhaps"); }).find("expected true or false"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { o.Set("estimator", "bayes"); }).find("expected one of entropic, ml"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { o.Set("seed", "-1"); }).find("non-negative"), std::string::npos);
+  // A value of the right type but out of range is caught by Validate, naming the field.
+  o.Set("states", "0");
+  EXPECT_NE(ErrorOf([&] { o.Validate(); }).find("states must be >= 1"), std::string::npos);
+  // Copies are independent.
+  TrainOptions copy = o;
+  copy.Set("states", "12");
+  EXPECT_EQ(o.Get("states"), "0");
+}
+
+TEST(ApiTrainOptions, RecordedKeysAreTheProvenanceKeys) {
+  // The keys models have carried since each option appeared: renaming one would orphan the
+  // value in every model trained before.
+  std::set<std::string> recorded;
+  for (const OptionInfo& o : TrainOptions::Describe())
+    if (o.recorded) recorded.insert(o.key);
+  for (const char* key : {"states", "estimator", "seed", "max_iterations", "remap", "pca_variance", "tracker",
+                          "track_passes", "track_lip_channel", "track_smooth", "max_frame_mismatch"})
+    EXPECT_EQ(recorded.count(key), 1u) << key;
+  for (const char* key : {"threads", "landmark_model", "cascades"}) EXPECT_EQ(recorded.count(key), 0u) << key;
+}
+
+}  // namespace
+}  // namespace voxface
