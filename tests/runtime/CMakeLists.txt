@@ -1,0 +1,1 @@
+vox_test_suite(runtime LIBS vox::runtime)
