@@ -12,9 +12,12 @@ vox_stage(face   DEPS vox::core)
 vox_stage(synth  DEPS vox::core vox::hmm)
 vox_stage(model  DEPS vox::core vox::hmm vox::face vox::audio)
 vox_stage(render DEPS vox::core vox::audio vox::video ${OpenCV_LIBS} PkgConfig::FFMPEG)
-vox_stage(runtime DEPS vox::core vox::audio vox::hmm vox::face vox::synth vox::model)
+# Controls other tools read (ARKit blendshapes, visemes, action units, Rhubarb mouth cues) from
+# a face's points; below the runtime, whose motion files carry them.
+vox_stage(controls DEPS vox::core vox::hmm vox::face vox::model)
+vox_stage(runtime DEPS vox::core vox::audio vox::hmm vox::face vox::synth vox::model vox::controls)
 vox_stage(eval   DEPS vox::core vox::hmm vox::synth vox::render)
-vox_stage(pipeline DEPS vox::core vox::audio vox::video vox::track vox::hmm vox::face vox::synth vox::model vox::runtime vox::render vox::eval)
+vox_stage(pipeline DEPS vox::core vox::audio vox::video vox::track vox::hmm vox::face vox::synth vox::model vox::controls vox::runtime vox::render vox::eval)
 
 # The trajectory solver's per-frame kernels, built a second time for AVX2 + FMA and chosen at
 # run time (src/synth/block_frame_kernels.h): about 2x at D = 20 where the CPU has them.
@@ -37,7 +40,7 @@ target_include_directories(voxface_runtime
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(voxface_runtime PRIVATE VOXFACE_BUILDING)
 target_link_libraries(voxface_runtime PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects
-  vox_face_objects vox_synth_objects vox_model_objects vox_runtime_objects)
+  vox_face_objects vox_synth_objects vox_model_objects vox_controls_objects vox_runtime_objects)
 # The default model is embedded (src/api/default_model.cpp): rebuilt when the file changes.
 set(VOX_DEFAULT_MODEL_FILE ${PROJECT_SOURCE_DIR}/models/default.vxf)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/api/default_model.cpp PROPERTIES
@@ -61,6 +64,6 @@ target_include_directories(voxface_train
 target_compile_definitions(voxface_train PRIVATE VOXFACE_BUILDING)
 target_link_libraries(voxface_train PUBLIC voxface_runtime
   PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects vox_face_objects vox_synth_objects
-          vox_model_objects vox_runtime_objects
+          vox_model_objects vox_controls_objects vox_runtime_objects
           vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_pipeline_objects)
 add_library(voxface::train ALIAS voxface_train)

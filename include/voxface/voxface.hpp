@@ -137,6 +137,32 @@ class VOXFACE_API Motion {
   int64_t samples() const;
   int sample_rate() const;
 
+  // Controls other animation tools read, from the motion (docs/controls.md). Per frame, as
+  // row-major frames x names arrays:
+  // - ARKit's 52 blendshapes under Apple's names, in [0, 1] (0 = the speaker's rest, 1 = the
+  //   training data's 99th percentile); those the points cannot drive are always 0 and listed;
+  const std::vector<std::string>& blendshape_names() const;
+  std::vector<double> blendshapes() const;
+  const std::vector<std::string>& undriven_blendshapes() const;
+  // - the 15 OVRLipSync visemes (sil, PP, FF, ...), weights summing to 1;
+  const std::vector<std::string>& viseme_names() const;
+  std::vector<double> visemes() const;
+  // - FACS action units (TR-98-20 §2.4), least-squares activations in inter-ocular distances;
+  const std::vector<std::string>& action_unit_names() const;
+  std::vector<double> action_units() const;
+  // - the calibrated mouth opening in [0, 1], and speech (1) versus silence (0);
+  std::vector<double> mouth_opening() const;
+  std::vector<double> voicing() const;
+  // - Rhubarb Lip Sync's mouth shapes, one letter (A-H, X) per frame, and as Rhubarb's timed
+  //   cues (its timing rules, all nine shapes).
+  std::string mouth_shapes() const;
+  struct MouthCue {
+    double start = 0;  // seconds
+    double end = 0;
+    char shape = 'X';
+  };
+  std::vector<MouthCue> mouth_cues() const;
+
   struct Impl;
   const Impl& impl() const { return *impl_; }
   explicit Motion(std::unique_ptr<Impl> impl);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "controls/controls.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
@@ -20,6 +21,7 @@ struct Model::Impl {
 
 struct Motion::Impl {
   vox::runtime::Animation animation;
+  vox::controls::Controls controls;  // from the points (and the audio's energy), at animate time
 };
 
 namespace detail {
@@ -37,7 +39,8 @@ auto Guard(Body&& body) -> decltype(body()) {
   }
 }
 
-Motion WrapMotion(vox::runtime::Animation animation);
+// The motion with its controls (controls/controls.h) computed for `model`.
+Motion WrapMotion(vox::runtime::Animation animation, const vox::model::VoxfaceModel& model);
 
 }  // namespace detail
 }  // namespace voxface

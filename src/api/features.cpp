@@ -14,7 +14,10 @@ namespace {
 
 std::string GroupList(const std::vector<vox::audio::FeatureGroup>& groups) {
   std::string list;
-  for (vox::audio::FeatureGroup g : groups) list += (list.empty() ? "" : ",") + vox::audio::FeatureGroupName(g);
+  for (vox::audio::FeatureGroup g : groups) {
+    if (!list.empty()) list += ',';
+    list += vox::audio::FeatureGroupName(g);
+  }
   return list;
 }
 

@@ -84,8 +84,36 @@ std::vector<double> Motion::coefficients() const { return RowMajor(impl_->animat
 int64_t Motion::samples() const { return impl_->animation.samples; }
 int Motion::sample_rate() const { return impl_->animation.sample_rate; }
 
-Motion detail::WrapMotion(vox::runtime::Animation animation) {
+const std::vector<std::string>& Motion::blendshape_names() const { return vox::controls::ArkitNames(); }
+std::vector<double> Motion::blendshapes() const { return RowMajor(impl_->controls.blendshapes); }
+const std::vector<std::string>& Motion::undriven_blendshapes() const { return impl_->controls.undriven; }
+const std::vector<std::string>& Motion::viseme_names() const { return vox::controls::VisemeNames(); }
+std::vector<double> Motion::visemes() const { return RowMajor(impl_->controls.visemes); }
+const std::vector<std::string>& Motion::action_unit_names() const { return impl_->controls.action_units; }
+std::vector<double> Motion::action_units() const { return RowMajor(impl_->controls.action_unit_values); }
+std::vector<double> Motion::mouth_opening() const {
+  const Eigen::VectorXd& v = impl_->controls.opening;
+  return {v.data(), v.data() + v.size()};
+}
+std::vector<double> Motion::voicing() const {
+  const Eigen::VectorXd& v = impl_->controls.voiced;
+  return {v.data(), v.data() + v.size()};
+}
+std::string Motion::mouth_shapes() const {
+  std::string out;
+  for (vox::controls::MouthShape s : impl_->controls.shapes) out += vox::controls::MouthShapeLetter(s);
+  return out;
+}
+std::vector<Motion::MouthCue> Motion::mouth_cues() const {
+  std::vector<MouthCue> out;
+  for (const vox::controls::MouthCue& c : impl_->controls.cues)
+    out.push_back({c.start, c.end, vox::controls::MouthShapeLetter(c.shape)});
+  return out;
+}
+
+Motion detail::WrapMotion(vox::runtime::Animation animation, const vox::model::VoxfaceModel& model) {
   auto impl = std::make_unique<Motion::Impl>();
+  impl->controls = vox::controls::ComputeControls(model, animation.points, animation.energy, animation.frame_rate.value());
   impl->animation = std::move(animation);
   return Motion(std::move(impl));
 }

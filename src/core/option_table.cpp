@@ -20,7 +20,10 @@ nlohmann::json ParseOptionText(const std::string& key, const std::string& text, 
                                const std::vector<std::string>& choices) {
   if (!choices.empty() && std::find(choices.begin(), choices.end(), text) == choices.end()) {
     std::string list;
-    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    for (const std::string& c : choices) {
+      if (!list.empty()) list += ", ";
+      list += c;
+    }
     FailOptionValue(key, text, "expected one of " + list);
   }
   if (like.is_boolean()) {

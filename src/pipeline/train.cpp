@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "audio/feature_config_json.h"
+#include "controls/calibration.h"
 #include "core/error.h"
 #include "pipeline/train_option_fields.h"
 #include "video/frame_grab.h"
@@ -136,6 +137,18 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
   }
   m.provenance = TrainingProvenance(clips, options, out);
   m.provenance["reference_frame"] = {{"clip", first.name}, {"frame", ref}};
+  // The controls' scales (controls/calibration.h): percentiles of each face measure over every
+  // training frame, so a blendshape reads 1 at this speaker's 99th percentile.
+  {
+    const controls::FaceMeasurer measurer(m.face_space.point_names(), m.face_space.mean_face());
+    Eigen::MatrixXd all(out.frames, controls::kMeasureCount);
+    Eigen::Index row = 0;
+    for (const ClipData& c : clips) {
+      all.middleRows(row, c.frames()) = measurer.Compute(c.points);
+      row += c.frames();
+    }
+    m.provenance["controls_calibration"] = controls::Calibrate(all).ToJson();
+  }
   m.provenance["vocal_remap"] = {{"occupancy", std::vector<double>(vocal.occupancy.data(),
                                                                     vocal.occupancy.data() + vocal.occupancy.size())},
                                  {"global_states", vocal.global_states}};

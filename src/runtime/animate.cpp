@@ -70,11 +70,14 @@ Animation Animator::Run(audio::AudioSource& source) const {
     Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
          source.name(), table.columns.size(), model_.feature_columns.size());
   AnimateScratch scratch;
+  Eigen::VectorXd energy;
   Animation a = WithContext(source.name(), [&] {
+    energy = EnergyColumn(table);
     Emissions(table.values, scratch);
     table.values.resize(0, 0);  // the features are spent: decode from log_b alone
     return Decode(scratch);
   });
+  a.energy = std::move(energy);
   a.samples = total;
   a.sample_rate = rate;
   return a;
@@ -82,7 +85,18 @@ Animation Animator::Run(audio::AudioSource& source) const {
 
 Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& s) const {
   Emissions(features, s);
-  return Decode(s);
+  Animation a = Decode(s);
+  const auto col = std::find(model_.feature_columns.begin(), model_.feature_columns.end(), "energy");
+  if (col != model_.feature_columns.end() && !features_.normalize)
+    a.energy = features.col(col - model_.feature_columns.begin());
+  return a;
+}
+
+Eigen::VectorXd Animator::EnergyColumn(const audio::FeatureTable& table) const {
+  // Normalised features have lost the level that tells silence from speech.
+  const auto col = std::find(table.columns.begin(), table.columns.end(), "energy");
+  if (col == table.columns.end() || features_.normalize) return {};
+  return table.values.col(col - table.columns.begin());
 }
 
 void Animator::Emissions(const Eigen::MatrixXd& features, AnimateScratch& s) const {

@@ -17,6 +17,7 @@
 #include "core/rational.h"
 #include "audio/audio_source.h"
 #include "audio/feature_pipeline.h"
+#include "audio/frame_sink.h"
 #include "hmm/forward_backward.h"
 #include "hmm/gaussian_hmm.h"
 #include "hmm/viterbi.h"
@@ -47,6 +48,9 @@ struct Animation {
   Eigen::VectorXd confidence;            // T: P(s_t = states[t] | audio), forward-backward
   Eigen::MatrixXd points;                // T x 2P: [x_0, y_0, x_1, y_1, ...] per frame, pixels
   Eigen::MatrixXd coefficients;          // T x K: the face-space trajectory (gain applied)
+  // T: the audio's log energy per frame (dB, the features' "energy" column) for telling speech
+  // from silence in the controls; empty when the model's features have no energy column.
+  Eigen::VectorXd energy;
   int64_t samples = 0;                   // audio samples analysed
   int sample_rate = 0;                   // their rate
 
@@ -88,6 +92,8 @@ class Animator {
   // and synthesis from them (Run frees the features in between).
   void Emissions(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
   Animation Decode(AnimateScratch& scratch) const;
+  // The energy column of the model's features (Animation::energy), empty without one.
+  Eigen::VectorXd EnergyColumn(const audio::FeatureTable& table) const;
 
  private:
   model::VoxfaceModel model_;

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "controls/controls_writer.h"
 #include "core/file_format.h"
 
 namespace vox::runtime {
@@ -42,14 +43,18 @@ MotionFormat MotionFormatForPath(const std::filesystem::path& path) {
   return ChooseFormat(path, {".json", ".csv"}) == 0 ? MotionFormat::kJson : MotionFormat::kCsv;
 }
 
-void WriteMotionJson(const Animation& a, std::ostream& out) {
+void WriteMotionJson(const Animation& a, std::ostream& out, const controls::Controls* c) {
   Check(a);
+  if (c != nullptr && c->opening.size() != a.frames())
+    Fail("motion: {} frames of controls for {} frames of points", c->opening.size(), a.frames());
   std::string buf;
   auto it = std::back_inserter(buf);
   fmt::format_to(it, "{{\"fps\": {}, \"point_names\": [", static_cast<double>(a.frame_rate.num) / a.frame_rate.den);
   for (std::size_t p = 0; p < a.point_names.size(); ++p)
     fmt::format_to(it, "{}{}", p ? ", " : "", Quoted(a.point_names[p]));
-  buf += "],\n\"frames\": [";
+  buf += "],\n";
+  if (c != nullptr) fmt::format_to(it, "{},\n{},\n", controls::ControlNamesJson(*c), controls::MouthCuesJson(*c));
+  buf += "\"frames\": [";
   std::vector<std::string> keys;
   for (const std::string& n : a.point_names) keys.push_back(Quoted(n));
   for (int t = 0; t < a.frames(); ++t) {
@@ -57,11 +62,13 @@ void WriteMotionJson(const Animation& a, std::ostream& out) {
                    "\"points\": {{", t ? "," : "", t, a.time(t), a.states[static_cast<std::size_t>(t)],
                    a.confidence(t));
     for (std::size_t p = 0; p < keys.size(); ++p) {
-      const auto c = static_cast<Eigen::Index>(2 * p);
-      fmt::format_to(it, "{}{}: [{:.3f}, {:.3f}]", p ? ", " : "", keys[p], a.points(t, c),
-                     a.points(t, c + 1));
+      const auto col = static_cast<Eigen::Index>(2 * p);
+      fmt::format_to(it, "{}{}: [{:.3f}, {:.3f}]", p ? ", " : "", keys[p], a.points(t, col),
+                     a.points(t, col + 1));
     }
-    buf += "}}";
+    buf += '}';
+    if (c != nullptr) fmt::format_to(it, ", \"controls\": {{{}}}", controls::FrameControlsJson(*c, t));
+    buf += '}';
     if (buf.size() > (1 << 16)) {
       out << buf;
       buf.clear();
@@ -91,11 +98,12 @@ void WriteMotionCsv(const Animation& a, std::ostream& out) {
   out << buf;
 }
 
-void WriteMotion(const Animation& a, const std::filesystem::path& path, MotionFormat format) {
+void WriteMotion(const Animation& a, const std::filesystem::path& path, MotionFormat format,
+                 const controls::Controls* c) {
   Check(a);
   AtomicFile file(path);
   if (format == MotionFormat::kJson)
-    WriteMotionJson(a, file.stream());
+    WriteMotionJson(a, file.stream(), c);
   else
     WriteMotionCsv(a, file.stream());
   file.Commit();

@@ -27,7 +27,8 @@ std::string Slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// What `voxface animate` wrote before the rewrite: the runtime Animator and the motion writer.
+// What `voxface animate` wrote before the rewrite: the runtime Animator and the motion writer
+// (with the controls the JSON has carried since).
 std::string DirectPath(const std::string& audio, bool soft, MotionFormat format) {
   const model::VoxfaceModel model = model::LoadModel(fs::path(VOX_SOURCE_DIR) / "models/default.vxf");
   AnimateOptions options;
@@ -36,7 +37,9 @@ std::string DirectPath(const std::string& audio, bool soft, MotionFormat format)
   auto source = audio::OpenAudio(audio, animator.open_options());
   const Animation a = animator.Run(*source);
   std::ostringstream out;
-  if (format == MotionFormat::kJson) WriteMotionJson(a, out);
+  // The JSON carries the controls computed from the motion (controls/controls.h).
+  const controls::Controls c = controls::ComputeControls(model, a.points, a.energy, a.frame_rate.value());
+  if (format == MotionFormat::kJson) WriteMotionJson(a, out, &c);
   else WriteMotionCsv(a, out);
   return out.str();
 }

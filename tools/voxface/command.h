@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ struct CommandSpec {
 };
 
 std::vector<CommandSpec>& Commands();
+
+// Thrown by a command that has already reported its failure in its own format (lipsync
+// --machineReadable's JSON "failure" line): main exits 1 without printing a second line.
+struct AlreadyReported : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct CommandRegistrar {
   explicit CommandRegistrar(CommandSpec spec) { Commands().push_back(std::move(spec)); }

@@ -15,6 +15,22 @@ std::vector<CommandSpec>& Commands() {
 }
 }  // namespace vox::cli
 
+namespace {
+
+// Run as `rhubarb` (a link to voxface under Rhubarb Lip Sync's name), the arguments are
+// Rhubarb's: they go to `voxface lipsync`, so a plugin that shells out to rhubarb works unchanged.
+std::vector<std::string> Arguments(int argc, char** argv) {
+  std::vector<std::string> args(argv, argv + argc);
+  const std::string self = args.empty() ? "" : args[0].substr(args[0].find_last_of('/') + 1);
+  if (self == "rhubarb" || self == "rhubarb.exe") {
+    const bool version = argc > 1 && args[1] == "--version";
+    if (!version) args.insert(args.begin() + 1, "lipsync");
+  }
+  return args;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace vox::cli;
   const std::string version = voxface::Version();
@@ -35,7 +51,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    app.parse(argc, argv);
+    std::vector<std::string> args = Arguments(argc, argv);
+    args.erase(args.begin());
+    std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+    app.parse(args);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
@@ -44,6 +63,8 @@ int main(int argc, char** argv) {
   try {
     for (auto& [sub, run] : runs)
       if (sub->parsed() && run) run();
+  } catch (const AlreadyReported&) {
+    return 1;
   } catch (const std::exception& e) {
     // The library's errors arrive as voxface::Error with their context chained in one line.
     std::fprintf(stderr, "voxface: error: %s\n", e.what());

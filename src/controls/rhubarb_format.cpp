@@ -1,4 +1,4 @@
-#include "runtime/rhubarb_format.h"
+#include "controls/rhubarb_format.h"
 
 #include <array>
 #include <cctype>
@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 
-namespace vox::runtime {
+namespace vox::controls {
 namespace {
 
 // Rhubarb's times are whole centiseconds (its timeline runs at 100 fps).
@@ -243,4 +243,4 @@ void RhubarbEventWriter::Log(RhubarbLogLevel level, std::string_view message) {
   if (level >= min_level_) Line("\"type\": \"log\"", level, message);
 }
 
-}  // namespace vox::runtime
+}  // namespace vox::controls

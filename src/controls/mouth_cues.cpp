@@ -1,4 +1,4 @@
-#include "runtime/mouth_cues.h"
+#include "controls/mouth_cues.h"
 
 #include <algorithm>
 #include <array>
@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 
-namespace vox::runtime {
+namespace vox::controls {
 namespace {
 
 using S = MouthShape;
@@ -300,4 +300,4 @@ std::vector<MouthCue> MakeMouthCues(const std::vector<MouthShape>& frames, doubl
   return RestrictToShapeSet(cues, options.target);
 }
 
-}  // namespace vox::runtime
+}  // namespace vox::controls

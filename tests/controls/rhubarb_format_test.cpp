@@ -10,7 +10,7 @@
 //   Both XML and JSON use exporterTools.cpp dummyShapeIfEmpty (a 0-0 closed cue).
 //   --machineReadable: rhubarb/src/rhubarb/sinks.cpp MachineReadableStderrSink::receive,
 //        lastProgressPercent = -1 (sinks.h); escaping: tools/stringTools.cpp escapeJsonString.
-#include "runtime/rhubarb_format.h"
+#include "controls/rhubarb_format.h"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@
 
 #include "core/error.h"
 
-namespace vox::runtime {
+namespace vox::controls {
 namespace {
 
 std::string Golden(const std::string& name) {
@@ -185,4 +185,4 @@ TEST(RhubarbFormat, NamesAndPaths) {
 }
 
 }  // namespace
-}  // namespace vox::runtime
+}  // namespace vox::controls

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vox::runtime {
+namespace vox::controls {
 
 // Rhubarb's order (core/Shape.h), which its tie-breaks depend on: A-F basic, G-H-X extended.
 enum class MouthShape : std::uint8_t {
@@ -88,4 +88,4 @@ struct MouthCueOptions {
 std::vector<MouthCue> MakeMouthCues(const std::vector<MouthShape>& frames, double fps,
                                     const MouthCueOptions& options = {});
 
-}  // namespace vox::runtime
+}  // namespace vox::controls

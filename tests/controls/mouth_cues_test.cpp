@@ -2,7 +2,7 @@
 // it names. Rhubarb has no tests of its animation stages (rhubarb/tests/ covers timelines, G2P,
 // WAVE reading, strings); its TimelineTests autoJoin case is re-expressed in JoinsEqualFrames.
 // At 100 fps one frame is one centisecond, Rhubarb's time unit, so "D:20" is 0.20 s of D.
-#include "runtime/mouth_cues.h"
+#include "controls/mouth_cues.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 
-namespace vox::runtime {
+namespace vox::controls {
 namespace {
 
 // "X:10 B:2" -> ten X frames, two B frames.
@@ -189,4 +189,4 @@ TEST(MouthCues, JitteryInputGivesFewerContiguousCuesInTheTargetSet) {
 }
 
 }  // namespace
-}  // namespace vox::runtime
+}  // namespace vox::controls

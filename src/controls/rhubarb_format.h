@@ -13,9 +13,9 @@
 #include <string_view>
 #include <vector>
 
-#include "runtime/mouth_cues.h"
+#include "controls/mouth_cues.h"
 
-namespace vox::runtime {
+namespace vox::controls {
 
 enum class RhubarbFormat { kTsv, kXml, kJson, kDat };
 
@@ -80,4 +80,4 @@ class RhubarbEventWriter {
   int last_percent_ = -1;
 };
 
-}  // namespace vox::runtime
+}  // namespace vox::controls

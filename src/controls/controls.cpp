@@ -1,0 +1,42 @@
+#include "controls/controls.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "face/action_units.h"
+#include "model/voxface_model.h"
+
+namespace vox::controls {
+
+Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
+                         const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options) {
+  const face::FaceSpace& space = model.face_space;
+  if (points.cols() != 2 * space.points()) Fail("controls: {} point columns for {} points", points.cols(), space.points());
+  const FaceMeasurer measurer(space.point_names(), space.mean_face());
+  const Calibration calibration = ModelCalibration(model);
+  const Eigen::MatrixXd measures = measurer.Compute(points);
+  Controls c;
+  c.blendshapes = ArkitBlendshapes(measures, calibration, measurer);
+  c.undriven = UndrivenArkit(measurer);
+  const MouthFeatures mouth = ComputeMouthFeatures(measures, energy_db, calibration, options.voicing);
+  c.visemes = Visemes(mouth, options.visemes);
+  c.opening = mouth.open;
+  c.voiced = mouth.voiced;
+  c.shapes = ChooseMouthShapes(mouth, options.shapes);
+  c.cues = points.rows() > 0 ? MakeMouthCues(c.shapes, fps, options.cues) : std::vector<MouthCue>{};
+  // TR-98-20 §2.4: the motion as mixtures of facial action units, the face's rest as neutral.
+  // The basis needs the eye corners for its unit; a point set without them gets no action units.
+  const face::ActionUnitOptions au;
+  const auto& names = space.point_names();
+  if (std::find(names.begin(), names.end(), au.left_eye) != names.end() &&
+      std::find(names.begin(), names.end(), au.right_eye) != names.end()) {
+    const face::ActionUnitBasis basis = face::ActionUnitBasis::Build(names, space.mean_face(), au);
+    c.action_units = basis.units();
+    c.action_unit_values = basis.Fit(points);
+  } else {
+    c.action_unit_values.resize(points.rows(), 0);
+  }
+  return c;
+}
+
+}  // namespace vox::controls

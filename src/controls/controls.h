@@ -1,0 +1,47 @@
+// Everything a frame of synthesised motion drives beyond its points: ARKit blendshapes, the 15
+// visemes, FACS action units (TR-98-20 §2.4's output), the calibrated mouth opening, voicing,
+// Rhubarb mouth shapes per frame and as timed cues. Computed from the points alone (plus the
+// audio's energy for voicing), so tracked motion and synthesised motion get the same controls.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "controls/arkit.h"
+#include "controls/mouth_cues.h"
+#include "controls/mouth_shapes.h"
+#include "controls/visemes.h"
+
+namespace vox::model {
+struct VoxfaceModel;
+}
+
+namespace vox::controls {
+
+struct ControlOptions {
+  VoicingOptions voicing;
+  VisemeOptions visemes;
+  MouthShapeOptions shapes;
+  MouthCueOptions cues;  // Rhubarb's timing rules and --extendedShapes (default all nine)
+};
+
+struct Controls {
+  Eigen::MatrixXd blendshapes;             // T x 52, ArkitNames() order, in [0, 1]
+  std::vector<std::string> undriven;       // blendshapes always 0 for this model
+  Eigen::MatrixXd visemes;                 // T x 15, VisemeNames() order, rows sum to 1
+  std::vector<std::string> action_units;   // face::KnownActionUnits() names
+  Eigen::MatrixXd action_unit_values;      // T x AUs: least-squares activations (IOD units, signed)
+  Eigen::VectorXd opening;                 // T: calibrated mouth opening, [0, 1]
+  Eigen::VectorXd voiced;                  // T: [0, 1]
+  std::vector<MouthShape> shapes;          // T: per frame, before timing
+  std::vector<MouthCue> cues;              // Rhubarb cues (MakeMouthCues)
+};
+
+// `points` T x 2P in the model's registered face (runtime::Animation::points); `energy_db` T
+// (empty: all voiced); `fps` the frames' rate.
+Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
+                         const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options = {});
+
+}  // namespace vox::controls

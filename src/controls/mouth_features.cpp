@@ -1,0 +1,71 @@
+#include "controls/mouth_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "controls/arkit.h"
+#include "core/error.h"
+
+namespace vox::controls {
+
+void VoicingOptions::Validate() const {
+  if (!(threshold_fraction > 0 && threshold_fraction < 1)) Fail("voicing: threshold fraction must be in (0, 1)");
+  if (!(soft_db > 0) || !std::isfinite(soft_db)) Fail("voicing: soft width must be positive");
+  if (!(min_range_db >= 0) || !std::isfinite(min_range_db)) Fail("voicing: minimum range must be >= 0");
+  if (smooth_frames < 1 || smooth_frames > 1000) Fail("voicing: smoothing must be 1-1000 frames");
+}
+
+namespace {
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const double at = p / 100 * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+Eigen::VectorXd Voicing(const Eigen::VectorXd& energy, Eigen::Index frames, const VoicingOptions& o) {
+  Eigen::VectorXd voiced = Eigen::VectorXd::Ones(frames);
+  if (energy.size() == 0) return voiced;
+  if (energy.size() != frames) Fail("controls: {} energies for {} frames", energy.size(), frames);
+  const std::vector<double> e(energy.data(), energy.data() + energy.size());
+  const double quiet = Percentile(e, 10), loud = Percentile(e, 90);
+  if (loud - quiet < o.min_range_db) return voiced;
+  const double threshold = quiet + o.threshold_fraction * (loud - quiet);
+  for (Eigen::Index t = 0; t < frames; ++t)
+    voiced(t) = std::clamp((energy(t) - threshold) / o.soft_db + 0.5, 0.0, 1.0);
+  // Centred moving average, the window shrunk at the ends.
+  Eigen::VectorXd smooth(frames);
+  const Eigen::Index half = o.smooth_frames / 2;
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    const Eigen::Index a = std::max<Eigen::Index>(0, t - half), b = std::min(frames - 1, t + half);
+    smooth(t) = voiced.segment(a, b - a + 1).mean();
+  }
+  return smooth;
+}
+
+}  // namespace
+
+MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const Eigen::VectorXd& energy_db,
+                                   const Calibration& c, const VoicingOptions& options) {
+  options.Validate();
+  const Eigen::Index frames = measures.rows();
+  MouthFeatures f;
+  f.open.resize(frames);
+  f.round.resize(frames);
+  f.spread.resize(frames);
+  f.tuck.resize(frames);
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    auto m = [&](Measure k) { return measures(t, static_cast<int>(k)); };
+    f.open(t) = Calibrated(m(Measure::kOpen), c, Measure::kOpen, true, true);
+    f.round(t) = Calibrated(m(Measure::kWidth), c, Measure::kWidth, false, false);
+    f.spread(t) = Calibrated(m(Measure::kWidth), c, Measure::kWidth, true, false);
+    f.tuck(t) = Calibrated(m(Measure::kLowerRoll), c, Measure::kLowerRoll, false, false);
+  }
+  f.voiced = Voicing(energy_db, frames, options);
+  return f;
+}
+
+}  // namespace vox::controls

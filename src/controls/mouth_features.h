@@ -1,0 +1,39 @@
+// The few calibrated mouth quantities, each in [0, 1], that the discrete controls (visemes,
+// Rhubarb mouth shapes) are chosen from, and the voicing that tells speech from silence.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "controls/calibration.h"
+
+namespace vox::controls {
+
+struct MouthFeatures {
+  Eigen::VectorXd open;    // lips apart: 0 closed (5th percentile) .. 1 (99th)
+  Eigen::VectorXd round;   // corners drawn in: 0 at the median width .. 1 at the 1st percentile
+  Eigen::VectorXd spread;  // corners drawn out: 0 at the median .. 1 at the 99th percentile
+  Eigen::VectorXd tuck;    // lower lip rolled in / under the teeth (F, V): 0 median .. 1 (1st)
+  Eigen::VectorXd voiced;  // 0 silence .. 1 speech (VoicingOptions)
+};
+
+struct VoicingOptions {
+  // Speech is where the frame's log energy stands above the utterance's quiet level: the 10th
+  // percentile of its frames plus this fraction of the range up to the 90th. GRID's clips have
+  // a noisy room: silences at ~22 dB, vowels at ~27 dB; 0.4 puts the line near 24 dB.
+  double threshold_fraction = 0.4;
+  // Width of the soft step around the threshold, dB (a 1-2 dB wobble does not flip the class).
+  double soft_db = 2.0;
+  // An utterance whose 10th-90th percentile range is below this many dB has no silence worth the
+  // name (all speech, or all silence): every frame counts as voiced. GRID's range is 4-8 dB.
+  double min_range_db = 3.0;
+  // Voicing is averaged over this many frames centred on each (0.2 s at 25 fps, a syllable):
+  // a consonant's dip or a breath's bump does not open or close an utterance.
+  int smooth_frames = 5;
+  void Validate() const;  // throws vox::Error
+};
+
+// Per frame: T x kMeasureCount measures, T log energies in dB (empty: every frame voiced).
+MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const Eigen::VectorXd& energy_db,
+                                   const Calibration& calibration, const VoicingOptions& options = {});
+
+}  // namespace vox::controls

@@ -1,0 +1,1 @@
+vox_test_suite(controls LIBS vox::controls vox::runtime)

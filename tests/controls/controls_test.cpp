@@ -1,0 +1,203 @@
+// The animation controls on known faces: measures move by the displacement put in, calibration
+// percentiles are the order statistics, each ARKit shape answers to its own motion (and the
+// subject's left is the image's right), visemes sum to 1 and pick the articulation, mouth shapes
+// follow their thresholds, and the files have the layouts their readers expect.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "controls/arkit.h"
+#include "controls/calibration.h"
+#include "controls/controls.h"
+#include "controls/controls_writer.h"
+#include "controls/face_measures.h"
+#include "core/error.h"
+#include "model/voxface_model.h"
+
+namespace vox::controls {
+namespace {
+
+const model::VoxfaceModel& DefaultModel() {
+  static const model::VoxfaceModel m = model::LoadModel(std::string(VOX_SOURCE_DIR) + "/models/default.vxf");
+  return m;
+}
+
+int Point(const std::string& name) {
+  const auto& n = DefaultModel().face_space.point_names();
+  return static_cast<int>(std::find(n.begin(), n.end(), name) - n.begin());
+}
+
+// The rest face with `name` moved by (dx, dy) pixels.
+Eigen::RowVectorXd Moved(Eigen::RowVectorXd face, const std::string& name, double dx, double dy) {
+  face(2 * Point(name)) += dx;
+  face(2 * Point(name) + 1) += dy;
+  return face;
+}
+
+TEST(FaceMeasures, MoveByTheDisplacementInIodUnits) {
+  const face::FaceSpace& s = DefaultModel().face_space;
+  const FaceMeasurer m(s.point_names(), s.mean_face());
+  const double iod = m.iod_px();
+  ASSERT_GT(iod, 20);
+  Eigen::MatrixXd two(2, s.mean_face().size());
+  two.row(0) = s.mean_face();
+  // The lower inner-lip middle 3 px down: the opening (mean of three pairs) grows by 1 px.
+  two.row(1) = Moved(s.mean_face(), "lip_inner_lower_mid", 0, 3);
+  const Eigen::MatrixXd v = m.Compute(two);
+  EXPECT_NEAR(v(1, int(Measure::kOpen)) - v(0, int(Measure::kOpen)), 1.0 / iod, 0.05 / iod);
+  EXPECT_NEAR(v(1, int(Measure::kWidth)), v(0, int(Measure::kWidth)), 1e-12);
+  // The image-right corner 2 px outward: width and that corner's stretch grow by 2 px and 1 px
+  // (the corner's offset from the lip middles' centre).
+  two.row(1) = Moved(s.mean_face(), "mouth_r", 2, 0);
+  const Eigen::MatrixXd w = m.Compute(two);
+  EXPECT_NEAR(w(1, int(Measure::kWidth)) - w(0, int(Measure::kWidth)), 2 / iod, 0.1 / iod);
+  EXPECT_NEAR(w(1, int(Measure::kCornerOutR)) - w(0, int(Measure::kCornerOutR)), 2 / iod, 0.1 / iod);
+  EXPECT_NEAR(w(1, int(Measure::kCornerOutL)), w(0, int(Measure::kCornerOutL)), 1e-12);
+  for (int k = 0; k < kMeasureCount; ++k) EXPECT_TRUE(m.available(static_cast<Measure>(k))) << MeasureNames()[k];
+}
+
+TEST(Calibration, PercentilesAreTheOrderStatistics) {
+  Eigen::MatrixXd x(101, kMeasureCount);
+  for (int i = 0; i < 101; ++i) x.row(i).setConstant(100 - i);  // 100..0, unsorted order
+  const Calibration c = Calibrate(x);
+  // Hazen positions: percentile p of 0..100 is p * 101/100 - 0.5 ... within half a step of p.
+  EXPECT_NEAR(c.At(Measure::kOpen, 50), 50, 1e-9);
+  EXPECT_NEAR(c.At(Measure::kOpen, 1), 0.51, 1e-9);
+  EXPECT_NEAR(c.At(Measure::kOpen, 99), 99.49, 1e-9);
+  // Weights: a frame of weight 3 counts as three. Of 4 units, 0 sits at 1.5 and 1 at 3.5:
+  // the 25th percentile (1 unit) is 0, the median (2 units) a quarter of the way to 1.
+  Eigen::MatrixXd y(2, kMeasureCount);
+  y.row(0).setConstant(0);
+  y.row(1).setConstant(1);
+  const Calibration w = Calibrate(y, Eigen::Vector2d(3, 1));
+  EXPECT_NEAR(w.At(Measure::kJaw, 25), 0, 1e-12);
+  EXPECT_NEAR(w.At(Measure::kJaw, 50), 0.25, 1e-12);
+  const Calibration back = Calibration::FromJson(c.ToJson());
+  EXPECT_EQ(back.percentiles, c.percentiles);
+  nlohmann::json bad = c.ToJson();
+  bad["measures"]["open"][3] = -1000;  // not ascending
+  EXPECT_THROW(Calibration::FromJson(bad), Error);
+  EXPECT_THROW(Calibrate(Eigen::MatrixXd(0, kMeasureCount)), Error);
+}
+
+TEST(Calibration, TheDefaultModelCarriesItsTrainingFrames) {
+  EXPECT_EQ(ModelCalibration(DefaultModel()).source, "training_frames");
+  model::VoxfaceModel old = DefaultModel();
+  old.provenance.erase("controls_calibration");
+  const Calibration c = ModelCalibration(old);
+  EXPECT_EQ(c.source, "hmm_states");
+  EXPECT_GT(c.At(Measure::kJaw, 99), c.At(Measure::kJaw, 1));
+}
+
+TEST(Arkit, EachShapeAnswersToItsOwnMotionOnTheSubjectsSide) {
+  const model::VoxfaceModel& m = DefaultModel();
+  const face::FaceSpace& s = m.face_space;
+  const Calibration cal = ModelCalibration(m);
+  const FaceMeasurer fm(s.point_names(), s.mean_face());
+  auto shapes = [&](const Eigen::RowVectorXd& face) {
+    Eigen::MatrixXd one = face;
+    return ArkitBlendshapes(fm.Compute(one), cal, fm);
+  };
+  auto at = [](const std::string& n) {
+    return static_cast<int>(std::find(ArkitNames().begin(), ArkitNames().end(), n) - ArkitNames().begin());
+  };
+  ASSERT_EQ(ArkitNames().size(), 52u);
+  const Eigen::MatrixXd rest = shapes(s.mean_face());
+  EXPECT_TRUE((rest.array() >= 0).all() && (rest.array() <= 1).all());
+  // The chin 15 px down opens the jaw.
+  EXPECT_GT(shapes(Moved(s.mean_face(), "chin", 0, 15))(0, at("jawOpen")), rest(0, at("jawOpen")) + 0.3);
+  // The image-right corner up: the subject's LEFT smile rises, the right one does not.
+  const Eigen::MatrixXd smile = shapes(Moved(s.mean_face(), "mouth_r", 0, -4));
+  EXPECT_GT(smile(0, at("mouthSmileLeft")), rest(0, at("mouthSmileLeft")) + 0.3);
+  EXPECT_NEAR(smile(0, at("mouthSmileRight")), rest(0, at("mouthSmileRight")), 1e-9);
+  // Eye lids together on the image-left eye: the subject's right eye blinks.
+  Eigen::RowVectorXd blink = Moved(s.mean_face(), "eye_l_upper_outer", 0, 3);
+  blink = Moved(blink, "eye_l_upper_inner", 0, 3);
+  EXPECT_GT(shapes(blink)(0, at("eyeBlinkRight")), 0.5);
+  EXPECT_NEAR(shapes(blink)(0, at("eyeBlinkLeft")), rest(0, at("eyeBlinkLeft")), 1e-9);
+  for (const std::string& n : UndrivenArkit(fm)) EXPECT_EQ(rest(0, at(n)), 0) << n;
+  EXPECT_EQ(LiveLinkName("jawOpen"), "JawOpen");
+}
+
+TEST(Controls, VisemesSumToOneAndPickTheArticulation) {
+  MouthFeatures f;
+  f.open = Eigen::Vector4d(0, 0.95, 0.25, 0.5);
+  f.round = Eigen::Vector4d(0, 0, 1, 0);
+  f.spread = Eigen::Vector4d(0, 0.2, 0, 0);
+  f.tuck = Eigen::Vector4d(0.2, 0, 0, 0);
+  f.voiced = Eigen::Vector4d(1, 1, 1, 0);
+  const Eigen::MatrixXd v = Visemes(f);
+  const std::vector<std::string>& n = VisemeNames();
+  auto top = [&](int t) {
+    Eigen::Index k;
+    v.row(t).maxCoeff(&k);
+    return n[static_cast<std::size_t>(k)];
+  };
+  for (int t = 0; t < 4; ++t) EXPECT_NEAR(v.row(t).sum(), 1, 1e-12);
+  EXPECT_EQ(top(0), "PP");
+  EXPECT_EQ(top(1), "aa");
+  EXPECT_EQ(top(2), "ou");
+  EXPECT_EQ(top(3), "sil");
+  EXPECT_DOUBLE_EQ(v(3, 0), 1.0);
+  const std::vector<MouthShape> s = ChooseMouthShapes(f);
+  EXPECT_EQ(s[0], MouthShape::A);
+  EXPECT_EQ(s[1], MouthShape::D);
+  EXPECT_EQ(s[2], MouthShape::F);
+  EXPECT_EQ(s[3], MouthShape::X);
+}
+
+TEST(Controls, VoicingSplitsSpeechFromSilence) {
+  const model::VoxfaceModel& m = DefaultModel();
+  Eigen::MatrixXd pts(40, m.face_space.mean_face().size());
+  pts.rowwise() = m.face_space.mean_face();
+  Eigen::VectorXd energy = Eigen::VectorXd::Constant(40, 22.0);  // a quiet room
+  energy.segment(10, 20).setConstant(28.0);                     // 0.8 s of speech
+  const Controls c = ComputeControls(m, pts, energy, 25);
+  EXPECT_LT(c.voiced(2), 0.1);
+  EXPECT_GT(c.voiced(20), 0.9);
+  EXPECT_EQ(c.shapes[2], MouthShape::X);
+  EXPECT_NE(c.shapes[20], MouthShape::X);
+  ASSERT_FALSE(c.cues.empty());
+  EXPECT_EQ(c.cues.front().shape, MouthShape::X);
+  EXPECT_NEAR(c.cues.back().end, 1.6, 1e-9);
+  EXPECT_EQ(c.action_units.size(), static_cast<std::size_t>(c.action_unit_values.cols()));
+  // Flat energy (no silence to tell apart): every frame is speech.
+  const Controls flat = ComputeControls(m, pts, Eigen::VectorXd::Constant(40, 25.0), 25);
+  EXPECT_TRUE((flat.voiced.array() == 1).all());
+}
+
+TEST(ControlsWriter, LiveLinkLayoutAndTimecodes) {
+  EXPECT_EQ(LiveLinkTimecode(0, 25), "00:00:00:00.000");
+  EXPECT_EQ(LiveLinkTimecode(27, 25), "00:00:01:02.000");
+  EXPECT_EQ(LiveLinkTimecode(25 * 3661, 25), "01:01:01:00.000");
+  EXPECT_EQ(LiveLinkTimecode(1, 30000.0 / 1001), "00:00:00:01.000");
+  const model::VoxfaceModel& m = DefaultModel();
+  Eigen::MatrixXd pts(3, m.face_space.mean_face().size());
+  pts.rowwise() = m.face_space.mean_face();
+  const Controls c = ComputeControls(m, pts, {}, 25);
+  std::ostringstream csv;
+  WriteLiveLinkCsv(c, 25, csv);
+  std::istringstream in(csv.str());
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,EyeLookDownLeft,", 0), 0u);
+  EXPECT_NE(header.find(",JawRight,JawLeft,JawOpen,MouthClose,"), std::string::npos);
+  EXPECT_NE(header.find(",TongueOut,HeadYaw,HeadPitch,HeadRoll,LeftEyeYaw,LeftEyePitch,LeftEyeRoll,RightEyeYaw,"
+                        "RightEyePitch,RightEyeRoll"),
+            std::string::npos);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 62);
+  std::getline(in, row);
+  EXPECT_EQ(row.rfind("00:00:00:00.000,61,", 0), 0u);
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 62);
+  std::ostringstream json;
+  WriteControlsJson(c, 25, json);
+  const nlohmann::json j = nlohmann::json::parse(json.str());
+  EXPECT_EQ(j["frames"].size(), 3u);
+  EXPECT_EQ(j["frames"][0]["blendshapes"].size(), 52u);
+  EXPECT_EQ(j["frames"][0]["visemes"].size(), 15u);
+  EXPECT_EQ(j["blendshape_names"][17], "jawOpen");
+}
+
+}  // namespace
+}  // namespace vox::controls

@@ -1,1 +1,0 @@
-vox_test_suite(runtime LIBS vox::runtime)
