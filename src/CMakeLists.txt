@@ -13,6 +13,12 @@ vox_stage(synth  DEPS vox::core vox::hmm)
 vox_stage(model  DEPS vox::core vox::hmm vox::face vox::audio)
 vox_stage(render DEPS vox::core vox::audio vox::video ${OpenCV_LIBS} PkgConfig::FFMPEG)
 vox_stage(runtime DEPS vox::core vox::audio vox::hmm vox::face vox::synth vox::model)
+vox_stage(web    DEPS vox::core)
+# The browser player's page (src/web/player_template.cpp embeds it): rebuilt when the page changes.
+set(VOX_PLAYER_TEMPLATE_FILE ${PROJECT_SOURCE_DIR}/src/web/player_template.html)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/web/player_template.cpp PROPERTIES
+  COMPILE_DEFINITIONS VOX_PLAYER_TEMPLATE_FILE="${VOX_PLAYER_TEMPLATE_FILE}"
+  OBJECT_DEPENDS ${VOX_PLAYER_TEMPLATE_FILE})
 vox_stage(eval   DEPS vox::core vox::hmm vox::synth vox::render)
 vox_stage(pipeline DEPS vox::core vox::audio vox::video vox::track vox::hmm vox::face vox::synth vox::model vox::runtime vox::render vox::eval)
 
