@@ -16,6 +16,12 @@ vox_stage(render DEPS vox::core vox::audio vox::video ${OpenCV_LIBS} PkgConfig::
 # a face's points; below the runtime, whose motion files carry them.
 vox_stage(controls DEPS vox::core vox::hmm vox::face vox::model)
 vox_stage(runtime DEPS vox::core vox::audio vox::hmm vox::face vox::synth vox::model vox::controls)
+# The browser player's page (src/web/player_template.cpp embeds it): rebuilt when the page changes.
+vox_stage(web    DEPS vox::core)
+set(VOX_PLAYER_TEMPLATE_FILE ${PROJECT_SOURCE_DIR}/src/web/player_template.html)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/web/player_template.cpp PROPERTIES
+  COMPILE_DEFINITIONS VOX_PLAYER_TEMPLATE_FILE="${VOX_PLAYER_TEMPLATE_FILE}"
+  OBJECT_DEPENDS ${VOX_PLAYER_TEMPLATE_FILE})
 vox_stage(eval   DEPS vox::core vox::hmm vox::synth vox::render)
 vox_stage(pipeline DEPS vox::core vox::audio vox::video vox::track vox::hmm vox::face vox::synth vox::model vox::controls vox::runtime vox::render vox::eval)
 
@@ -40,7 +46,7 @@ target_include_directories(voxface_runtime
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(voxface_runtime PRIVATE VOXFACE_BUILDING)
 target_link_libraries(voxface_runtime PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects
-  vox_face_objects vox_synth_objects vox_model_objects vox_controls_objects vox_runtime_objects)
+  vox_face_objects vox_synth_objects vox_model_objects vox_controls_objects vox_runtime_objects vox_web_objects)
 # The default model is embedded (src/api/default_model.cpp): rebuilt when the file changes.
 set(VOX_DEFAULT_MODEL_FILE ${PROJECT_SOURCE_DIR}/models/default.vxf)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/api/default_model.cpp PROPERTIES
@@ -64,6 +70,6 @@ target_include_directories(voxface_train
 target_compile_definitions(voxface_train PRIVATE VOXFACE_BUILDING)
 target_link_libraries(voxface_train PUBLIC voxface_runtime
   PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects vox_face_objects vox_synth_objects
-          vox_model_objects vox_controls_objects vox_runtime_objects
+          vox_model_objects vox_controls_objects vox_runtime_objects vox_web_objects
           vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_pipeline_objects)
 add_library(voxface::train ALIAS voxface_train)
