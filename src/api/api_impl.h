@@ -42,5 +42,8 @@ auto Guard(Body&& body) -> decltype(body()) {
 // The motion with its controls (controls/controls.h) computed for `model`.
 Motion WrapMotion(vox::runtime::Animation animation, const vox::model::VoxfaceModel& model);
 
+// The browser player page (html_exporter.cpp), registered with the runtime's formats.
+std::shared_ptr<const Exporter> MakeHtmlExporter();
+
 }  // namespace detail
 }  // namespace voxface

@@ -62,6 +62,7 @@ struct Registry {
     by_name["csv"] = std::make_shared<MotionFileExporter>("csv", vox::runtime::MotionFormat::kCsv);
     by_name["controls-json"] = std::make_shared<ControlsExporter>(false);
     by_name["controls-csv"] = std::make_shared<ControlsExporter>(true);
+    by_name["html"] = detail::MakeHtmlExporter();
   }
 };
 

@@ -31,7 +31,11 @@ Parsed Parse(const LipsyncOptions& o) {
 std::vector<vox::controls::MouthCue> Cues(const Motion& motion, const Parsed& p) {
   const vox::runtime::Animation& a = motion.impl().animation;
   if (a.frames() == 0) return {};
-  return vox::controls::MakeMouthCues(motion.impl().controls.shapes, a.frame_rate.value(), p.cues);
+  std::vector<vox::controls::MouthCue> cues =
+      vox::controls::MakeMouthCues(motion.impl().controls.shapes, a.frame_rate.value(), p.cues);
+  // They end with the audio, as Rhubarb's do (the last frame may reach past it).
+  if (a.sample_rate > 0) cues = vox::controls::ClipCues(std::move(cues), static_cast<double>(a.samples) / a.sample_rate);
+  return cues;
 }
 
 }  // namespace

@@ -113,7 +113,10 @@ std::vector<Motion::MouthCue> Motion::mouth_cues() const {
 
 Motion detail::WrapMotion(vox::runtime::Animation animation, const vox::model::VoxfaceModel& model) {
   auto impl = std::make_unique<Motion::Impl>();
-  impl->controls = vox::controls::ComputeControls(model, animation.points, animation.energy, animation.frame_rate.value());
+  const double duration =
+      animation.sample_rate > 0 ? static_cast<double>(animation.samples) / animation.sample_rate : 0.0;
+  impl->controls = vox::controls::ComputeControls(model, animation.points, animation.energy,
+                                                  animation.frame_rate.value(), {}, duration);
   impl->animation = std::move(animation);
   return Motion(std::move(impl));
 }

@@ -60,4 +60,9 @@ std::unique_ptr<AudioSource> OpenRawPcm(std::FILE* stream, const std::string& na
 // inputs with Read() instead.
 std::vector<float> ReadAllSamples(AudioSource& source);
 
+class FrameDecoder;
+// The file as it is: interleaved frames at its own rate and channel count, no downmix or
+// resampling (for carrying the input's sound into a preview). Same checks and errors as OpenAudio.
+std::unique_ptr<FrameDecoder> OpenNativeAudio(const std::string& path);
+
 }  // namespace vox::audio

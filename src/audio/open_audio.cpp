@@ -90,6 +90,11 @@ std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioO
   return MakeDecodedSource(OpenFileDecoder(path), path, options);
 }
 
+std::unique_ptr<FrameDecoder> OpenNativeAudio(const std::string& path) {
+  CheckReadableFile(path);
+  return OpenFileDecoder(path);
+}
+
 std::vector<float> ReadAllSamples(AudioSource& source) {
   std::vector<float> samples;
   constexpr std::size_t kChunk = 16384;  // 1 s at 16 kHz per call; the vector grows geometrically

@@ -9,7 +9,8 @@
 namespace vox::controls {
 
 Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
-                         const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options) {
+                         const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options,
+                         double duration) {
   const face::FaceSpace& space = model.face_space;
   if (points.cols() != 2 * space.points()) Fail("controls: {} point columns for {} points", points.cols(), space.points());
   const FaceMeasurer measurer(space.point_names(), space.mean_face());
@@ -23,7 +24,10 @@ Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd
   c.opening = mouth.open;
   c.voiced = mouth.voiced;
   c.shapes = ChooseMouthShapes(mouth, options.shapes);
-  c.cues = points.rows() > 0 ? MakeMouthCues(c.shapes, fps, options.cues) : std::vector<MouthCue>{};
+  if (points.rows() > 0) {
+    c.cues = MakeMouthCues(c.shapes, fps, options.cues);
+    if (duration > 0) c.cues = ClipCues(std::move(c.cues), duration);
+  }
   // TR-98-20 §2.4: the motion as mixtures of facial action units, the face's rest as neutral.
   // The basis needs the eye corners for its unit; a point set without them gets no action units.
   const face::ActionUnitOptions au;

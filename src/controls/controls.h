@@ -40,8 +40,10 @@ struct Controls {
 };
 
 // `points` T x 2P in the model's registered face (runtime::Animation::points); `energy_db` T
-// (empty: all voiced); `fps` the frames' rate.
+// (empty: all voiced); `fps` the frames' rate; `duration` the audio's length in seconds, where
+// the cues end (0: T / fps).
 Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
-                         const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options = {});
+                         const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options = {},
+                         double duration = 0);
 
 }  // namespace vox::controls

@@ -300,4 +300,11 @@ std::vector<MouthCue> MakeMouthCues(const std::vector<MouthShape>& frames, doubl
   return RestrictToShapeSet(cues, options.target);
 }
 
+std::vector<MouthCue> ClipCues(std::vector<MouthCue> cues, double end) {
+  const double cut = std::floor(end * 100 + 1e-6) / 100;
+  while (!cues.empty() && cues.back().start >= cut - 1e-9) cues.pop_back();
+  if (!cues.empty() && cues.back().end > cut) cues.back().end = cut;
+  return cues;
+}
+
 }  // namespace vox::controls

@@ -88,4 +88,8 @@ struct MouthCueOptions {
 std::vector<MouthCue> MakeMouthCues(const std::vector<MouthShape>& frames, double fps,
                                     const MouthCueOptions& options = {});
 
+// The cues cut at `end` seconds (floored to a centisecond, as Rhubarb's duration): the motion's
+// last frame may reach past the audio's end (its frames are ceil(duration * fps)).
+std::vector<MouthCue> ClipCues(std::vector<MouthCue> cues, double end);
+
 }  // namespace vox::controls

@@ -38,7 +38,8 @@ std::string DirectPath(const std::string& audio, bool soft, MotionFormat format)
   const Animation a = animator.Run(*source);
   std::ostringstream out;
   // The JSON carries the controls computed from the motion (controls/controls.h).
-  const controls::Controls c = controls::ComputeControls(model, a.points, a.energy, a.frame_rate.value());
+  const controls::Controls c = controls::ComputeControls(model, a.points, a.energy, a.frame_rate.value(), {},
+                                                         static_cast<double>(a.samples) / a.sample_rate);
   if (format == MotionFormat::kJson) WriteMotionJson(a, out, &c);
   else WriteMotionCsv(a, out);
   return out.str();

@@ -29,7 +29,7 @@ RunFunction Setup(CLI::App* app) {
   auto args = std::make_shared<AnimateArgs>();
   app->add_option("audio", args->input, "Speech audio (WAV, FLAC, MP3, a video's sound, ...)")
       ->required();
-  app->add_option("-o,--output", args->output, "OUT.json, OUT.csv (point tracks) or OUT.mp4")
+  app->add_option("-o,--output", args->output, "OUT.json / OUT.csv (points; the JSON with controls), OUT.controls.json / OUT.controls.csv (ARKit, Live Link Face), OUT.html (player) or OUT.mp4")
       ->required();
   app->add_option("--model", args->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
   app->add_flag("--soft", args->options.soft,

@@ -1,0 +1,132 @@
+// `voxface lipsync` as Rhubarb's callers use it: each -f format's layout, -o atomically or
+// stdout, --extendedShapes, --machineReadable's JSON lines (success and failure), and a link to
+// voxface named `rhubarb` taking Rhubarb's own arguments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/shell_util.h"
+
+namespace vox {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 16-bit mono WAV: 0.5 s quiet, 1.5 s of a 150 Hz buzz with harmonics, 0.5 s quiet.
+fs::path SpeechWav() {
+  const fs::path path = testutil::ScratchDir("voxface_lipsync_cli") / "speech.wav";
+  const int rate = 16000, n = rate * 5 / 2;
+  std::vector<int16_t> s(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / rate;
+    double v = 0;
+    for (int h = 1; h <= 6; ++h) v += 0.25 / h * std::sin(2 * M_PI * 150 * h * t) * (1 + 0.5 * std::sin(2 * M_PI * 4 * t));
+    if (t < 0.5 || t > 2.0) v *= 0.01;
+    s[static_cast<std::size_t>(i)] = static_cast<int16_t>(std::lround(v * 12000));
+  }
+  std::ofstream f(path, std::ios::binary);
+  auto u32 = [&](uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
+  auto u16 = [&](uint16_t v) { f.write(reinterpret_cast<const char*>(&v), 2); };
+  f.write("RIFF", 4), u32(36 + 2 * n), f.write("WAVEfmt ", 8), u32(16), u16(1), u16(1), u32(rate), u32(2 * rate);
+  u16(2), u16(16), f.write("data", 4), u32(2 * n);
+  f.write(reinterpret_cast<const char*>(s.data()), 2 * n);
+  return path;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::pair<int, std::string> Lipsync(const std::string& args) {
+  return testutil::Shell(std::string(VOX_CLI_PATH) + " lipsync " + args);
+}
+
+TEST(LipsyncCli, EveryFormatHasRhubarbsLayout) {
+  const fs::path wav = SpeechWav();
+  const fs::path dir = wav.parent_path();
+  auto [rc, tsv] = testutil::Shell(std::string(VOX_CLI_PATH) + " lipsync -q " + wav.string() + " 2>/dev/null");
+  ASSERT_EQ(rc, 0) << tsv;
+  std::istringstream lines(tsv);
+  std::string line, last;
+  double previous = -1;
+  while (std::getline(lines, line)) {
+    double t;
+    char shape;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf\t%c", &t, &shape), 2) << line;
+    EXPECT_GT(t, previous);
+    EXPECT_NE(std::string("ABCDEFGHX").find(shape), std::string::npos);
+    previous = t;
+    last = line;
+  }
+  EXPECT_EQ(last, "2.50\tX");
+  ASSERT_EQ(Lipsync("-q -f json -o " + (dir / "o.json").string() + " " + wav.string()).first, 0);
+  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "o.json"));
+  EXPECT_EQ(j["metadata"]["soundFile"], fs::absolute(wav).string());
+  EXPECT_EQ(j["mouthCues"].front()["value"], "X");
+  EXPECT_EQ(j["mouthCues"].front()["start"], 0.0);
+  ASSERT_EQ(Lipsync("-q -f xml --extendedShapes '' -o " + (dir / "o.xml").string() + " " + wav.string()).first, 0);
+  const std::string xml = Slurp(dir / "o.xml");
+  EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<rhubarbResult>\n  <metadata>", 0), 0u);
+  EXPECT_EQ(xml.find(">X</mouthCue>"), std::string::npos) << "no X among the basic six";
+  ASSERT_EQ(Lipsync("-q -f dat --datFrameRate 30 --datUsePrestonBlair -o " + (dir / "o.dat").string() + " " +
+                    wav.string()).first, 0);
+  const std::string dat = Slurp(dir / "o.dat");
+  EXPECT_EQ(dat.rfind("MohoSwitch1\n1 rest\n", 0), 0u);
+}
+
+TEST(LipsyncCli, BadInputFailsInOneLineAndWritesNothing) {
+  const fs::path wav = SpeechWav();
+  const fs::path out = wav.parent_path() / "never.tsv";
+  auto [rc, text] = Lipsync("-q --extendedShapes Q -o " + out.string() + " " + wav.string());
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("Q is not a valid Shape value."), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out));
+  std::tie(rc, text) = Lipsync("-q -o " + out.string() + " /no/such.wav");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("/no/such.wav: no such file"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(LipsyncCli, MachineReadableLinesAreAllJson) {
+  const fs::path wav = SpeechWav();
+  for (const std::string& input : {wav.string(), std::string("/no/such.wav")}) {
+    const fs::path err = wav.parent_path() / "events.txt";
+    // In a subshell: Shell() adds its own 2>&1 after the command.
+    const int rc = testutil::Shell(std::string("(") + VOX_CLI_PATH + " lipsync --machineReadable " + input +
+                                   " >/dev/null 2>" + err.string() + ")").first;
+    const std::string text = Slurp(err);
+    std::istringstream lines(text);
+    std::string line;
+    std::vector<std::string> types;
+    while (std::getline(lines, line)) {
+      const nlohmann::json j = nlohmann::json::parse(line);  // throws (and fails) on a non-JSON line
+      types.push_back(j["type"]);
+    }
+    ASSERT_FALSE(types.empty());
+    EXPECT_EQ(types.front(), "start");
+    EXPECT_EQ(types.back(), input == wav.string() ? "success" : "failure");
+    EXPECT_EQ(rc, input == wav.string() ? 0 : 1);
+  }
+}
+
+TEST(LipsyncCli, ALinkNamedRhubarbTakesRhubarbsArguments) {
+  const fs::path wav = SpeechWav();
+  const fs::path link = wav.parent_path() / "rhubarb";
+  fs::remove(link);
+  fs::create_symlink(VOX_CLI_PATH, link);
+  auto [rc, text] = testutil::Shell(link.string() + " -f tsv -q " + wav.string() + " 2>/dev/null");
+  EXPECT_EQ(rc, 0);
+  auto [rc2, direct] = testutil::Shell(std::string(VOX_CLI_PATH) + " lipsync -q " + wav.string() + " 2>/dev/null");
+  EXPECT_EQ(rc2, 0);
+  EXPECT_EQ(text, direct);
+}
+
+}  // namespace
+}  // namespace vox
