@@ -66,6 +66,37 @@ void BindMotion(py::module_& m) {
       .def_property_readonly("coefficients",
                              [](const Motion& x) { return Array(x.coefficients(), {x.frames(), x.components()}); },
                              "T x K face-space trajectory (deviations from the rest face).")
+      // The controls other tools read (docs/controls.md), frames x names.
+      .def_property_readonly("blendshape_names", &Motion::blendshape_names)
+      .def_property_readonly("blendshapes",
+                             [](const Motion& x) {
+                               return Array(x.blendshapes(), {x.frames(), static_cast<py::ssize_t>(x.blendshape_names().size())});
+                             },
+                             "T x 52 ARKit blendshape coefficients in [0, 1].")
+      .def_property_readonly("undriven_blendshapes", &Motion::undriven_blendshapes)
+      .def_property_readonly("viseme_names", &Motion::viseme_names)
+      .def_property_readonly("visemes",
+                             [](const Motion& x) {
+                               return Array(x.visemes(), {x.frames(), static_cast<py::ssize_t>(x.viseme_names().size())});
+                             },
+                             "T x 15 OVRLipSync viseme weights, rows summing to 1.")
+      .def_property_readonly("action_unit_names", &Motion::action_unit_names)
+      .def_property_readonly("action_units",
+                             [](const Motion& x) {
+                               return Array(x.action_units(),
+                                            {x.frames(), static_cast<py::ssize_t>(x.action_unit_names().size())});
+                             })
+      .def_property_readonly("mouth_opening", [](const Motion& x) { return Array(x.mouth_opening(), {x.frames()}); })
+      .def_property_readonly("voicing", [](const Motion& x) { return Array(x.voicing(), {x.frames()}); })
+      .def_property_readonly("mouth_shapes", &Motion::mouth_shapes, "One Rhubarb letter (A-H, X) per frame.")
+      .def_property_readonly("mouth_cues",
+                             [](const Motion& x) {
+                               py::list out;
+                               for (const Motion::MouthCue& c : x.mouth_cues())
+                                 out.append(py::make_tuple(c.start, c.end, std::string(1, c.shape)));
+                               return out;
+                             },
+                             "[(start, end, shape)]: Rhubarb's timed cues.")
       .def_property_readonly("samples", &Motion::samples)
       .def_property_readonly("sample_rate", &Motion::sample_rate)
       .def("to_json", &ToJson, "The bytes `voxface animate -o x.json` writes.")
