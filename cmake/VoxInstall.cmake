@@ -25,6 +25,7 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/include/voxface/voxface.h
   ${PROJECT_SOURCE_DIR}/include/voxface/export.h
   ${PROJECT_SOURCE_DIR}/include/voxface/features.hpp
+  ${PROJECT_SOURCE_DIR}/include/voxface/lipsync.hpp
   ${PROJECT_SOURCE_DIR}/include/voxface/train.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/voxface)
 # The embedded model's file too (for `voxface animate --model`, inspection, retraining), with the

@@ -13,13 +13,13 @@ fail() { echo "consumer_test: $*" >&2; exit 1; }
 cmake --install "$build" --prefix "$tmp/p" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "install failed"; }
 for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0 bin/voxface \
          include/voxface/voxface.hpp include/voxface/voxface.h include/voxface/export.h \
-         include/voxface/features.hpp include/voxface/train.hpp \
+         include/voxface/features.hpp include/voxface/lipsync.hpp include/voxface/train.hpp \
          share/voxface/default.vxf share/voxface/ATTRIBUTION.md lib/cmake/voxface/voxfaceConfig.cmake \
          lib/cmake/voxface/voxfaceConfigVersion.cmake lib/cmake/voxface/voxfaceTargets.cmake lib/pkgconfig/voxface.pc; do
   [ -e "$tmp/p/$f" ] || fail "$f is not installed"
 done
 # Only the public headers: nothing of src/ leaks into include/.
-[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 5 ] || fail "include/voxface holds more than the 5 public headers"
+[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 6 ] || fail "include/voxface holds more than the 6 public headers"
 # Only the public API leaves the libraries: of the internal vox:: namespace, only the log's
 # process-wide state (src/core/log.h says why).
 for f in lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
