@@ -36,7 +36,13 @@ Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd
       std::find(names.begin(), names.end(), au.right_eye) != names.end()) {
     const face::ActionUnitBasis basis = face::ActionUnitBasis::Build(names, space.mean_face(), au);
     c.action_units = basis.units();
-    c.action_unit_values = basis.Fit(points);
+    // In blocks of frames: Fit's displacements are T x 2P, 100 MB for an hour of 68 points.
+    c.action_unit_values.resize(points.rows(), static_cast<Eigen::Index>(c.action_units.size()));
+    constexpr Eigen::Index kBlock = 4096;
+    for (Eigen::Index t0 = 0; t0 < points.rows(); t0 += kBlock) {
+      const Eigen::Index n = std::min(kBlock, points.rows() - t0);
+      c.action_unit_values.middleRows(t0, n) = basis.Fit(points.middleRows(t0, n));
+    }
   } else {
     c.action_unit_values.resize(points.rows(), 0);
   }
