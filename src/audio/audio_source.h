@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "audio/frame_decoder.h"
+
 namespace vox::audio {
 
 struct OpenAudioOptions {
@@ -50,6 +52,14 @@ class AudioSource {
 // Dispatch: known container extensions (.mpg .mp4 .mov .mkv ...) go to FFmpeg; everything else
 // tries libsndfile first and FFmpeg second, and the error quotes both when neither reads it.
 std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioOptions& options);
+
+// The file's own audio, for muxing rather than analysis: interleaved float frames at the file's
+// rate and channel count, without OpenAudio's downmix, resampling or clamping (a player should
+// hear the recording, not the analysis copy). Same dispatch, file checks and errors as
+// OpenAudio; "-" is refused, as standard input is read once, by the analysis. A file with more
+// than `max_channels` channels (0: no limit) comes back averaged to mono, at its rate: for
+// consumers with a channel limit (AAC in MP4: 8), which would otherwise have to refuse it.
+std::unique_ptr<FrameDecoder> OpenNativeAudio(const std::string& path, int max_channels = 0);
 
 // Raw interleaved signed 16-bit little-endian PCM from `stream` (not owned) at
 // options.raw_rate / raw_channels; what OpenAudio("-") uses on stdin. `name` is for errors.

@@ -1,6 +1,6 @@
 // OpenAudio: validates the path, picks a decoder (libsndfile first for audio files, FFmpeg for
 // containers and as the fallback, raw PCM for "-") and wraps it in the shared downmix/resample
-// pipeline.
+// pipeline; OpenNativeAudio hands out the same decoder without that pipeline.
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -8,9 +8,11 @@
 #include <filesystem>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "audio/audio_source.h"
 #include "audio/decode_pipeline.h"
+#include "audio/downmix.h"
 #include "audio/ffmpeg_source.h"
 #include "audio/raw_pcm_source.h"
 #include "audio/sndfile_source.h"
@@ -63,6 +65,24 @@ std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
   }
 }
 
+// A decoder's frames averaged to one channel, at its rate.
+class MonoMix final : public FrameDecoder {
+ public:
+  explicit MonoMix(std::unique_ptr<FrameDecoder> decoder) : decoder_(std::move(decoder)) {}
+  int rate() const override { return decoder_->rate(); }
+  int channels() const override { return 1; }
+  std::size_t ReadFrames(float* out, std::size_t max_frames) override {
+    buffer_.resize(max_frames * static_cast<std::size_t>(decoder_->channels()));
+    const std::size_t n = decoder_->ReadFrames(buffer_.data(), max_frames);
+    DownmixToMono(buffer_.data(), n, decoder_->channels(), out);
+    return n;
+  }
+
+ private:
+  std::unique_ptr<FrameDecoder> decoder_;
+  std::vector<float> buffer_;
+};
+
 }  // namespace
 
 void OpenAudioOptions::Validate() const {
@@ -88,6 +108,17 @@ std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioO
   if (path == "-") return OpenRawPcm(stdin, "<stdin>", options);
   CheckReadableFile(path);
   return MakeDecodedSource(OpenFileDecoder(path), path, options);
+}
+
+std::unique_ptr<FrameDecoder> OpenNativeAudio(const std::string& path, int max_channels) {
+  if (path == "-") Fail("<stdin>: standard input cannot be read again for its native audio");
+  CheckReadableFile(path);
+  auto decoder = OpenFileDecoder(path);
+  if (decoder->rate() <= 0 || decoder->channels() <= 0)
+    Fail("{}: invalid stream ({} Hz, {} channels)", path, decoder->rate(), decoder->channels());
+  if (max_channels > 0 && decoder->channels() > max_channels)
+    return std::make_unique<MonoMix>(std::move(decoder));
+  return decoder;
 }
 
 std::vector<float> ReadAllSamples(AudioSource& source) {
