@@ -1,4 +1,4 @@
-// The AAC track of VideoWriter: mono float samples in, encoded packets out to the muxer.
+// The AAC track of VideoWriter: interleaved float frames in, encoded packets out to the muxer.
 // Internal to the render stage (it exposes FFmpeg types); callers use VideoWriter.
 #pragma once
 
@@ -17,20 +17,26 @@ using PacketSink = std::function<void(AVPacket* packet, AVRational time_base)>;
 class AudioEncoder {
  public:
   // Adds an AAC stream to `format` (before its header is written). `name` is the output file,
-  // for error messages. Samples at `input_rate` are encoded at that rate when the encoder
-  // supports it (16 kHz does), else resampled to 48 kHz.
-  AudioEncoder(const std::string& name, AVFormatContext* format, int input_rate, int bitrate);
+  // for error messages. Frames at `input_rate` are encoded at that rate when the encoder
+  // supports it (all the usual rates, 7.35..96 kHz, do), else resampled to the nearest supported
+  // rate above it. `channels` (1..8) get FFmpeg's default layout for that count; `bitrate` is
+  // per channel.
+  AudioEncoder(const std::string& name, AVFormatContext* format, int input_rate, int channels,
+               int bitrate);
 
-  // Encodes mono samples (full scale = 1.0), emitting whole AAC frames as they fill.
-  void Write(const float* samples, size_t n, const PacketSink& sink);
+  // Encodes `frames` frames of `channels` interleaved samples (full scale = 1.0), emitting whole
+  // AAC frames as they fill.
+  void Write(const float* interleaved, size_t frames, const PacketSink& sink);
   // Encodes what is buffered (the last, short frame) and drains the encoder.
   void Finish(const PacketSink& sink);
 
-  int64_t samples_in() const { return samples_in_; }
+  int64_t frames_in() const { return frames_in_; }
+  int channels() const { return channels_; }
   AVStream* stream() const { return stream_; }
 
  private:
-  void EncodeFrame(const float* samples, int n, const PacketSink& sink);
+  void EncodeFrame(const float* interleaved, int n, const PacketSink& sink);
+  void Resample(const float* interleaved, int frames);
   void Drain(const PacketSink& sink);
 
   std::string name_;
@@ -39,11 +45,12 @@ class AudioEncoder {
   video::SwrPtr resampler_;  // null when the input rate is encoded as is
   video::FramePtr frame_;
   video::PacketPtr packet_;
-  std::vector<float> pending_;    // samples at the encoder rate not yet a whole frame
+  std::vector<float> pending_;    // interleaved, at the encoder rate, not yet a whole AAC frame
   std::vector<float> resampled_;  // scratch for the resampler's output
   int input_rate_ = 0;
+  int channels_ = 1;
   int64_t next_pts_ = 0;
-  int64_t samples_in_ = 0;
+  int64_t frames_in_ = 0;
 };
 
 }  // namespace vox::render

@@ -20,6 +20,9 @@ void VideoWriterOptions::Validate() const {
     Fail("video writer: frame rate must be a positive fraction, got {}/{}", fps.num, fps.den);
   if (audio_rate < 0 || audio_rate > 384000)
     Fail("video writer: audio rate must be 0 (none) or a rate up to 384 kHz, got {}", audio_rate);
+  if (audio_channels < 1 || audio_channels > kMaxAudioChannels)
+    Fail("video writer: audio channels must be in 1..{} (mono to 7.1), got {}", kMaxAudioChannels,
+         audio_channels);
   if (crf < 0 || crf > 51) Fail("video writer: crf must be in 0..51, got {}", crf);
   if (threads < 0) Fail("video writer: threads must be >= 0 (0 = automatic), got {}", threads);
   if (audio_bitrate < 8000) Fail("video writer: audio bit rate must be >= 8000, got {}", audio_bitrate);
@@ -63,7 +66,8 @@ struct VideoWriter::Impl {
     format.reset(raw);
     OpenVideoEncoder();
     if (options.audio_rate > 0)
-      audio.emplace(name, format.get(), options.audio_rate, options.audio_bitrate);
+      audio.emplace(name, format.get(), options.audio_rate, options.audio_channels,
+                    options.audio_bitrate);
     if (int rc = avio_open(&format->pb, temp.c_str(), AVIO_FLAG_WRITE); rc < 0)
       Fail("{}: cannot open for writing ({})", name, video::AvErrorText(rc));
     AVDictionary* mux_opts = nullptr;
@@ -163,11 +167,19 @@ void VideoWriter::WriteFrame(const cv::Mat& bgr) {
   s.DrainVideo();
 }
 
-void VideoWriter::WriteAudio(const float* samples, size_t n) {
+void VideoWriter::WriteAudio(const float* interleaved, size_t frames) {
   Impl& s = *impl_;
   if (s.finished) Fail("{}: audio written after Finish()", s.name);
   if (!s.audio) Fail("{}: audio given but the writer was opened without audio_rate", s.name);
-  s.audio->Write(samples, n, s.AudioSink());
+  s.audio->Write(interleaved, frames, s.AudioSink());
+}
+
+void VideoWriter::WriteAudio(std::span<const float> interleaved) {
+  const auto ch = static_cast<size_t>(impl_->options.audio_channels);
+  if (interleaved.size() % ch != 0)
+    Fail("{}: {} audio samples are not whole frames of {} channels", impl_->name,
+         interleaved.size(), ch);
+  WriteAudio(interleaved.data(), interleaved.size() / ch);
 }
 
 void VideoWriter::Finish() {

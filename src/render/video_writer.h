@@ -15,15 +15,21 @@
 
 namespace vox::render {
 
+// AAC's usual layouts end at 7.1; VideoWriterOptions::audio_channels is at most this.
+inline constexpr int kMaxAudioChannels = 8;
+
 struct VideoWriterOptions {
   // Frame size; both even, as yuv420p (what every player decodes) halves chroma both ways.
   int width = 0;
   int height = 0;
   // Output rate, exact (30000/1001 stays NTSC); 25 fps is GRID's and the paper's PAL video.
   Rational fps{25, 1};
-  // Rate of the mono samples given to WriteAudio; 0 writes no audio track. 16 kHz is what the
-  // audio stage analyses, and AAC encodes it directly.
+  // Rate of the samples given to WriteAudio; 0 writes no audio track. AAC keeps every usual rate
+  // (7.35..96 kHz); another goes out at the nearest AAC rate above it (render/audio_encoder.h).
   int audio_rate = 0;
+  // Channels of the interleaved samples given to WriteAudio, 1..8 (AAC's usual layouts, mono to
+  // 7.1); they keep FFmpeg's default layout for the count.
+  int audio_channels = 1;
   // x264 constant-quality factor: 18 is visually transparent for faces yet keeps files small.
   int crf = 18;
   // x264 speed/size trade-off: veryfast encodes several times faster than medium for a few per
@@ -31,7 +37,7 @@ struct VideoWriterOptions {
   std::string preset = "veryfast";
   // Encoder threads; 0 lets x264 pick from the core count (rendering is often the last step).
   int threads = 0;
-  // AAC bit rate for the mono track: 96 kb/s is transparent for speech.
+  // AAC bit rate per channel: 96 kb/s is transparent for speech.
   int audio_bitrate = 96000;
   void Validate() const;
 };
@@ -48,10 +54,12 @@ class VideoWriter {
 
   // Appends one frame (8-bit BGR, exactly width x height); frame i is shown at i / fps.
   void WriteFrame(const cv::Mat& bgr);
-  // Appends mono samples (full scale = 1.0) at options.audio_rate; sample j plays at
-  // j / audio_rate, so audio and video start together. Any chunking, before or between frames.
-  void WriteAudio(const float* samples, size_t n);
-  void WriteAudio(std::span<const float> samples) { WriteAudio(samples.data(), samples.size()); }
+  // Appends `frames` frames of options.audio_channels interleaved samples (full scale = 1.0) at
+  // options.audio_rate; frame j plays at j / audio_rate, so audio and video start together. Any
+  // chunking, before or between frames.
+  void WriteAudio(const float* interleaved, size_t frames);
+  // The same for a whole number of frames (throws vox::Error naming the file otherwise).
+  void WriteAudio(std::span<const float> interleaved);
   // Flushes both encoders, writes the index (at the front, for streaming) and renames the file
   // into place. At least one frame must have been written.
   void Finish();

@@ -138,7 +138,7 @@ TEST(VideoWriter, ResamplesRatesAacCannotTake) {
   if (!HaveTool("ffprobe")) GTEST_SKIP() << "ffprobe CLI not found";
   TempDir dir;
   const std::string path = dir / "out.mp4";
-  VideoWriter writer(path, SmallOptions(10000));  // not an AAC rate: goes out at 48 kHz
+  VideoWriter writer(path, SmallOptions(10000));  // not an AAC rate: the next one up is 11.025 kHz
   std::vector<float> audio = Tone(10000, 1.0, 0.0);
   writer.WriteAudio(audio);  // all audio first, then the frames
   for (int i = 0; i < 25; ++i) writer.WriteFrame(SmoothFrame(i));
@@ -147,7 +147,7 @@ TEST(VideoWriter, ResamplesRatesAacCannotTake) {
   ASSERT_EQ(streams.size(), 2u);
   for (const auto& s : streams)
     if (s["codec_type"] == "audio") {
-      EXPECT_EQ(s["sample_rate"], "48000");
+      EXPECT_EQ(s["sample_rate"], "11025");
       EXPECT_NEAR(std::stod(s["duration"].get<std::string>()), 1.0, 1.0 / 25);
     }
 }
