@@ -1,9 +1,11 @@
 // The MP4 preview as an exporter (pipeline/animate_video.h): the model's reference face warped
-// per frame, the input's audio muxed in. It needs OpenCV and video encoding, so it lives in the
-// training library, which registers it when loaded; the runtime library alone offers json and csv.
+// per frame, the input's own audio (its rate and channels) muxed in. It needs OpenCV and video
+// encoding, so it lives in the training library, which registers it when loaded; the runtime
+// library alone offers json and csv.
 #include "api/api_impl.h"
 #include "audio/audio_source.h"
 #include "pipeline/animate_video.h"
+#include "render/video_writer.h"
 
 namespace voxface {
 namespace {
@@ -16,8 +18,10 @@ class Mp4Exporter final : public Exporter {
     detail::Guard([&] {
       if (context.model == nullptr) vox::Fail("{}: the MP4 preview needs the model (its reference face)", path);
       if (context.audio_path.empty()) vox::Fail("{}: the MP4 preview needs the audio the motion came from", path);
-      auto source = vox::audio::OpenAudio(context.audio_path, vox::audio::OpenAudioOptions{});
-      vox::pipeline::WriteAnimationVideo(context.model->impl().model, motion.impl().animation, *source, path);
+      // The recording itself, at its own rate and channels (more than AAC's 8 mixed to mono): the
+      // motion was made from a 16 kHz mono copy, which is for analysis, not for listening.
+      auto native = vox::audio::OpenNativeAudio(context.audio_path, vox::render::kMaxAudioChannels);
+      vox::pipeline::WriteAnimationVideo(context.model->impl().model, motion.impl().animation, *native, path);
     });
   }
 };

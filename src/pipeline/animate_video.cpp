@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <optional>
 #include <span>
 #include <vector>
@@ -16,9 +17,32 @@
 #include "track/ibug68.h"
 
 namespace vox::pipeline {
+namespace {
+
+// A mono AudioSource seen as a one-channel decoder, so both overloads share one renderer.
+class MonoFrames final : public audio::FrameDecoder {
+ public:
+  explicit MonoFrames(audio::AudioSource& source) : source_(source) {}
+  int rate() const override { return source_.sample_rate(); }
+  int channels() const override { return 1; }
+  std::size_t ReadFrames(float* interleaved, std::size_t max_frames) override {
+    return source_.Read(interleaved, max_frames);
+  }
+
+ private:
+  audio::AudioSource& source_;
+};
+
+}  // namespace
 
 void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
                          audio::AudioSource& audio, const std::filesystem::path& path) {
+  MonoFrames frames(audio);
+  WriteAnimationVideo(model, a, frames, path);
+}
+
+void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
+                         audio::FrameDecoder& audio, const std::filesystem::path& path) {
   if (model.reference_png.empty())
     Fail("{}: the model has no reference face image to animate (write .json or .csv instead)",
          path.string());
@@ -44,19 +68,23 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animat
   std::optional<render::MouthInterior> mouth;
   if (inner_lips) mouth.emplace(reference, inner_ring(points));
 
+  const int rate = audio.rate();
+  const auto channels = static_cast<std::size_t>(audio.channels());
   render::VideoWriterOptions options;
   options.width = reference.cols;
   options.height = reference.rows;
   options.fps = a.frame_rate;
-  options.audio_rate = audio.sample_rate();
+  options.audio_rate = rate;
+  options.audio_channels = audio.channels();
   render::VideoWriter writer(path, options);
-  std::vector<float> block(4096);
-  int64_t written = 0;
+  constexpr std::size_t kBlockFrames = 4096;
+  std::vector<float> block(kBlockFrames * channels);
+  int64_t written = 0;  // frames at the audio's own rate
   const auto write_audio_until = [&](int64_t end) {
     while (written < end) {
-      const auto want = static_cast<std::size_t>(std::min<int64_t>(end - written,
-                                                                   static_cast<int64_t>(block.size())));
-      const std::size_t n = audio.Read(block.data(), want);
+      const auto want = static_cast<std::size_t>(
+          std::min<int64_t>(end - written, static_cast<int64_t>(kBlockFrames)));
+      const std::size_t n = audio.ReadFrames(block.data(), want);
       if (n == 0) return false;
       writer.WriteAudio(block.data(), n);
       written += static_cast<int64_t>(n);
@@ -72,12 +100,15 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animat
     if (mouth) mouth->Draw(inner_ring(points), frame, patch);
     writer.WriteFrame(frame);
     // The audio of frame t's interval, so the muxer never buffers far ahead of the video.
-    write_audio_until(static_cast<int64_t>(t + 1) * audio.sample_rate() * a.frame_rate.den / a.frame_rate.num);
+    write_audio_until(static_cast<int64_t>(t + 1) * rate * a.frame_rate.den / a.frame_rate.num);
   }
   write_audio_until(INT64_MAX);
-  if (a.samples != 0 && written != a.samples)
-    Fail("{}: the audio gave {} samples for rendering, {} were animated", path.string(), written,
-         a.samples);
+  // The analysis copy was resampled from these very frames, which gives round(n x its rate / the
+  // native rate) samples within one; a wider gap means a different recording.
+  if (a.samples != 0 && a.sample_rate > 0 &&
+      std::abs(written * a.sample_rate - a.samples * rate) > static_cast<int64_t>(rate))
+    Fail("{}: the audio gave {} frames at {} Hz for rendering, {} samples at {} Hz were animated",
+         path.string(), written, rate, a.samples, a.sample_rate);
   writer.Finish();
 }
 

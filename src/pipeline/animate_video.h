@@ -6,16 +6,25 @@
 #include <filesystem>
 
 #include "audio/audio_source.h"
+#include "audio/frame_decoder.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 
 namespace vox::pipeline {
 
-// `audio` is the same recording the animation was made from, opened afresh (it is read to the end
-// and interleaved with the frames, so an hour is never held in memory). The video has
-// animation.frames() frames, so it lasts ceil(audio duration x fps) / fps: the audio's duration
-// within one frame. Throws vox::Error when the model has no reference image, the audio holds a
-// different number of samples than were animated, or encoding fails; no file is left then.
+// `audio` is the recording the animation was made from, opened afresh with
+// audio::OpenNativeAudio: the MP4 carries it at its own rate and channels (AAC; a rate AAC lacks
+// goes out at the nearest AAC rate above it), not the 16 kHz mono analysis copy. It is read to
+// the end and interleaved with the frames, so an hour is never held in memory, and starts with
+// frame 0. The video has animation.frames() frames, so it lasts ceil(audio duration x fps) / fps:
+// the audio's duration within one frame. Throws vox::Error when the model has no reference image,
+// the audio's duration differs from what was animated (by more than one analysis sample), it has
+// more than render::kMaxAudioChannels (8) channels (open it with that limit to get those mixed to
+// mono), or encoding fails; no file is left then.
+void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& animation,
+                         audio::FrameDecoder& audio, const std::filesystem::path& path);
+
+// The same for a mono stream (audio in memory, or the analysis copy), muxed at its rate.
 void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& animation,
                          audio::AudioSource& audio, const std::filesystem::path& path);
 

@@ -23,15 +23,19 @@ void WriteTrackOverlay(const std::string& video_path, const track::Tracks& tr, c
     wo.width = info.width + info.width % 2;  // yuv420p needs even sizes: pad one column/row
     wo.height = info.height + info.height % 2;
     wo.fps = info.fps;
-    std::unique_ptr<audio::AudioSource> sound;
+    // The video's own sound, at its rate and channels (more than AAC's 8 mixed to mono): the
+    // overlay is for watching and listening, not for analysis.
+    std::unique_ptr<audio::FrameDecoder> sound;
     if (info.has_audio) {
-      sound = audio::OpenAudio(video_path, {});
-      wo.audio_rate = sound->sample_rate();
+      sound = audio::OpenNativeAudio(video_path, render::kMaxAudioChannels);
+      wo.audio_rate = sound->rate();
+      wo.audio_channels = sound->channels();
     }
     render::VideoWriter writer(out, wo);
     if (sound) {
-      std::vector<float> buf(1 << 14);
-      while (size_t n = sound->Read(buf.data(), buf.size())) writer.WriteAudio(buf.data(), n);
+      constexpr std::size_t kBlockFrames = 1 << 14;
+      std::vector<float> buf(kBlockFrames * static_cast<std::size_t>(sound->channels()));
+      while (std::size_t n = sound->ReadFrames(buf.data(), kBlockFrames)) writer.WriteAudio(buf.data(), n);
     }
     std::vector<cv::Point2f> pts(tr.points());
     std::vector<float> conf(tr.points());
