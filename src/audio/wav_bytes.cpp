@@ -17,7 +17,7 @@ void Put32(std::vector<std::uint8_t>& out, std::size_t at, std::uint32_t v) {
 }  // namespace
 
 std::vector<std::uint8_t> NativeWavBytes(const std::string& path) {
-  std::unique_ptr<FrameDecoder> decoder = OpenNativeAudio(path);
+  std::unique_ptr<FrameDecoder> decoder = OpenNativeAudio(path, 8);  // more: averaged to mono
   const int channels = decoder->channels();
   const int rate = decoder->rate();
   if (channels < 1 || channels > 64) Fail("{}: {} audio channels", path, channels);
