@@ -44,7 +44,12 @@ TEST(AtomicFile, MissingFolderIsAClearError) {
 }
 
 TEST(ReadFile, MissingFileNamesIt) {
-  EXPECT_THROW(ReadFile("/no/such/file.vxf"), Error);
+  try {
+    ReadFile("/no/such/file.vxf");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(DescribeException(e).find("/no/such/file.vxf"), std::string::npos) << DescribeException(e);
+  }
 }
 
 }  // namespace

@@ -91,10 +91,20 @@ TEST(Ridge, HeavyPenaltyShrinksToTheMeanFace) {
 }
 
 TEST(Ridge, ConstantFeatureIsHarmless) {
+  // A constant column carries nothing: the fit with it predicts what the fit without it does.
   Data train = LaggedData(4, 60, 5);
   for (auto& f : train.features) f.col(1).setConstant(7.0);
   const RidgeModel m = RidgeModel::FitFixed(train.features, train.faces, 2, 1e-3);
-  EXPECT_TRUE(m.Predict(train.features[0]).allFinite());
+  std::vector<Eigen::MatrixXd> without;
+  for (const auto& f : train.features) {
+    Eigen::MatrixXd g(f.rows(), f.cols() - 1);
+    g << f.leftCols(1), f.rightCols(f.cols() - 2);
+    without.push_back(g);
+  }
+  const RidgeModel w = RidgeModel::FitFixed(without, train.faces, 2, 1e-3);
+  const Eigen::MatrixXd p = m.Predict(train.features[0]);
+  ASSERT_TRUE(p.allFinite());
+  EXPECT_LT((p - w.Predict(without[0])).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(Ridge, RejectsBadInput) {

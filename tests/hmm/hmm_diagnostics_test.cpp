@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "hmm/hmm_diagnostics.h"
 #include "hmm/viterbi.h"
 #include "hmm_test_util.h"
@@ -33,8 +35,18 @@ TEST(HmmDiagnostics, MatchesBruteForceOnTinySequences) {
   EXPECT_NEAR(d.viterbi_log_probability, best, 1e-10);
   EXPECT_NEAR(d.viterbi_posterior_mass, std::exp(best - ll), 1e-12);
   EXPECT_GE(d.occupancy_entropy_rate_nats, d.entropy_rate_nats - 1e-12);
-  EXPECT_LT(d.log_posterior, d.log_likelihood + 1e3);  // includes the prior: differs from ll
-  EXPECT_NE(d.log_posterior, d.log_likelihood);
+  // The entropic prior at Z = 1, computed here from its definition (algorithms.md §1.11):
+  // -Z [H(pi) + sum_j H(a_j.) + sum_i 1/2 log |2 pi e K_i|], entropies in nats.
+  auto entropy = [](const Eigen::VectorXd& p) {
+    double h = 0;
+    for (double v : p) h -= v > 0 ? v * std::log(v) : 0.0;
+    return h;
+  };
+  double prior_entropy = entropy(m.initial);
+  for (int j = 0; j < m.States(); ++j) prior_entropy += entropy(m.transition.row(j).transpose());
+  for (const Gaussian& g : m.outputs)
+    prior_entropy += 0.5 * std::log(Eigen::MatrixXd(2 * std::numbers::pi * std::numbers::e * g.covariance).determinant());
+  EXPECT_NEAR(d.log_posterior, ll - 1.0 * prior_entropy, 1e-9);
   EXPECT_EQ(DiagnoseHmm(m, data, 0.0).log_posterior, d.log_likelihood);
 }
 

@@ -184,7 +184,13 @@ TEST(ModelFile, RejectsNanSmuggledPastTheWriter) {
 }
 
 TEST(ModelFile, LoadNamesTheMissingFile) {
-  EXPECT_THROW(ModelReader::Load("/nonexistent-dir-xyz/m.vxf"), Error);
+  // The message, not only the throw: a user must see which file is missing.
+  try {
+    ModelReader::Load("/nonexistent-dir-xyz/m.vxf");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(DescribeException(e).find("/nonexistent-dir-xyz/m.vxf"), std::string::npos) << DescribeException(e);
+  }
 }
 
 }  // namespace

@@ -114,6 +114,8 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
   model::SaveModel(m, file);
   ASSERT_TRUE(fs::exists(file));
   const model::VoxfaceModel loaded = model::LoadModel(file);
+  // The file holds the trained model exactly: saving what was loaded gives the same bytes.
+  EXPECT_TRUE(model::SerializeModel(loaded) == model::SerializeModel(m));
 
   EvaluateOptions eo;
   eo.metrics = MetricsFor(loaded.face_space.point_names());
@@ -135,6 +137,9 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
   // both are compared with the same truth, and a 6-state HMM of the face cannot be worse than
   // the rest face (Err of the mean face alone would be 1).
   EXPECT_LT(r.rows[0].metrics.err, 1.0);
+  // The vocal path must clearly beat the rest face: before clips were re-centred on the first
+  // clip's mean face it scored 0.96, which "finite and positive" let through.
+  EXPECT_LT(r.rows[1].metrics.err, 0.7) << "vocal err " << r.rows[1].metrics.err;
   EXPECT_DOUBLE_EQ(r.rows[3].metrics.err, 1.0) << "the rest face scores eq. 4's 1 by definition";
   EXPECT_GT(r.rows[3].metrics.vel_rmse_px, 0) << "the truth moves";
   EXPECT_TRUE(std::isfinite(r.entropy_rate_entropic_bits));

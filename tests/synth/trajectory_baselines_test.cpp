@@ -68,8 +68,12 @@ TEST(SmoothedPositionTrajectory, MatchesDenseSolve) {
     const auto seq = RandomSequence(30, 4, rng);
     const TrajectorySynthesizer synth(states);
     const SmoothingOptions options{.lambda = 0.7};
-    const double lambda = AbsoluteSmoothingWeight(synth, options);
-    EXPECT_GT(lambda, 0.0);
+    // λ in absolute units from its definition (trajectory_baselines.h): the relative weight
+    // times the states' mean position precision tr((K^pp)⁻¹) / D, computed here.
+    double trace = 0;
+    for (const PosVelGaussian& g : states) trace += g.covariance.topLeftCorner(3, 3).inverse().trace();
+    const double lambda = 0.7 * trace / (4 * 3.0);
+    EXPECT_NEAR(AbsoluteSmoothingWeight(synth, options), lambda, 1e-12 * lambda);
     EXPECT_LT(RelativeError(SmoothedPositionTrajectory(synth, seq, options),
                             DenseSmoothed(states, OneHot(seq, 4), lambda)),
               1e-9);

@@ -140,10 +140,18 @@ TEST(BlockTridiagonalSolver, EveryKernelNamesTheFrameThatIsNotPositiveDefinite) 
 }
 
 TEST(BlockFrameKernels, BestIsTheAvx2BuildExactlyWhenTheCpuHasIt) {
+  // The CPU probed here, independently of the dispatcher: on an x86-64 build with both AVX2 and
+  // FMA the AVX2 kernels must be chosen, otherwise the baseline ones.
+#if defined(__x86_64__) && defined(VOX_EXPECT_AVX2_BUILD)
+  const bool cpu_has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  const bool cpu_has = false;
+#endif
   for (int d : {1, 20, kernels::kMaxKernelDim}) {
     const kernels::FrameKernels* avx2 = kernels::Avx2Kernels(d);
     const kernels::FrameKernels& best = kernels::BestKernels(d);
-    EXPECT_EQ(&best, avx2 ? avx2 : &kernels::BaselineKernels(d));
+    EXPECT_EQ(avx2 != nullptr, cpu_has) << d;
+    EXPECT_EQ(&best, cpu_has ? avx2 : &kernels::BaselineKernels(d));
     EXPECT_STREQ(kernels::BaselineKernels(d).isa, "baseline");
     if (avx2) {
       EXPECT_STREQ(avx2->isa, "avx2+fma");

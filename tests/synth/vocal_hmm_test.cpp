@@ -98,10 +98,18 @@ TEST(VocalHmm, SoftRemapRecoversTheFacialPathFromAudio) { ExpectRecoversFacialPa
 TEST(VocalHmm, ConstantFeatureIsFlooredRelativeToItsScale) {
   const hmm::GaussianHmm facial = FacialHmm();
   const Data train = MakeData(facial, 1, 300, 9);
-  const VocalRemapResult r = RemapVocalHmm(facial, train.face, train.audio, {});
+  // A constant column keeps scale 1 (its standard deviation is 0), so its variance in every
+  // state is exactly the floor, and it is uncorrelated with the other features.
+  VocalRemapOptions options;
+  options.variance_floor = 2e-3;
+  const VocalRemapResult r = RemapVocalHmm(facial, train.face, train.audio, options);
   for (const hmm::Gaussian& g : r.vocal.outputs) {
     EXPECT_DOUBLE_EQ(g.mean(3), 7.5);
-    EXPECT_GT(g.covariance(3, 3), 0.0);
+    EXPECT_NEAR(g.covariance(3, 3), 2e-3, 1e-12);
+    for (Eigen::Index k = 0; k < g.covariance.rows(); ++k)
+      if (k != 3) {
+        EXPECT_NEAR(g.covariance(3, k), 0.0, 1e-12) << k;
+      }
   }
 }
 

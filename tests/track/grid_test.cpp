@@ -70,6 +70,9 @@ std::vector<double> RmsPerFrame(const std::string& clip, int frames, double fps)
 struct ClipFigures {
   double eye_jitter_median = 0;  // registered eye corners, px per frame
   double lip_r_speech = 0, lip_r_rms = 0;
+  // The inner-lip opening's spread over the clip (95th minus 5th percentile), in inter-ocular
+  // distances: a correlation is blind to a tracker that reads a tenth of the real opening.
+  double lip_range_iod = 0;
   double min_conf = 1, low_conf_fraction = 0;
   // Largest registered displacement of any point between the first tracked frame and the last,
   // over the inter-ocular distance. GRID sentences start and end in silence with the mouth at
@@ -113,6 +116,14 @@ ClipFigures Evaluate(const std::string& clip, const Tracks& tr) {
   for (int t = 0; t < tr.frames(); ++t) open.push_back(tr.ry(t, lo) - tr.ry(t, up));
   f.lip_r_speech = Correlation(open, SpeechIndicator(clip, tr.frames()));
   f.lip_r_rms = Correlation(open, RmsPerFrame(clip, tr.frames(), tr.fps));
+  {
+    std::vector<double> sorted = open;
+    std::sort(sorted.begin(), sorted.end());
+    const int el = Find(tr, "eye_l_outer"), er = Find(tr, "eye_r_outer");
+    const double iod = std::hypot(tr.rx(0, er) - tr.rx(0, el), tr.ry(0, er) - tr.ry(0, el));
+    const auto at = [&](double p) { return sorted[static_cast<std::size_t>(p * (sorted.size() - 1))]; };
+    f.lip_range_iod = iod > 0 ? (at(0.95) - at(0.05)) / iod : 0;
+  }
   // Frames before the start (no face yet: every confidence 0) are not counted.
   int started = 0, low = 0, first = -1;
   f.min_conf = 1;
@@ -142,6 +153,7 @@ ClipFigures Evaluate(const std::string& clip, const Tracks& tr) {
 
 struct GridSummary {
   double jitter = 0, r_speech = 0, r_rms = 0, r_min = 1, return_mean = 0, return_max = 0, low_conf = 0;
+  double lip_range_iod = 0;  // mean over the clips
   int negative = 0, clips = 0;
 };
 
@@ -151,7 +163,7 @@ GridSummary TrackGrid(const std::vector<std::string>& clips, const TrackVideoOpt
                       bool whole_face_returns) {
   const std::unique_ptr<Tracker> tracker = MakeTracker(options);
   GridSummary g;
-  std::vector<double> jit, rs, rr, ret;
+  std::vector<double> jit, rs, rr, ret, lip_ranges;
   for (const std::string& c : clips) {
     const ClipFigures f = Evaluate(c, tracker->Track(c));
     std::printf("%s %s: eye jitter median %.3f px, lip r (speech) %.2f, r (rms) %.2f, min conf %.2f, "
@@ -162,6 +174,7 @@ GridSummary TrackGrid(const std::vector<std::string>& clips, const TrackVideoOpt
     EXPECT_LE(f.first_tracked, 12) << c << ": initialised late";
     jit.push_back(f.eye_jitter_median);
     rs.push_back(f.lip_r_speech);
+    lip_ranges.push_back(f.lip_range_iod);
     rr.push_back(f.lip_r_rms);
     ret.push_back(f.return_error_iod);
     g.low_conf = std::max(g.low_conf, f.low_conf_fraction);
@@ -182,6 +195,9 @@ GridSummary TrackGrid(const std::vector<std::string>& clips, const TrackVideoOpt
   g.clips = static_cast<int>(clips.size());
   g.jitter = median(jit);
   g.r_speech = mean(rs);
+  g.lip_range_iod = mean(lip_ranges);
+  std::printf("%s: lip opening range (p95 - p5) mean %.3f IOD over %zu clips\n", options.tracker.c_str(),
+              g.lip_range_iod, lip_ranges.size());
   g.r_rms = mean(rr);
   g.return_mean = mean(ret);
   g.return_max = *std::max_element(ret.begin(), ret.end());
@@ -233,6 +249,9 @@ TEST(TrackGridShared, MeshTracksStablyAndLipsFollowSpeech) {
   EXPECT_LT(g.jitter, 0.5);
   EXPECT_GT(g.r_speech, 0.3);
   EXPECT_GT(g.r_rms, 0.3);
+  // Measured (session 6): 0.038 IOD on these 2 clips (its 26-point lip pair); a tenfold
+  // under-read, as the grey mesh once had, would give ~0.004.
+  EXPECT_GT(g.lip_range_iod, 0.02) << "the mesh reads too little of the lips' opening";
 }
 
 // The default dlib backend on all 100 clips: every clip initialised, no point lost, registered
@@ -246,6 +265,8 @@ TEST(TrackGridShared, DlibTracksEveryClipAndLipsFollowSpeech) {
   EXPECT_LE(g.jitter, 0.05);
   EXPECT_EQ(g.negative, 0);
   EXPECT_GE(g.r_speech, 0.70);
+  // Measured (session 6): 0.098 IOD mean over the 100 clips (about 6 px of inner-lip gap).
+  EXPECT_GT(g.lip_range_iod, 0.05) << "dlib reads too little of the lips' opening";
 }
 
 // Known motion with a real face: frame 0 of a GRID clip, warped by translation, ±5° rotation,
