@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.h"
+#include "output_check.h"
 #include "voxface/voxface.hpp"
 
 namespace vox::cli {
@@ -19,6 +20,7 @@ struct AnimateArgs {
 void RunAnimate(const AnimateArgs& args) {
   // The output format first, so a typo in it costs nothing.
   const std::shared_ptr<const voxface::Exporter> exporter = voxface::FindExporter(args.output);
+  CheckOutputPath(args.output, {args.input});
   const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
   const voxface::Animator animator(model, args.options);
   const voxface::Motion motion = animator.AnimateFile(args.input);

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "command.h"
+#include "output_check.h"
 #include "voxface/train.hpp"
 
 namespace vox::cli {
@@ -29,6 +30,7 @@ void RunEval(EvalArgs& a) {
     throw voxface::Error(fmt::format(
         "--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
         a.tracks.size(), a.videos.size()));
+  CheckOutputPath(a.report, a.videos);
   const voxface::Model model = voxface::Model::Load(a.model);
   a.options.baselines = !a.no_baselines;
   std::vector<voxface::ClipInput> clips;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "command.h"
+#include "output_check.h"
 #include "voxface/features.hpp"
 
 namespace vox::cli {
@@ -24,6 +25,7 @@ void RunFeatures(FeaturesArgs& args) {
     throw voxface::Error(fmt::format("--rate: '{}' must be 'video' or 'analysis'", args.rate));
   args.options.analysis_rate = args.rate == "analysis";
   if (!args.options.analysis_rate) args.options.fps = voxface::ParseFrameRate(args.fps);
+  CheckOutputPath(args.output, {args.input});
   voxface::WriteFeatures(args.input, args.output, args.options);
 }
 

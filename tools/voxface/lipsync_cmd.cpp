@@ -10,6 +10,7 @@
 #include <string>
 
 #include "command.h"
+#include "output_check.h"
 #include "voxface/lipsync.hpp"
 #include "voxface/voxface.hpp"
 
@@ -56,6 +57,7 @@ void RunLipsync(const LipsyncArgs& a) {
   }
   try {
     voxface::CheckLipsyncOptions(a.options);
+    CheckOutputPath(a.output, {a.input});
     if (a.quiet || a.machine_readable) voxface::SetLogLevel(voxface::LogLevel::kQuiet);
     if (!a.dialog.empty())
       voxface::Log(voxface::LogLevel::kInfo, "lipsync: --dialogFile " + a.dialog +

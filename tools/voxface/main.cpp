@@ -55,8 +55,17 @@ int main(int argc, char** argv) {
     args.erase(args.begin());
     std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
     app.parse(args);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // A command-line mistake: one line, and the usage-error status of the shell convention (2),
+    // documented in docs/cli.md; 1 stays for failures of the work itself.
+    std::fprintf(stderr, "voxface: usage error: %s (see voxface --help)\n", e.what());
+    return 2;
   }
   voxface::SetLogLevel(quiet ? voxface::LogLevel::kQuiet
                              : verbose ? voxface::LogLevel::kDebug : voxface::LogLevel::kInfo);

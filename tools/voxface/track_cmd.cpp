@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "option_flags.h"
+#include "output_check.h"
 #include "voxface/train.hpp"
 
 namespace vox::cli {
@@ -36,7 +37,11 @@ RunFunction Setup(CLI::App* app) {
   return [args] {
     // The outputs' formats before the work, so a typo costs nothing.
     voxface::Tracks::CheckOutputPath(args->output);
-    if (!args->overlay.empty()) voxface::CheckOverlayPath(args->overlay);
+    CheckOutputPath(args->output, {args->video});
+    if (!args->overlay.empty()) {
+      voxface::CheckOverlayPath(args->overlay);
+      CheckOutputPath(args->overlay, {args->video, args->output});
+    }
     RunTrack(*args);
   };
 }

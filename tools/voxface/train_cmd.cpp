@@ -12,6 +12,7 @@
 
 #include "command.h"
 #include "option_flags.h"
+#include "output_check.h"
 #include "voxface/train.hpp"
 
 namespace vox::cli {
@@ -31,6 +32,7 @@ void RunTrain(const TrainArgs& a) {
   voxface::TrainOptions options;
   ApplyOptions(*a.given, &options);
   options.Validate();
+  CheckOutputPath(a.output, a.videos);
   if (!a.tracks.empty() && a.tracks.size() != a.videos.size())
     throw voxface::Error(fmt::format(
         "--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
