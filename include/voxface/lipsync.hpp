@@ -32,6 +32,9 @@ VOXFACE_API std::vector<Motion::MouthCue> LipsyncCues(const Motion& motion, cons
 // carry its absolute path, as Rhubarb's do).
 VOXFACE_API void WriteLipsync(const Motion& motion, const std::string& sound_file, const LipsyncOptions& options,
                               std::ostream& out);
+// The same into a file, written whole or not at all (a failure leaves no file at `path`).
+VOXFACE_API void WriteLipsyncFile(const Motion& motion, const std::string& sound_file,
+                                  const LipsyncOptions& options, const std::string& path);
 
 // Rhubarb's `--machineReadable` stream: one JSON object per line (start, progress, success,
 // failure, log), flushed at once.

@@ -3,8 +3,6 @@
 // A file browsers play (WAV, MP3, Ogg, Opus, FLAC, AAC/M4A, WebM) goes in as it is, so the page
 // carries the input's rate and channels unchanged; anything else (a video's sound, raw PCM) is
 // decoded at its own rate and channels and carried as 16-bit WAV.
-#include <fstream>
-#include <iterator>
 #include <map>
 
 #include "api/api_impl.h"
@@ -23,12 +21,6 @@ const std::map<std::string, std::string>& PlayableTypes() {
       {".opus", "audio/ogg"},  {".flac", "audio/flac"}, {".m4a", "audio/mp4"}, {".aac", "audio/aac"},
       {".webm", "audio/webm"}};
   return t;
-}
-
-std::vector<std::uint8_t> ReadBytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) vox::Fail("{}: cannot read the audio for the page", path);
-  return {std::istreambuf_iterator<char>(f), {}};
 }
 
 class HtmlExporter final : public Exporter {
@@ -58,7 +50,8 @@ class HtmlExporter final : public Exporter {
         const auto type = PlayableTypes().find(vox::LowerExtension(context.audio_path));
         if (type != PlayableTypes().end()) {
           d.audio_mime = type->second;
-          d.audio_bytes = ReadBytes(context.audio_path);
+          const std::string bytes = vox::ReadFile(context.audio_path);
+          d.audio_bytes.assign(bytes.begin(), bytes.end());
         } else {
           d.audio_mime = "audio/wav";
           d.audio_bytes = vox::audio::NativeWavBytes(context.audio_path);

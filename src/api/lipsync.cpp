@@ -5,6 +5,7 @@
 
 #include "api/api_impl.h"
 #include "controls/rhubarb_format.h"
+#include "core/atomic_file.h"
 
 namespace voxface {
 namespace {
@@ -30,12 +31,8 @@ Parsed Parse(const LipsyncOptions& o) {
 
 std::vector<vox::controls::MouthCue> Cues(const Motion& motion, const Parsed& p) {
   const vox::runtime::Animation& a = motion.impl().animation;
-  if (a.frames() == 0) return {};
-  std::vector<vox::controls::MouthCue> cues =
-      vox::controls::MakeMouthCues(motion.impl().controls.shapes, a.frame_rate.value(), p.cues);
-  // They end with the audio, as Rhubarb's do (the last frame may reach past it).
-  if (a.sample_rate > 0) cues = vox::controls::ClipCues(std::move(cues), static_cast<double>(a.samples) / a.sample_rate);
-  return cues;
+  const double duration = a.sample_rate > 0 ? static_cast<double>(a.samples) / a.sample_rate : 0.0;
+  return vox::controls::TimedCues(motion.impl().controls.shapes, a.frame_rate.value(), p.cues, duration);
 }
 
 }  // namespace
@@ -58,6 +55,15 @@ void WriteLipsync(const Motion& motion, const std::string& sound_file, const Lip
   detail::Guard([&] {
     const Parsed p = Parse(options);
     vox::controls::WriteRhubarb(Cues(motion, p), vox::controls::RhubarbSoundFile(sound_file), p.exporter, out);
+  });
+}
+
+void WriteLipsyncFile(const Motion& motion, const std::string& sound_file, const LipsyncOptions& options,
+                      const std::string& path) {
+  detail::Guard([&] {
+    vox::AtomicFile file(path);
+    WriteLipsync(motion, sound_file, options, file.stream());
+    file.Commit();
   });
 }
 

@@ -8,6 +8,13 @@
 
 namespace vox::controls {
 
+std::vector<MouthCue> TimedCues(const std::vector<MouthShape>& shapes, double fps, const MouthCueOptions& options,
+                                double duration) {
+  if (shapes.empty()) return {};
+  std::vector<MouthCue> cues = MakeMouthCues(shapes, fps, options);
+  return duration > 0 ? ClipCues(std::move(cues), duration) : cues;
+}
+
 Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
                          const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options,
                          double duration) {
@@ -24,10 +31,7 @@ Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd
   c.opening = mouth.open;
   c.voiced = mouth.voiced;
   c.shapes = ChooseMouthShapes(mouth, options.shapes);
-  if (points.rows() > 0) {
-    c.cues = MakeMouthCues(c.shapes, fps, options.cues);
-    if (duration > 0) c.cues = ClipCues(std::move(c.cues), duration);
-  }
+  c.cues = TimedCues(c.shapes, fps, options.cues, duration);
   // TR-98-20 §2.4: the motion as mixtures of facial action units, the face's rest as neutral.
   // The basis needs the eye corners for its unit; a point set without them gets no action units.
   const face::ActionUnitOptions au;

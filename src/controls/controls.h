@@ -39,6 +39,11 @@ struct Controls {
   std::vector<MouthCue> cues;              // Rhubarb cues (MakeMouthCues)
 };
 
+// Per-frame shapes as Rhubarb's timed cues (MakeMouthCues), ending with the audio at `duration`
+// seconds (0: T / fps; the last frame may reach past the audio); none for no frames.
+std::vector<MouthCue> TimedCues(const std::vector<MouthShape>& shapes, double fps, const MouthCueOptions& options,
+                                double duration);
+
 // `points` T x 2P in the model's registered face (runtime::Animation::points); `energy_db` T
 // (empty: all voiced); `fps` the frames' rate; `duration` the audio's length in seconds, where
 // the cues end (0: T / fps).

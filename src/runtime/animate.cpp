@@ -72,7 +72,7 @@ Animation Animator::Run(audio::AudioSource& source) const {
   AnimateScratch scratch;
   Eigen::VectorXd energy;
   Animation a = WithContext(source.name(), [&] {
-    energy = EnergyColumn(table);
+    energy = EnergyColumn(table.values);  // the columns are the model's (checked above)
     Emissions(table.values, scratch);
     table.values.resize(0, 0);  // the features are spent: decode from log_b alone
     return Decode(scratch);
@@ -86,17 +86,16 @@ Animation Animator::Run(audio::AudioSource& source) const {
 Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& s) const {
   Emissions(features, s);
   Animation a = Decode(s);
-  const auto col = std::find(model_.feature_columns.begin(), model_.feature_columns.end(), "energy");
-  if (col != model_.feature_columns.end() && !features_.normalize)
-    a.energy = features.col(col - model_.feature_columns.begin());
+  a.energy = EnergyColumn(features);
   return a;
 }
 
-Eigen::VectorXd Animator::EnergyColumn(const audio::FeatureTable& table) const {
+Eigen::VectorXd Animator::EnergyColumn(const Eigen::MatrixXd& features) const {
   // Normalised features have lost the level that tells silence from speech.
-  const auto col = std::find(table.columns.begin(), table.columns.end(), "energy");
-  if (col == table.columns.end() || features_.normalize) return {};
-  return table.values.col(col - table.columns.begin());
+  const std::vector<std::string>& columns = model_.feature_columns;
+  const auto col = std::find(columns.begin(), columns.end(), "energy");
+  if (col == columns.end() || features_.normalize) return {};
+  return features.col(col - columns.begin());
 }
 
 void Animator::Emissions(const Eigen::MatrixXd& features, AnimateScratch& s) const {

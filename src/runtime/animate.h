@@ -92,8 +92,8 @@ class Animator {
   // and synthesis from them (Run frees the features in between).
   void Emissions(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
   Animation Decode(AnimateScratch& scratch) const;
-  // The energy column of the model's features (Animation::energy), empty without one.
-  Eigen::VectorXd EnergyColumn(const audio::FeatureTable& table) const;
+  // The energy column of features in the model's columns (Animation::energy), empty without one.
+  Eigen::VectorXd EnergyColumn(const Eigen::MatrixXd& features) const;
 
  private:
   model::VoxfaceModel model_;

@@ -3,10 +3,8 @@
 // Sync 1.14's command line and output (voxface/lipsync.hpp), so a plugin that shells out to
 // `rhubarb` can run voxface instead (or a link to voxface named `rhubarb`, main.cpp). The cues
 // come from the motion voxface synthesises for the audio, not from phoneme rules (docs/lipsync.md).
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "command.h"
@@ -26,27 +24,9 @@ struct LipsyncArgs {
 };
 
 void Write(const LipsyncArgs& a, const voxface::Motion& motion) {
-  if (a.output.empty()) {
-    voxface::WriteLipsync(motion, a.input, a.options, std::cout);
-    std::cout.flush();
-    return;
-  }
-  // A whole file or none: written beside the target, then renamed over it.
-  std::ostringstream text;
-  voxface::WriteLipsync(motion, a.input, a.options, text);
-  const std::string tmp = a.output + ".tmp-lipsync";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text.str();
-    if (!f.flush()) {
-      std::remove(tmp.c_str());
-      throw voxface::Error(a.output + ": cannot write the output file");
-    }
-  }
-  if (std::rename(tmp.c_str(), a.output.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw voxface::Error(a.output + ": cannot write the output file");
-  }
+  if (!a.output.empty()) return voxface::WriteLipsyncFile(motion, a.input, a.options, a.output);
+  voxface::WriteLipsync(motion, a.input, a.options, std::cout);
+  std::cout.flush();
 }
 
 void RunLipsync(const LipsyncArgs& a) {
