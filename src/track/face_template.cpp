@@ -83,7 +83,7 @@ FaceTemplate MakeDefault() {
     int a = t.Find(pr[0]);
     int b = t.Find(pr[1]);
     VOX_ASSERT(a >= 0 && b >= 0 && a != b);
-    t.edges.emplace_back(std::min(a, b), std::max(a, b));
+    t.edges.push_back({std::min(a, b), std::max(a, b)});  // braces: clang 14 lacks aggregate ()-init
   }
   return t;
 }

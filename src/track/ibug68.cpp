@@ -41,9 +41,11 @@ const std::vector<int>& StableIndices() {
 
 namespace {
 
+// push_back with braces, not emplace_back(a, b): clang 14 (the fuzz build) has no
+// parenthesised aggregate initialisation.
 void Chain(int first, int last, bool closed, std::vector<MeshEdge>* e) {
-  for (int i = first; i < last; ++i) e->emplace_back(i, i + 1);
-  if (closed) e->emplace_back(first, last);
+  for (int i = first; i < last; ++i) e->push_back({i, i + 1});
+  if (closed) e->push_back({first, last});
 }
 
 std::vector<MeshEdge> MakeEdges() {
