@@ -158,12 +158,12 @@ std::vector<cv::Point2d> DetectFacePoints(const cv::Mat& gray, const FaceTemplat
   return pts;
 }
 
-std::vector<cv::Point2d> PointsFromJson(const std::filesystem::path& path, const cv::Mat& gray,
-                                        const FaceTemplate& face, const InitOptions& o) {
-  return WithContext("reading " + path.string(), [&] {
+std::vector<std::optional<cv::Point2d>> ParseInitPoints(std::string_view text, const std::string& source,
+                                                        const FaceTemplate& face) {
+  return WithContext("reading " + source, [&] {
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(ReadFile(path));
+      j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
       Fail("not valid JSON ({})", e.what());
     }
@@ -178,21 +178,34 @@ std::vector<cv::Point2d> PointsFromJson(const std::filesystem::path& path, const
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) Fail("point '{}' is not finite", name);
       given[k] = p;
     }
-    std::vector<cv::Point2d> from, to;
-    const std::vector<cv::Point2d> unit = face.Place({0, 0, 1, 1});
-    for (int k = 0; k < face.size(); ++k)
-      if (given[k]) from.push_back(unit[k]), to.push_back(*given[k]);
-    std::vector<cv::Point2d> pts;
-    if (from.size() >= 2) {
-      const Similarity s = FitSimilarity(from, to, std::vector<double>(from.size(), 1.0), Similarity{});
-      for (const cv::Point2d& u : unit) pts.push_back(s.Apply(u));
-    } else {
-      pts = DetectFacePoints(gray, face, o);
-    }
-    for (int k = 0; k < face.size(); ++k)
-      if (given[k]) pts[k] = *given[k];
-    return pts;
+    return given;
   });
+}
+
+std::vector<cv::Point2d> PlaceInitPoints(const std::vector<std::optional<cv::Point2d>>& given,
+                                         const cv::Mat& gray, const FaceTemplate& face,
+                                         const InitOptions& o) {
+  VOX_ASSERT(static_cast<int>(given.size()) == face.size());
+  std::vector<cv::Point2d> from, to;
+  const std::vector<cv::Point2d> unit = face.Place({0, 0, 1, 1});
+  for (int k = 0; k < face.size(); ++k)
+    if (given[k]) from.push_back(unit[k]), to.push_back(*given[k]);
+  std::vector<cv::Point2d> pts;
+  if (from.size() >= 2) {
+    const Similarity s = FitSimilarity(from, to, std::vector<double>(from.size(), 1.0), Similarity{});
+    for (const cv::Point2d& u : unit) pts.push_back(s.Apply(u));
+  } else {
+    pts = DetectFacePoints(gray, face, o);
+  }
+  for (int k = 0; k < face.size(); ++k)
+    if (given[k]) pts[k] = *given[k];
+  return pts;
+}
+
+std::vector<cv::Point2d> PointsFromJson(const std::filesystem::path& path, const cv::Mat& gray,
+                                        const FaceTemplate& face, const InitOptions& o) {
+  const auto given = ParseInitPoints(ReadFile(path), path.string(), face);
+  return WithContext("reading " + path.string(), [&] { return PlaceInitPoints(given, gray, face, o); });
 }
 
 }  // namespace vox::track

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -40,6 +42,15 @@ std::vector<cv::Point2d> DetectFacePoints(const cv::Mat& gray, const FaceTemplat
 // from DetectFacePoints. Unknown names and malformed entries are errors naming the file.
 std::vector<cv::Point2d> PointsFromJson(const std::filesystem::path& json, const cv::Mat& gray,
                                         const FaceTemplate& face, const InitOptions& options);
+
+// PointsFromJson's two halves, for text already in memory (`source` names it in errors). Parse:
+// the given points by template index, nullopt where the file gives none. Place: the full set
+// from them, as PointsFromJson describes; `given` has one entry per template point.
+std::vector<std::optional<cv::Point2d>> ParseInitPoints(std::string_view text, const std::string& source,
+                                                        const FaceTemplate& face);
+std::vector<cv::Point2d> PlaceInitPoints(const std::vector<std::optional<cv::Point2d>>& given,
+                                         const cv::Mat& gray, const FaceTemplate& face,
+                                         const InitOptions& options);
 
 // Where a cascade file is, or a vox::Error saying opencv-data is missing.
 std::string FindCascade(const std::string& file, const InitOptions& options);
