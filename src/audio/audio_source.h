@@ -53,6 +53,13 @@ class AudioSource {
 // tries libsndfile first and FFmpeg second, and the error quotes both when neither reads it.
 std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioOptions& options);
 
+// The same from a file's bytes in memory (a download, an archive member, a fuzz input), shared
+// rather than copied and kept alive by the source. `name` is used in errors and stands for the
+// path in the dispatch: a container extension goes to FFmpeg, anything else is found from the
+// content, libsndfile first and FFmpeg second. Empty bytes are an error.
+std::unique_ptr<AudioSource> OpenAudioBytes(std::shared_ptr<const std::string> bytes,
+                                            const std::string& name, const OpenAudioOptions& options);
+
 // The file's own audio, for muxing rather than analysis: interleaved float frames at the file's
 // rate and channel count, without OpenAudio's downmix, resampling or clamping (a player should
 // hear the recording, not the analysis copy). Same dispatch, file checks and errors as

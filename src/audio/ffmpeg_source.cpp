@@ -14,6 +14,7 @@ extern "C" {
 
 #include "audio/ffmpeg_log.h"
 #include "core/error.h"
+#include "core/ffmpeg_memory_input.h"
 #include "core/log.h"
 
 namespace vox::audio {
@@ -33,7 +34,9 @@ struct SwrFreer { void operator()(SwrContext* s) const { swr_free(&s); } };
 
 class FfmpegDecoder final : public FrameDecoder {
  public:
-  explicit FfmpegDecoder(std::string path) : path_(std::move(path)) {}
+  // `bytes`: the file's contents in memory, or null to read `path` from disk.
+  FfmpegDecoder(std::string path, std::shared_ptr<const std::string> bytes)
+      : path_(std::move(path)), bytes_(std::move(bytes)) {}
   ~FfmpegDecoder() override {
     if (corrupt_packets_ > 0)
       LogInfo("{}: skipped {} undecodable audio packet(s)", path_, corrupt_packets_);
@@ -46,11 +49,18 @@ class FfmpegDecoder final : public FrameDecoder {
     if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
     RouteFfmpegLog();
     // The "file:" prefix pins the file protocol, so a name with a colon is never taken for a
-    // URL and FFmpeg never opens the network on our behalf.
+    // URL and FFmpeg never opens the network on our behalf. Bytes in memory need no protocol.
     AVFormatContext* raw = nullptr;
-    const std::string url = "file:" + path_;
-    if (int rc = avformat_open_input(&raw, url.c_str(), nullptr, nullptr); rc < 0)
-      Fail("{}: not a readable audio or video file ({})", path_, AvError(rc));
+    int opened = 0;
+    if (bytes_) {
+      memory_ = std::make_unique<FfmpegMemoryInput>(bytes_, path_);
+      raw = memory_->NewFormatContext(path_);
+      opened = avformat_open_input(&raw, nullptr, nullptr, nullptr);
+    } else {
+      const std::string url = "file:" + path_;
+      opened = avformat_open_input(&raw, url.c_str(), nullptr, nullptr);
+    }
+    if (opened < 0) Fail("{}: not a readable audio or video file ({})", path_, AvError(opened));
     format_.reset(raw);
     if (int rc = avformat_find_stream_info(format_.get(), nullptr); rc < 0)
       Fail("{}: cannot read stream info ({})", path_, AvError(rc));
@@ -179,6 +189,8 @@ class FfmpegDecoder final : public FrameDecoder {
   }
 
   std::string path_;
+  std::shared_ptr<const std::string> bytes_;
+  std::unique_ptr<FfmpegMemoryInput> memory_;  // before format_: it must outlive the demuxer
   std::unique_ptr<AVFormatContext, FormatCloser> format_;
   std::unique_ptr<AVCodecContext, CodecFreer> codec_;
   std::unique_ptr<AVPacket, PacketFreer> packet_;
@@ -197,7 +209,15 @@ class FfmpegDecoder final : public FrameDecoder {
 }  // namespace
 
 std::unique_ptr<FrameDecoder> OpenFfmpegDecoder(const std::string& path) {
-  auto decoder = std::make_unique<FfmpegDecoder>(path);
+  auto decoder = std::make_unique<FfmpegDecoder>(path, nullptr);
+  decoder->Open();
+  return decoder;
+}
+
+std::unique_ptr<FrameDecoder> OpenFfmpegDecoder(std::shared_ptr<const std::string> bytes,
+                                                const std::string& name) {
+  VOX_ASSERT(bytes != nullptr);
+  auto decoder = std::make_unique<FfmpegDecoder>(name, std::move(bytes));
   decoder->Open();
   return decoder;
 }

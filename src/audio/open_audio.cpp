@@ -49,20 +49,28 @@ void CheckReadableFile(const std::string& path) {
   std::fclose(f);
 }
 
-std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
-  if (IsContainer(path)) return OpenFfmpegDecoder(path);
+// libsndfile first, FFmpeg second; `sndfile` and `ffmpeg` open the same input, `path` names it.
+template <typename Sndfile, typename Ffmpeg>
+std::unique_ptr<FrameDecoder> FirstDecoder(const std::string& path, Sndfile&& sndfile, Ffmpeg&& ffmpeg) {
   std::string sndfile_why;
-  if (auto decoder = OpenSndfileDecoder(path, sndfile_why)) return decoder;
+  if (auto decoder = sndfile(sndfile_why)) return decoder;
   // libsndfile does not know the format: let FFmpeg try (AC-3, WavPack, odd WAV codecs, ...).
   // If it fails too, report both verdicts in one line.
   try {
-    return OpenFfmpegDecoder(path);
+    return ffmpeg();
   } catch (const Error& ffmpeg_error) {
     std::string ffmpeg_why = ffmpeg_error.what();
     if (ffmpeg_why.rfind(path + ": ", 0) == 0) ffmpeg_why.erase(0, path.size() + 2);
     Fail("{}: not a supported audio file (libsndfile: {}; FFmpeg: {})", path, sndfile_why,
          ffmpeg_why);
   }
+}
+
+std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
+  if (IsContainer(path)) return OpenFfmpegDecoder(path);
+  return FirstDecoder(
+      path, [&](std::string& why) { return OpenSndfileDecoder(path, why); },
+      [&] { return OpenFfmpegDecoder(path); });
 }
 
 // A decoder's frames averaged to one channel, at its rate.
@@ -108,6 +116,19 @@ std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioO
   if (path == "-") return OpenRawPcm(stdin, "<stdin>", options);
   CheckReadableFile(path);
   return MakeDecodedSource(OpenFileDecoder(path), path, options);
+}
+
+std::unique_ptr<AudioSource> OpenAudioBytes(std::shared_ptr<const std::string> bytes,
+                                            const std::string& name, const OpenAudioOptions& options) {
+  options.Validate();
+  VOX_ASSERT(bytes != nullptr);
+  if (bytes->empty()) Fail("{}: no bytes, not an audio file", name);
+  if (IsContainer(name)) return MakeDecodedSource(OpenFfmpegDecoder(bytes, name), name, options);
+  return MakeDecodedSource(
+      FirstDecoder(
+          name, [&](std::string& why) { return OpenSndfileDecoder(bytes, name, why); },
+          [&] { return OpenFfmpegDecoder(bytes, name); }),
+      name, options);
 }
 
 std::unique_ptr<FrameDecoder> OpenNativeAudio(const std::string& path, int max_channels) {

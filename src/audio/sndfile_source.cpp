@@ -2,18 +2,80 @@
 
 #include <sndfile.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
 #include "core/error.h"
 
 namespace vox::audio {
 namespace {
 
+// libsndfile's virtual I/O over bytes in memory (sf_open_virtual): a read-only file whose
+// position is ours. Owned by the decoder and outlives its SNDFILE handle.
+struct MemoryFile {
+  std::shared_ptr<const std::string> bytes;
+  sf_count_t pos = 0;
+
+  static sf_count_t Length(void* self) {
+    return static_cast<sf_count_t>(static_cast<MemoryFile*>(self)->bytes->size());
+  }
+  static sf_count_t Seek(sf_count_t offset, int whence, void* self) {
+    auto* f = static_cast<MemoryFile*>(self);
+    const sf_count_t base = whence == SEEK_SET ? 0 : whence == SEEK_CUR ? f->pos : Length(self);
+    // Out of range: libsndfile's own file I/O fails such a seek too (lseek on a regular file
+    // allows a position past the end, which reads then see as the end; so do we).
+    if (whence != SEEK_SET && whence != SEEK_CUR && whence != SEEK_END) return -1;
+    if (offset < -base) return -1;
+    f->pos = base + offset;
+    return f->pos;
+  }
+  static sf_count_t Read(void* out, sf_count_t count, void* self) {
+    auto* f = static_cast<MemoryFile*>(self);
+    const sf_count_t size = Length(self);
+    if (count <= 0 || f->pos >= size) return 0;
+    const sf_count_t n = std::min(count, size - f->pos);
+    std::memcpy(out, f->bytes->data() + f->pos, static_cast<std::size_t>(n));
+    f->pos += n;
+    return n;
+  }
+  static sf_count_t Write(const void*, sf_count_t, void*) { return 0; }
+  static sf_count_t Tell(void* self) { return static_cast<MemoryFile*>(self)->pos; }
+};
+
 class SndfileDecoder final : public FrameDecoder {
  public:
-  SndfileDecoder(SNDFILE* file, const SF_INFO& info, std::string path)
-      : file_(file), info_(info), path_(std::move(path)) {}
-  ~SndfileDecoder() override { sf_close(file_); }
+  SndfileDecoder(std::string path, std::unique_ptr<MemoryFile> memory)
+      : path_(std::move(path)), memory_(std::move(memory)) {}
+  ~SndfileDecoder() override {
+    if (file_ != nullptr) sf_close(file_);
+  }
   SndfileDecoder(const SndfileDecoder&) = delete;
   SndfileDecoder& operator=(const SndfileDecoder&) = delete;
+
+  // False (and `why` set) when libsndfile does not recognise the input.
+  bool Open(std::string& why) {
+    if (memory_) {
+      static SF_VIRTUAL_IO io = {&MemoryFile::Length, &MemoryFile::Seek, &MemoryFile::Read,
+                                 &MemoryFile::Write, &MemoryFile::Tell};
+      file_ = sf_open_virtual(&io, SFM_READ, &info_, memory_.get());
+    } else {
+      file_ = sf_open(path_.c_str(), SFM_READ, &info_);
+    }
+    if (file_ == nullptr) {
+      why = sf_strerror(nullptr);
+      // libsndfile ends its messages with a full stop; ours continue after it.
+      if (!why.empty() && why.back() == '.') why.pop_back();
+      return false;
+    }
+    // Integer formats are read normalised so full scale maps to 1.0 (-32768 -> -1.0 for
+    // 16-bit), which is libsndfile's default; set it explicitly because the [-1, 1] contract
+    // depends on it.
+    sf_command(file_, SFC_SET_NORM_FLOAT, nullptr, SF_TRUE);
+    if (info_.channels <= 0 || info_.samplerate <= 0)
+      Fail("{}: invalid header ({} Hz, {} channels)", path_, info_.samplerate, info_.channels);
+    return true;
+  }
 
   int rate() const override { return info_.samplerate; }
   int channels() const override { return info_.channels; }
@@ -33,30 +95,29 @@ class SndfileDecoder final : public FrameDecoder {
   }
 
  private:
-  SNDFILE* file_;
-  SF_INFO info_;
   std::string path_;
+  std::unique_ptr<MemoryFile> memory_;  // null for a file on disk
+  SNDFILE* file_ = nullptr;
+  SF_INFO info_{};
 };
+
+std::unique_ptr<FrameDecoder> Open(std::unique_ptr<SndfileDecoder> decoder, std::string& why) {
+  if (!decoder->Open(why)) return nullptr;
+  return decoder;
+}
 
 }  // namespace
 
 std::unique_ptr<FrameDecoder> OpenSndfileDecoder(const std::string& path, std::string& why) {
-  SF_INFO info{};
-  SNDFILE* file = sf_open(path.c_str(), SFM_READ, &info);
-  if (file == nullptr) {
-    why = sf_strerror(nullptr);
-    // libsndfile ends its messages with a full stop; ours continue after it.
-    if (!why.empty() && why.back() == '.') why.pop_back();
-    return nullptr;
-  }
-  // Integer formats are read normalised so full scale maps to 1.0 (-32768 -> -1.0 for 16-bit),
-  // which is libsndfile's default; set it explicitly because the [-1, 1] contract depends on it.
-  sf_command(file, SFC_SET_NORM_FLOAT, nullptr, SF_TRUE);
-  if (info.channels <= 0 || info.samplerate <= 0) {
-    sf_close(file);
-    Fail("{}: invalid header ({} Hz, {} channels)", path, info.samplerate, info.channels);
-  }
-  return std::make_unique<SndfileDecoder>(file, info, path);
+  return Open(std::make_unique<SndfileDecoder>(path, nullptr), why);
+}
+
+std::unique_ptr<FrameDecoder> OpenSndfileDecoder(std::shared_ptr<const std::string> bytes,
+                                                 const std::string& name, std::string& why) {
+  VOX_ASSERT(bytes != nullptr);
+  auto memory = std::make_unique<MemoryFile>();
+  memory->bytes = std::move(bytes);
+  return Open(std::make_unique<SndfileDecoder>(name, std::move(memory)), why);
 }
 
 }  // namespace vox::audio

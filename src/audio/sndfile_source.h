@@ -13,5 +13,9 @@ namespace vox::audio {
 // libsndfile does not recognise the file, so the caller can try FFmpeg; throws vox::Error for
 // a recognised file whose stream is unusable.
 std::unique_ptr<FrameDecoder> OpenSndfileDecoder(const std::string& path, std::string& why);
+// The same from a file's bytes in memory, through libsndfile's virtual I/O; the decoder keeps
+// `bytes` alive. `name` is used in errors.
+std::unique_ptr<FrameDecoder> OpenSndfileDecoder(std::shared_ptr<const std::string> bytes,
+                                                 const std::string& name, std::string& why);
 
 }  // namespace vox::audio
