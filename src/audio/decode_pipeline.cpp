@@ -59,6 +59,9 @@ class DecodedSource final : public AudioSource {
         if (!std::isfinite(frames_[i]))
           Fail("{}: non-finite sample at {:.3f} s", name_,
                static_cast<double>(frames_decoded_ + i) / decoder_->rate());
+        // Clamped before resampling too: soxr's filter overflows on finite floats near 3e38
+        // (a float file's garbage) into Inf - Inf = NaN, which no clamp afterwards removes.
+        frames_[i] = std::clamp(frames_[i], -1.0f, 1.0f);
       }
       frames_decoded_ += n;
       resampler_.Process(frames_.data(), n, ready_);

@@ -73,5 +73,15 @@ TEST(MemoryDecode, BadBytesAreOneLineNamingTheSource) {
   EXPECT_EQ(garbage.find('\n'), std::string::npos) << garbage;
 }
 
+// fuzz_audio_sndfile: a float WAV at 44.1 kHz holding finite values near 3e38 came out of the
+// 16 kHz resampler as NaN (its filter overflowed to Inf - Inf), past the clamp to [-1, 1].
+TEST(MemoryDecode, HugeFiniteFloatsResampleToFullScaleNotNaN) {
+  const std::string path = std::string(VOX_SOURCE_DIR) + "/tests/data/fuzz-regressions/sndfile-float-overflow-nan.wav";
+  for (const std::vector<float>& samples : {testing::DecodeFile(path), DecodeBytes(path, "crash.wav")}) {
+    ASSERT_FALSE(samples.empty());
+    for (float s : samples) ASSERT_TRUE(std::abs(s) <= 1.0f) << s;
+  }
+}
+
 }  // namespace
 }  // namespace vox::audio
