@@ -1,5 +1,6 @@
 #include "video/video_reader.h"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/ffmpeg_memory_input.h"
 #include "core/log.h"
 #include "video/ffmpeg_util.h"
 
@@ -15,6 +17,8 @@ namespace vox::video {
 
 void VideoReaderOptions::Validate() const {
   if (threads < 0) Fail("video reader: threads must be >= 0 (0 = one per core), got {}", threads);
+  if (max_pixels < 1 || max_pixels > INT_MAX)
+    Fail("video reader: max_pixels must be in 1..{}, got {}", INT_MAX, max_pixels);
 }
 
 namespace {
@@ -64,15 +68,25 @@ void PrepareBgr(cv::Mat* m, int rows, int cols) {
 
 class FfmpegVideoReader final : public VideoReader {
  public:
-  FfmpegVideoReader(std::string path, const VideoReaderOptions& options) : path_(std::move(path)) {
+  // `bytes`: the file's contents in memory, or null to read `path` from disk.
+  FfmpegVideoReader(std::string path, std::shared_ptr<const std::string> bytes,
+                    const VideoReaderOptions& options)
+      : path_(std::move(path)) {
     options.Validate();
     SetFfmpegLogLevel();
-    std::error_code ec;
-    if (!std::filesystem::exists(path_, ec)) Fail("{}: no such file", path_);
-    if (std::filesystem::is_directory(path_, ec)) Fail("{}: is a folder, not a video", path_);
     AVFormatContext* raw = nullptr;
-    if (int rc = avformat_open_input(&raw, path_.c_str(), nullptr, nullptr); rc < 0)
-      Fail("{}: not a readable video ({})", path_, AvErrorText(rc));
+    int opened = 0;
+    if (bytes) {
+      memory_ = std::make_unique<FfmpegMemoryInput>(std::move(bytes), path_);
+      raw = memory_->NewFormatContext(path_);
+      opened = avformat_open_input(&raw, nullptr, nullptr, nullptr);
+    } else {
+      std::error_code ec;
+      if (!std::filesystem::exists(path_, ec)) Fail("{}: no such file", path_);
+      if (std::filesystem::is_directory(path_, ec)) Fail("{}: is a folder, not a video", path_);
+      opened = avformat_open_input(&raw, path_.c_str(), nullptr, nullptr);
+    }
+    if (opened < 0) Fail("{}: not a readable video ({})", path_, AvErrorText(opened));
     format_.reset(raw);
     // FFmpeg's "tty" demuxer shows any .txt file as ANSI art; a text file is not a video.
     if (std::string_view(format_->iformat->name) == "tty")
@@ -87,6 +101,8 @@ class FfmpegVideoReader final : public VideoReader {
       // Skipping other streams at the demuxer saves parsing audio we never use.
       if (static_cast<int>(i) != stream_index_) format_->streams[i]->discard = AVDISCARD_ALL;
     }
+    CheckFrameSize(stream_->codecpar->width, stream_->codecpar->height, options.max_pixels);
+    max_pixels_ = options.max_pixels;
     OpenDecoder(options);
     FillInfo();
     packet_.reset(av_packet_alloc());
@@ -133,9 +149,19 @@ class FfmpegVideoReader final : public VideoReader {
     if (int rc = avcodec_parameters_to_context(codec_.get(), stream_->codecpar); rc < 0)
       Fail("{}: bad video codec parameters ({})", path_, AvErrorText(rc));
     codec_->thread_count = options.threads;
+    // The decoder refuses (as a damaged packet) any frame above the limit before allocating it.
+    codec_->max_pixels = options.max_pixels;
     codec_->pkt_timebase = stream_->time_base;
     if (int rc = avcodec_open2(codec_.get(), decoder, nullptr); rc < 0)
       Fail("{}: cannot open the {} decoder ({})", path_, decoder->name, AvErrorText(rc));
+  }
+
+  // The header's size (0 x 0 when the demuxer does not know it yet) or a decoded frame's.
+  void CheckFrameSize(int w, int h, std::int64_t max_pixels) const {
+    if (w < 0 || h < 0 || w > kMaxVideoSide || h > kMaxVideoSide ||
+        static_cast<std::int64_t>(w) * h > max_pixels)
+      Fail("{}: frame size {}x{} is above the limit ({} pixels, {} a side)", path_, w, h,
+           max_pixels, kMaxVideoSide);
   }
 
   void FillInfo() {
@@ -187,6 +213,15 @@ class FfmpegVideoReader final : public VideoReader {
 
   void Convert(VideoFrame* out) {
     const int w = frame_->width, h = frame_->height;
+    if (w <= 0 || h <= 0) Fail("{}: decoder returned an empty {}x{} frame", path_, w, h);
+    CheckFrameSize(w, h, max_pixels_);
+    if (decoded_ == 0) {
+      first_width_ = w;
+      first_height_ = h;
+    } else if (w != first_width_ || h != first_height_) {
+      Fail("{}: frame size changes mid-stream at frame {} ({}x{} -> {}x{}), unsupported", path_,
+           decoded_, first_width_, first_height_, w, h);
+    }
     bool full_range = frame_->color_range == AVCOL_RANGE_JPEG;
     AVPixelFormat src = WithoutJpegRange(static_cast<AVPixelFormat>(frame_->format), &full_range);
     sws_.reset(sws_getCachedContext(sws_.release(), w, h, src, w, h, AV_PIX_FMT_BGR24,
@@ -203,11 +238,16 @@ class FfmpegVideoReader final : public VideoReader {
     cv::cvtColor(out->bgr, out->gray, cv::COLOR_BGR2GRAY);
 
     double t = decoded_ == 0 ? 0.0 : last_time_s_ + frame_step_s_;
-    int64_t pts = frame_->best_effort_timestamp;
+    const int64_t pts = frame_->best_effort_timestamp;
     if (pts != AV_NOPTS_VALUE) {
+      // The first frame is the origin when it comes before the stream's declared start (a
+      // damaged start_time), so that no frame time is negative.
       if (start_pts_ == AV_NOPTS_VALUE)
-        start_pts_ = stream_->start_time != AV_NOPTS_VALUE ? stream_->start_time : pts;
-      t = static_cast<double>(pts - start_pts_) * av_q2d(stream_->time_base);
+        start_pts_ = stream_->start_time != AV_NOPTS_VALUE ? std::min(stream_->start_time, pts) : pts;
+      // In double: both are file data, and their int64 difference can overflow.
+      const double from_start = (static_cast<double>(pts) - static_cast<double>(start_pts_)) *
+                                av_q2d(stream_->time_base);
+      if (std::isfinite(from_start) && from_start >= 0) t = from_start;
     }
     // A repeated or missing timestamp would break every consumer that interpolates in time.
     if (decoded_ > 0 && !(t > last_time_s_)) t = last_time_s_ + frame_step_s_;
@@ -218,6 +258,7 @@ class FfmpegVideoReader final : public VideoReader {
 
   std::string path_;
   VideoInfo info_;
+  std::unique_ptr<FfmpegMemoryInput> memory_;  // before format_: it must outlive the demuxer
   InputFormatPtr format_;
   CodecContextPtr codec_;
   PacketPtr packet_;
@@ -230,6 +271,8 @@ class FfmpegVideoReader final : public VideoReader {
   double last_time_s_ = 0.0;
   int64_t decoded_ = 0;
   int64_t errors_ = 0;
+  std::int64_t max_pixels_ = 0;
+  int first_width_ = 0, first_height_ = 0;
   bool draining_ = false;
   bool finished_ = false;
 };
@@ -241,7 +284,14 @@ std::unique_ptr<VideoReader> OpenVideo(const std::string& path) {
 }
 
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path, const VideoReaderOptions& options) {
-  return std::make_unique<FfmpegVideoReader>(path, options);
+  return std::make_unique<FfmpegVideoReader>(path, nullptr, options);
+}
+
+std::unique_ptr<VideoReader> OpenVideoBytes(std::shared_ptr<const std::string> bytes,
+                                            const std::string& name,
+                                            const VideoReaderOptions& options) {
+  VOX_ASSERT(bytes != nullptr);
+  return std::make_unique<FfmpegVideoReader>(name, std::move(bytes), options);
 }
 
 }  // namespace vox::video

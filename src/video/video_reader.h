@@ -41,7 +41,9 @@ class VideoReader {
   //
   // Damaged input: packets the decoder rejects are skipped and counted (errors()); a file that
   // ends early (truncated) yields every frame before the damage and then returns false. Only when
-  // the stream ends with errors and no frame ever decoded does Next throw.
+  // the stream ends with errors and no frame ever decoded does Next throw. Every frame has the
+  // first frame's size: a stream whose frames change size (possible in VP8, H.264 and others)
+  // throws, as no consumer here (trackers, overlays) follows a face across a rescaled picture.
   virtual bool Next(VideoFrame* frame) = 0;
   // Number of packets that could not be read or decoded so far (0 for a clean file).
   virtual int64_t errors() const { return 0; }
@@ -51,11 +53,24 @@ struct VideoReaderOptions {
   // Decoder threads; 0 lets FFmpeg pick one per core. 1 by default: GRID-sized frames (360x288)
   // decode at thousands of frames/s on one core, and the tracker after us is the real cost.
   int threads = 1;
+  // Largest frame accepted, in pixels (width x height), checked on the stream's header before
+  // decoding and by FFmpeg's decoder on every frame (AVCodecContext::max_pixels), so a header
+  // claiming 60000 x 60000 fails at once instead of allocating gigabytes. 2^26 (8192 x 8192,
+  // about 200 MB as BGR) is twice 8K UHD; no side may exceed kMaxVideoSide either way.
+  std::int64_t max_pixels = std::int64_t{1} << 26;
   void Validate() const;
 };
+
+// The longest frame side accepted, in pixels: FFmpeg's own encoders stop at 16384 for most codecs.
+inline constexpr int kMaxVideoSide = 16384;
 
 // Throws vox::Error naming `path` when it is missing, unreadable, or has no video stream.
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path);
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path, const VideoReaderOptions& options);
+// The same from a file's bytes in memory, through a custom AVIOContext that refuses nested
+// opens (core/ffmpeg_memory_input.h); the reader keeps `bytes` alive, `name` is used in errors.
+std::unique_ptr<VideoReader> OpenVideoBytes(std::shared_ptr<const std::string> bytes,
+                                            const std::string& name,
+                                            const VideoReaderOptions& options = {});
 
 }  // namespace vox::video
