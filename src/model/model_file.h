@@ -23,6 +23,9 @@ inline constexpr std::size_t kTrailerBytes = 4;
 inline constexpr std::size_t kMinSectionBytes = 14;
 // Section names are short identifiers ("face.pca.basis"); a longer one is a corrupt header.
 inline constexpr std::size_t kMaxNameBytes = 1024;
+// The largest row or column count of an f64 matrix section: INT32_MAX, since states, points and
+// dimensions are ints everywhere they are used (the payload's size bounds rows x cols anyway).
+inline constexpr std::uint64_t kMaxMatrixSide = 2147483647;
 
 // The type tag stored with each section (one byte on disk; the values are part of the format).
 enum class SectionType : std::uint8_t {

@@ -1,7 +1,6 @@
 #include "model/model_reader.h"
 
 #include <cmath>
-#include <limits>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -24,8 +23,10 @@ void CheckPayload(std::string_view payload, SectionType type, const std::string&
       if (!fits)
         Fail("{}: matrix shape {} x {} does not match its {} payload bytes", where, rows, cols,
              payload.size());
-      if (rows > static_cast<std::uint64_t>(std::numeric_limits<Eigen::Index>::max()))
-        Fail("{}: matrix shape {} x {} too large", where, rows, cols);
+      // A side may be large only when the other is 0 (an empty matrix takes no payload), so
+      // both are bounded: every user indexes states, points and dimensions with an int.
+      if (rows > kMaxMatrixSide || cols > kMaxMatrixSide)
+        Fail("{}: matrix shape {} x {} too large (at most {} a side)", where, rows, cols, kMaxMatrixSide);
       for (std::size_t k = 16; k < payload.size(); k += 8)
         if (!std::isfinite(ReadDouble(payload, k)))
           Fail("{}: matrix holds NaN or Inf at cell {}", where, (k - 16) / 8);

@@ -193,5 +193,20 @@ TEST(ModelFile, LoadNamesTheMissingFile) {
   }
 }
 
+// fuzz_model: an empty matrix (0 rows) whose column count is above INT64_MAX passed the shape
+// check (0 cells, 16 payload bytes) and became a negative Eigen size in GetMatrix.
+TEST(ModelFile, EmptyMatrixWithAnAbsurdSideIsRejected) {
+  ModelWriter w;
+  w.Put("m", Eigen::MatrixXd(0, 3));
+  std::string image = w.Serialize();
+  // The payload of section "m" starts at 38: rows (u64) then cols (u64).
+  image.replace(46, 8, std::string("~\xFF\xFF\xFF\xFF\xFF\xFF\xD7", 8));
+  ExpectRejected(Reseal(image), "matrix shape 0 x 15564440312192434046 too large (at most 2147483647 a side)");
+  image.replace(38, 16, std::string("\xFF\xFF\xFF\x7F\0\0\0\0\0\0\0\0\0\0\0\0", 16));  // INT32_MAX x 0
+  EXPECT_EQ(ModelReader::Parse(Reseal(image), "m.vxf").GetMatrix("m").rows(), 2147483647);
+  image.replace(38, 8, std::string("\0\0\0\x80\0\0\0\0", 8));  // 2^31 x 0
+  ExpectRejected(Reseal(image), "too large");
+}
+
 }  // namespace
 }  // namespace vox::model
