@@ -244,7 +244,12 @@ ShapeSet TargetShapeSet(std::string_view extended_shapes) {
   for (const char c : extended_shapes) {
     const char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const auto at = std::string_view("ABCDEFGHX").find(upper);
-    if (at == std::string_view::npos) Fail("{} is not a valid Shape value.", c);
+    // Rhubarb's message quotes the letter; a control character (a NUL, a newline) is shown as
+    // \xNN so that the error stays one printable line.
+    if (at == std::string_view::npos) {
+      if (std::isprint(static_cast<unsigned char>(c))) Fail("{} is not a valid Shape value.", c);
+      Fail("\\x{:02x} is not a valid Shape value.", static_cast<unsigned char>(c));
+    }
     set.Insert(static_cast<MouthShape>(at));
   }
   return set;

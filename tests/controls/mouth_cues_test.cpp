@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 
@@ -76,6 +77,17 @@ TEST(MouthCues, ShapeSets) {
     ADD_FAILURE() << "no throw";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "Q is not a valid Shape value.");
+  }
+  // fuzz_cli_values: a control character went into the message as is (a NUL emptied it, a
+  // newline would split it); it is shown escaped.
+  for (const auto& [text, message] : {std::pair<std::string, std::string>{std::string("G\0", 2), "\\x00 is not a valid Shape value."},
+                                      {"\n", "\\x0a is not a valid Shape value."}}) {
+    try {
+      TargetShapeSet(text);
+      ADD_FAILURE() << "no throw";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
   }
   // animationRules.cpp getBasicShape: G->A, H->C, X->A.
   EXPECT_EQ(BasicShape(MouthShape::G), MouthShape::A);
