@@ -24,6 +24,7 @@ option(VOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(VOX_SANITIZE_ADDRESS "Build with AddressSanitizer" OFF)
 option(VOX_SANITIZE_UNDEFINED "Build with UndefinedBehaviorSanitizer" OFF)
 option(VOX_BUILD_PYTHON "Build the Python bindings in python/ (pybind11; docs/python.md)" ON)
+option(VOX_FUZZ "Build the libFuzzer targets in fuzz/ (clang++-14; `make fuzz`, fuzz/README.md)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VOX_WARNINGS_AS_ERRORS)
@@ -36,6 +37,19 @@ endif()
 if(VOX_SANITIZE_UNDEFINED)
   add_compile_options(-fsanitize=undefined)
   add_link_options(-fsanitize=undefined)
+endif()
+if(VOX_FUZZ)
+  # libFuzzer exists only in clang. Every object is instrumented for coverage and built with
+  # ASan + UBSan, and any UBSan report aborts (no recovery), so the fuzzer counts it as a crash.
+  # Only the fuzz targets' link adds the fuzzer's main (fuzz/CMakeLists.txt).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VOX_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # libstdc++'s and Eigen's own bounds checks stay on (no NDEBUG: `make fuzz` builds
+  # RelWithDebInfo at -O2 without it), to catch an index past a size but inside an allocation.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Every dependency is a Debian package (scripts/install-deps); nothing is downloaded.
@@ -74,6 +88,9 @@ endif()
 if(VOX_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(VOX_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 # Last, so that its pytest suite is registered with CTest once testing is enabled.
 if(VOX_BUILD_PYTHON)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test demo bench clean default-model docs-options
+.PHONY: all deps configure build test demo bench clean default-model docs-options fuzz fuzz-run
 
 all: build
 
@@ -47,6 +47,20 @@ default-model: build
 # docs/options.md from the option tables (a test checks the committed page equals this).
 docs-options: build
 	$(BUILD)/bin/voxface options --markdown > docs/options.md.tmp && mv docs/options.md.tmp docs/options.md
+
+# libFuzzer targets for every parser (fuzz/README.md), with ASan + UBSan, in their own build
+# folder with clang: the normal build is untouched. `make fuzz-run SECONDS=N` runs each target
+# for N seconds on a scratch copy of its seed corpus and fails on any crash, leak or timeout.
+FUZZ_BUILD ?= build-fuzz
+SECONDS ?= 60
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -DVOX_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
+	  -DVOX_BUILD_TESTS=OFF -DVOX_BUILD_BENCHMARKS=OFF -DVOX_BUILD_PYTHON=OFF
+	cmake --build $(FUZZ_BUILD) --target fuzz_all -j $(JOBS)
+
+fuzz-run: fuzz
+	fuzz/run.sh $(FUZZ_BUILD) $(SECONDS)
 
 clean:
 	rm -rf $(BUILD)
