@@ -37,6 +37,8 @@ Calibration Calibration::FromJson(const nlohmann::json& j) {
     if (!j.contains("percentiles") || j["percentiles"] != nlohmann::json(CalibrationPercentiles()))
       Fail("percentiles are not {}", nlohmann::json(CalibrationPercentiles()).dump());
     Calibration c;
+    // value() would throw nlohmann's type_error for a non-string, not a line naming the field.
+    if (j.contains("source") && !j["source"].is_string()) Fail("'source' is not a string");
     c.source = j.value("source", "");
     const auto n = static_cast<Eigen::Index>(CalibrationPercentiles().size());
     c.percentiles.resize(kMeasureCount, n);
@@ -111,7 +113,12 @@ Calibration ModelCalibration(const model::VoxfaceModel& model) {
   if (p.is_object() && p.contains("vocal_remap") && p["vocal_remap"].contains("occupancy")) {
     const nlohmann::json& occ = p["vocal_remap"]["occupancy"];
     if (occ.is_array() && static_cast<int>(occ.size()) == facial.States())
-      for (int s = 0; s < facial.States(); ++s) weights(s) = std::max(0.0, occ[s].get<double>());
+      for (int s = 0; s < facial.States(); ++s) {
+        // The model file's own data: a string here once escaped as nlohmann's type_error.
+        if (!occ[s].is_number())
+          Fail("model provenance: vocal_remap occupancy of state {} is not a number", s);
+        weights(s) = std::max(0.0, occ[s].get<double>());
+      }
   }
   if (!(weights.sum() > 0)) weights.setOnes();
   const FaceMeasurer measurer(space.point_names(), space.mean_face());

@@ -90,6 +90,28 @@ TEST(Calibration, TheDefaultModelCarriesItsTrainingFrames) {
   EXPECT_GT(c.At(Measure::kJaw, 99), c.At(Measure::kJaw, 1));
 }
 
+// A model's provenance is its sender's JSON: fields of the wrong type are one vox::Error naming
+// the field, not nlohmann's type_error (fuzz_provenance; the occupancy by reading the same code).
+TEST(Calibration, ProvenanceFieldsOfTheWrongTypeAreErrors) {
+  nlohmann::json calibration = DefaultModel().provenance["controls_calibration"];
+  calibration["source"] = 1;
+  try {
+    Calibration::FromJson(calibration);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(DescribeException(e), "controls calibration: 'source' is not a string");
+  }
+  model::VoxfaceModel old = DefaultModel();
+  old.provenance.erase("controls_calibration");
+  old.provenance["vocal_remap"]["occupancy"] = std::vector<std::string>(old.facial.States(), "many");
+  try {
+    ModelCalibration(old);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "model provenance: vocal_remap occupancy of state 0 is not a number");
+  }
+}
+
 TEST(Arkit, EachShapeAnswersToItsOwnMotionOnTheSubjectsSide) {
   const model::VoxfaceModel& m = DefaultModel();
   const face::FaceSpace& s = m.face_space;
