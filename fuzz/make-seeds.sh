@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the seed corpora in fuzz/corpus/ (committed; run this only to refresh them): the
 # models, tracks, JSON, WAV/AIFF/FLAC/AU and raw PCM seeds come from the project's own code
-# (fuzz_make_seeds, built by `make fuzz`), the container and codec seeds from the ffmpeg CLI, as
-# the decode and video tests make theirs. Every seed is tiny (0.1 s of audio, two 32x24 frames):
+# (fuzz_make_seeds, built here in the `make fuzz` folder), the container and codec seeds from the
+# ffmpeg CLI, as the decode and video tests make theirs. Every seed is tiny (0.1 s of audio, two 32x24 frames):
 # a small input runs thousands of times a second and its mutations reach the same code.
 #
 # Usage: fuzz/make-seeds.sh [BUILD]   (default build-fuzz)
@@ -10,6 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build-fuzz}
 corpus="$root/fuzz/corpus"
+cmake --build "$build" --target fuzz_make_seeds -j "$(nproc)" >/dev/null
 "$build/fuzz/fuzz_make_seeds" "$corpus" "$root/models/default.vxf"
 
 ff() { ffmpeg -hide_banner -nostdin -loglevel error -y "$@"; }
