@@ -6,12 +6,20 @@ vox_stage(audio  DEPS vox::core PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::FF
 # structs, so every user of those headers must see the same backend.
 target_compile_definitions(vox_audio_objects PUBLIC EIGEN_FFTW_DEFAULT)
 vox_stage(video  DEPS vox::core PkgConfig::FFMPEG ${OpenCV_LIBS})
-vox_stage(track  DEPS vox::core vox::video ${OpenCV_LIBS} dlib::dlib)
+vox_stage(track  DEPS vox::core vox::video vox::face ${OpenCV_LIBS} dlib::dlib)
 vox_stage(hmm    DEPS vox::core Boost::headers)
 vox_stage(face   DEPS vox::core)
 vox_stage(synth  DEPS vox::core vox::hmm)
 vox_stage(model  DEPS vox::core vox::hmm vox::face vox::audio)
-vox_stage(render DEPS vox::core vox::audio vox::video ${OpenCV_LIBS} PkgConfig::FFMPEG)
+# The 3D head (TR-98-20 §2.4's "textured low-poly 3D head"): MediaPipe's canonical face mesh
+# fitted to the model's reference face and driven by its points, and its glTF file. Eigen only,
+# so the runtime library can write glTF without OpenCV.
+vox_stage(head   DEPS vox::core vox::face)
+set(VOX_CANONICAL_FACE_FILE ${PROJECT_SOURCE_DIR}/assets/mediapipe-canonical-face/canonical_face_model.obj)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/head/canonical_face.cpp PROPERTIES
+  COMPILE_DEFINITIONS VOX_CANONICAL_FACE_FILE="${VOX_CANONICAL_FACE_FILE}"
+  OBJECT_DEPENDS ${VOX_CANONICAL_FACE_FILE})
+vox_stage(render DEPS vox::core vox::audio vox::video vox::head ${OpenCV_LIBS} PkgConfig::FFMPEG)
 # Controls other tools read (ARKit blendshapes, visemes, action units, Rhubarb mouth cues) from
 # a face's points; below the runtime, whose motion files carry them.
 vox_stage(controls DEPS vox::core vox::hmm vox::face vox::model)
@@ -46,7 +54,8 @@ target_include_directories(voxface_runtime
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(voxface_runtime PRIVATE VOXFACE_BUILDING)
 target_link_libraries(voxface_runtime PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects
-  vox_face_objects vox_synth_objects vox_model_objects vox_controls_objects vox_runtime_objects vox_web_objects)
+  vox_face_objects vox_synth_objects vox_model_objects vox_controls_objects vox_runtime_objects vox_web_objects
+  vox_head_objects)
 # The default model is embedded (src/api/default_model.cpp): rebuilt when the file changes.
 set(VOX_DEFAULT_MODEL_FILE ${PROJECT_SOURCE_DIR}/models/default.vxf)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/api/default_model.cpp PROPERTIES
@@ -70,6 +79,6 @@ target_include_directories(voxface_train
 target_compile_definitions(voxface_train PRIVATE VOXFACE_BUILDING)
 target_link_libraries(voxface_train PUBLIC voxface_runtime
   PRIVATE vox_core_objects vox_audio_objects vox_hmm_objects vox_face_objects vox_synth_objects
-          vox_model_objects vox_controls_objects vox_runtime_objects vox_web_objects
+          vox_model_objects vox_controls_objects vox_runtime_objects vox_web_objects vox_head_objects
           vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_pipeline_objects)
 add_library(voxface::train ALIAS voxface_train)

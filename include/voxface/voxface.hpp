@@ -237,6 +237,11 @@ class VOXFACE_API Animator {
 struct ExportContext {
   const Model* model = nullptr;  // for formats that need it (the MP4 preview's reference face)
   std::string audio_path;        // the audio the motion came from (muxed into video formats)
+  // The MP4 preview's picture: "2d" warps the reference photo, "3d" renders the textured 3D
+  // head (docs/head3d.md), turning it by up to `yaw_degrees` (|yaw| <= 60; 0 = frontal) in a
+  // slow 8 s sway so the depth shows.
+  std::string view = "2d";
+  double yaw_degrees = 0;
 };
 
 class VOXFACE_API Exporter {

@@ -44,6 +44,8 @@ Motion WrapMotion(vox::runtime::Animation animation, const vox::model::VoxfaceMo
 
 // The browser player page (html_exporter.cpp), registered with the runtime's formats.
 std::shared_ptr<const Exporter> MakeHtmlExporter();
+// The 3D head as glTF (gltf_exporter.cpp): .glb when `binary`, else .gltf.
+std::shared_ptr<const Exporter> MakeGltfExporter(bool binary);
 
 }  // namespace detail
 }  // namespace voxface

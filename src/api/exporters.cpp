@@ -63,6 +63,8 @@ struct Registry {
     by_name["controls-json"] = std::make_shared<ControlsExporter>(false);
     by_name["controls-csv"] = std::make_shared<ControlsExporter>(true);
     by_name["html"] = detail::MakeHtmlExporter();
+    by_name["glb"] = detail::MakeGltfExporter(true);
+    by_name["gltf"] = detail::MakeGltfExporter(false);
   }
 };
 

@@ -1,5 +1,6 @@
 // The MP4 preview as an exporter (pipeline/animate_video.h): the model's reference face warped
-// per frame, the input's own audio (its rate and channels) muxed in. It needs OpenCV and video
+// per frame, or its 3D head (ExportContext::view), the input's own audio (its rate and
+// channels) muxed in. It needs OpenCV and video
 // encoding, so it lives in the training library, which registers it when loaded; the runtime
 // library alone offers json and csv.
 #include "api/api_impl.h"
@@ -21,7 +22,14 @@ class Mp4Exporter final : public Exporter {
       // The recording itself, at its own rate and channels (more than AAC's 8 mixed to mono): the
       // motion was made from a 16 kHz mono copy, which is for analysis, not for listening.
       auto native = vox::audio::OpenNativeAudio(context.audio_path, vox::render::kMaxAudioChannels);
-      vox::pipeline::WriteAnimationVideo(context.model->impl().model, motion.impl().animation, *native, path);
+      vox::pipeline::VideoView view;
+      if (context.view == "3d")
+        view.three_d = true;
+      else if (context.view != "2d")
+        vox::Fail("{}: unknown view '{}' (known: 2d, 3d)", path, context.view);
+      view.yaw_degrees = context.yaw_degrees;
+      view.Validate();
+      vox::pipeline::WriteAnimationVideo(context.model->impl().model, motion.impl().animation, *native, path, view);
     });
   }
 };

@@ -1,20 +1,14 @@
 #include "pipeline/animate_video.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <optional>
-#include <span>
 #include <vector>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/error.h"
-#include "render/face_warp.h"
-#include "render/mouth_interior.h"
+#include "pipeline/video_frames.h"
 #include "render/video_writer.h"
-#include "track/ibug68.h"
 
 namespace vox::pipeline {
 namespace {
@@ -35,44 +29,27 @@ class MonoFrames final : public audio::FrameDecoder {
 
 }  // namespace
 
-void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
-                         audio::AudioSource& audio, const std::filesystem::path& path) {
-  MonoFrames frames(audio);
-  WriteAnimationVideo(model, a, frames, path);
+void VideoView::Validate() const {
+  if (!(std::abs(yaw_degrees) <= 60)) Fail("the head turn {} degrees is not within [-60, 60]", yaw_degrees);
+  if (!(turn_period >= 1 && turn_period <= 600)) Fail("the head turn's period {} s is not in [1, 600]", turn_period);
+  if (!three_d && yaw_degrees != 0) Fail("a head turn (yaw) needs the 3D view");
 }
 
 void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
-                         audio::FrameDecoder& audio, const std::filesystem::path& path) {
-  if (model.reference_png.empty())
-    Fail("{}: the model has no reference face image to animate (write .json or .csv instead)",
-         path.string());
-  if (a.frames() == 0) Fail("{}: no frames to render", path.string());
-  cv::Mat reference = cv::imdecode(model.reference_png, cv::IMREAD_COLOR);
-  if (reference.empty()) Fail("{}: the model's reference image does not decode", path.string());
-  // yuv420p needs even sizes; the extra row/column repeats the edge and moves no point.
-  cv::copyMakeBorder(reference, reference, 0, reference.rows % 2, 0, reference.cols % 2,
-                     cv::BORDER_REPLICATE);
-  const auto p = static_cast<std::size_t>(model.face_space.points());
-  std::vector<cv::Point2f> points(p);
-  for (std::size_t i = 0; i < p; ++i)
-    points[i] = cv::Point2f(static_cast<float>(model.reference_points(static_cast<Eigen::Index>(i), 0)),
-                            static_cast<float>(model.reference_points(static_cast<Eigen::Index>(i), 1)));
-  const render::FaceWarper warper(reference, points);
-  // A 68-point model knows its inner lip contour: the opened mouth gets an inside.
-  const bool inner_lips = track::ibug68::IsIbug68(model.face_space.point_names());
-  std::vector<cv::Point2f> ring;
-  auto inner_ring = [&](const std::vector<cv::Point2f>& pts) {
-    ring.assign(pts.begin() + track::ibug68::kInnerLeft, pts.begin() + track::ibug68::kInnerLeft + 8);
-    return std::span<const cv::Point2f>(ring);
-  };
-  std::optional<render::MouthInterior> mouth;
-  if (inner_lips) mouth.emplace(reference, inner_ring(points));
+                         audio::AudioSource& audio, const std::filesystem::path& path, const VideoView& view) {
+  MonoFrames frames(audio);
+  WriteAnimationVideo(model, a, frames, path, view);
+}
 
+void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
+                         audio::FrameDecoder& audio, const std::filesystem::path& path, const VideoView& view) {
+  const std::unique_ptr<FrameRenderer> pictures = MakeFrameRenderer(model, a, view, path.string());
+  if (a.frames() == 0) Fail("{}: no frames to render", path.string());
   const int rate = audio.rate();
   const auto channels = static_cast<std::size_t>(audio.channels());
   render::VideoWriterOptions options;
-  options.width = reference.cols;
-  options.height = reference.rows;
+  options.width = pictures->width();
+  options.height = pictures->height();
   options.fps = a.frame_rate;
   options.audio_rate = rate;
   options.audio_channels = audio.channels();
@@ -91,14 +68,8 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animat
     }
     return true;
   };
-  cv::Mat frame, patch, mask;
   for (int t = 0; t < a.frames(); ++t) {
-    for (std::size_t i = 0; i < p; ++i)
-      points[i] = cv::Point2f(static_cast<float>(a.points(t, static_cast<Eigen::Index>(2 * i))),
-                              static_cast<float>(a.points(t, static_cast<Eigen::Index>(2 * i + 1))));
-    warper.Warp(points, frame, patch, mask);
-    if (mouth) mouth->Draw(inner_ring(points), frame, patch);
-    writer.WriteFrame(frame);
+    writer.WriteFrame(pictures->Render(t));
     // The audio of frame t's interval, so the muxer never buffers far ahead of the video.
     write_audio_until(static_cast<int64_t>(t + 1) * rate * a.frame_rate.den / a.frame_rate.num);
   }

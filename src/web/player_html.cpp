@@ -11,6 +11,8 @@
 // thousandths.
 #include "web/player_html.h"
 
+#include "core/base64.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>

@@ -48,9 +48,6 @@ struct PlayerData {
 // never held as text. Points are written as hundredths of a pixel, delta-coded along time.
 void WritePlayerHtml(const PlayerData& data, std::ostream& out);
 
-// RFC 4648 base64 (standard alphabet, '=' padding).
-std::string Base64Encode(std::span<const std::uint8_t> bytes);
-void WriteBase64(std::span<const std::uint8_t> bytes, std::ostream& out);
 
 // The embedded page template; the data goes where kPlayerDataMarker stands.
 std::string_view PlayerTemplate();

@@ -1,1 +1,1 @@
-vox_test_suite(render LIBS vox::render)
+vox_test_suite(render LIBS vox::render vox::head vox::model)

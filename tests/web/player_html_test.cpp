@@ -1,6 +1,7 @@
 // The page writer: base64 against RFC 4648's test vectors, the data block read back as JSON
 // (sizes, delta-coded points, clamping), script-safe escaping, and the errors for bad input.
 // The page itself is exercised in a real browser by player_browser_test.cpp.
+#include "core/base64.h"
 #include "web/player_html.h"
 
 #include <gtest/gtest.h>

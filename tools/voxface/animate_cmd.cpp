@@ -1,6 +1,8 @@
-// `voxface animate AUDIO [--model MODEL] [--soft] [--gain G] -o OUT.json|OUT.csv|OUT.mp4`:
-// synthesised facial motion for new audio (TR-98-20 §2.3) as point tracks, or as the model's
-// reference face warped per frame with the audio muxed in. Written on the public API alone
+// `voxface animate AUDIO [--model MODEL] [--soft] [--gain G] [--view 2d|3d [--yaw DEG]]
+// -o OUT.json|.csv|.controls.json|.controls.csv|.html|.glb|.gltf|.mp4`: synthesised facial
+// motion for new audio (TR-98-20 §2.3) as point tracks, controls, a player page, a 3D head with
+// morph targets, or a video of the model's reference face (warped, or its 3D head) with the
+// audio muxed in. Written on the public API alone
 // (include/voxface/voxface.hpp; docs/animate.md, docs/api.md).
 #include <memory>
 #include <string>
@@ -13,7 +15,8 @@ namespace vox::cli {
 namespace {
 
 struct AnimateArgs {
-  std::string input, output, model;
+  std::string input, output, model, view = "2d";
+  double yaw = 0;
   voxface::AnimateOptions options;
 };
 
@@ -24,15 +27,21 @@ void RunAnimate(const AnimateArgs& args) {
   const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
   const voxface::Animator animator(model, args.options);
   const voxface::Motion motion = animator.AnimateFile(args.input);
-  exporter->Write(motion, voxface::ExportContext{&model, args.input}, args.output);
+  exporter->Write(motion, voxface::ExportContext{&model, args.input, args.view, args.yaw}, args.output);
 }
 
 RunFunction Setup(CLI::App* app) {
   auto args = std::make_shared<AnimateArgs>();
   app->add_option("audio", args->input, "Speech audio (WAV, FLAC, MP3, a video's sound, ...)")
       ->required();
-  app->add_option("-o,--output", args->output, "OUT.json / OUT.csv (points; the JSON with controls), OUT.controls.json / OUT.controls.csv (ARKit, Live Link Face), OUT.html (player) or OUT.mp4")
+  app->add_option("-o,--output", args->output, "OUT.json / OUT.csv (points; the JSON with controls), OUT.controls.json / OUT.controls.csv (ARKit, Live Link Face), OUT.html (player), OUT.glb / OUT.gltf (3D head, morph targets) or OUT.mp4")
       ->required();
+  app->add_option("--view", args->view, "The MP4's picture: 2d (the warped photo) or 3d (the textured 3D head)")
+      ->check(CLI::IsMember({"2d", "3d"}))
+      ->capture_default_str();
+  app->add_option("--yaw", args->yaw, "With --view 3d: turn the head up to DEG degrees each way in a slow 8 s sway")
+      ->check(CLI::Range(-60.0, 60.0))
+      ->capture_default_str();
   app->add_option("--model", args->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
   app->add_flag("--soft", args->options.soft,
                 "Posterior-weighted trajectory (Voice Puppetry) instead of the Viterbi path");
@@ -42,6 +51,11 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--gain", args->options.gain,
                   "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
       ->capture_default_str();
+  // A turn without the 3D view is a command-line mistake, reported with the others.
+  app->parse_complete_callback([args] {
+    if (args->yaw != 0 && args->view != "3d")
+      throw CLI::ValidationError("--yaw", "turns the 3D head, so it needs --view 3d");
+  });
   return [args] { RunAnimate(*args); };
 }
 

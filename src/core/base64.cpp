@@ -1,12 +1,13 @@
-// RFC 4648 §4 base64, for the photo and the audio inside the page. Streamed in chunks so a long
+// RFC 4648 §4 base64, for the photo and the audio inside the player page and the buffer of a
+// .gltf file. Streamed in chunks so a long
 // recording is never held twice as text.
 #include <algorithm>
 #include <array>
 #include <sstream>
 
-#include "web/player_html.h"
+#include "core/base64.h"
 
-namespace vox::web {
+namespace vox {
 namespace {
 
 constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -42,4 +43,4 @@ std::string Base64Encode(std::span<const std::uint8_t> bytes) {
   return std::move(out).str();
 }
 
-}  // namespace vox::web
+}  // namespace vox

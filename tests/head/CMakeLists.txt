@@ -1,0 +1,1 @@
+vox_test_suite(head LIBS vox::head vox::model)
