@@ -4,8 +4,10 @@
 
 Reads the file itself (GLB chunks, or .gltf JSON with data: URIs), imports it with
 bpy.ops.import_scene.gltf, and checks that the mesh's shape keys after "Basis" are named
-mesh.extras.targetNames in order, and that at every keyframe of animation 0 each shape key's
-value, as Blender evaluates it, is the file's weight within 1e-4. Exit 0 when all match, 1 on the
+mesh.extras.targetNames in order; that Basis spans the file's POSITION box (y up turned to z up)
+and each shape key moves a vertex as far as its target does at most; and that at every keyframe
+of animation 0 (and half-way between two) each shape key's value, as Blender evaluates it, is the
+file's weight within 1e-4. Exit 0 when all match, 1 on the
 first kind of mismatch (one line 'FAIL: FILE: ...'), after printing what was compared.
 
 What Blender 3.4's importer (io_scene_gltf2 3.4.50) does, and so what this check does about it:
@@ -141,6 +143,34 @@ def shim_numpy_bool():
         print("note: numpy %s has no np.bool (Debian's Blender 3.4 importer needs it): aliased to bool" % numpy.__version__)
 
 
+def expected_geometry(gltf, buffers, mesh_index):
+    """The mesh's bounding box over every primitive's POSITION (from the data, not min/max) and,
+    per target, the largest displacement over all primitives: what Blender's shape keys must show
+    whatever order or merging of vertices its importer chooses."""
+    low, high, largest = [math.inf] * 3, [-math.inf] * 3, None
+    for prim in gltf["meshes"][mesh_index]["primitives"]:
+        for p in read_accessor(gltf, buffers, prim["attributes"]["POSITION"]):
+            low = [min(a, b) for a, b in zip(low, p)]
+            high = [max(a, b) for a, b in zip(high, p)]
+        sizes = [max((math.hypot(*d) for d in read_accessor(gltf, buffers, t["POSITION"])), default=0.0)
+                 for t in prim.get("targets", [])]
+        largest = sizes if largest is None else [max(a, b) for a, b in zip(largest, sizes)]
+    return low, high, largest or []
+
+
+def blender_geometry(key):
+    """Blender's Basis bounding box and each shape key's largest displacement from Basis."""
+    basis = [tuple(d.co) for d in key.key_blocks[0].data]
+    low = [min(p[c] for p in basis) for c in range(3)]
+    high = [max(p[c] for p in basis) for c in range(3)]
+    largest = [max((math.dist(d.co, b) for d, b in zip(kb.data, basis)), default=0.0) for kb in list(key.key_blocks)[1:]]
+    return low, high, largest
+
+
+def fmt(values):
+    return "(" + ", ".join("%.4g" % v for v in values) + ")"
+
+
 def distance(a, b):
     return sum(abs(x - y) for x, y in zip(a, b))
 
@@ -180,6 +210,22 @@ def main():
     print("object %s: %d vertices, %d materials, shape keys %s" % (obj.name, len(obj.data.vertices), len(obj.data.materials), got))
     if got[:1] != ["Basis"] or got[1:] != names:
         fail("shape keys %s, expected Basis then extras.targetNames %s" % (got, names))
+    # Geometry: glTF's +y up is Blender's +z, so a file point (x, y, z) is Blender's (x, -z, y).
+    want_low, want_high, want_sizes = expected_geometry(gltf, buffers, mesh_index)
+    low, high, sizes = blender_geometry(key)
+    mapped_low = [want_low[0], -want_high[2], want_low[1]]
+    mapped_high = [want_high[0], -want_low[2], want_high[1]]
+    scale = max(h - l for l, h in zip(want_low, want_high)) or 1.0
+    print("Basis box %s-%s, file's in Blender axes %s-%s; largest displacement per key %s, in the file %s"
+          % (fmt(low), fmt(high), fmt(mapped_low), fmt(mapped_high), fmt(sizes), fmt(want_sizes)))
+    if max(abs(a - b) for a, b in zip(low + high, mapped_low + mapped_high)) > 1e-4 * scale:
+        fail("Blender's Basis spans %s-%s, the file's POSITION %s-%s in Blender's axes"
+             % (fmt(low), fmt(high), fmt(mapped_low), fmt(mapped_high)))
+    for name, got_size, want_size in zip(names, sizes, want_sizes):
+        if abs(got_size - want_size) > 1e-4 * scale:
+            fail("shape key %s moves a vertex at most %.6g in Blender, target %s at most %.6g in the file"
+                 % (name, got_size, name, want_size))
+
     action = key.animation_data.action if key.animation_data else None
     if action is None:
         fail("no action is active on the shape keys after import")
@@ -222,7 +268,7 @@ def main():
                    " (the 3.4 importer widens it only for the first keyframe)" % (raw, kb.slider_min, kb.slider_max))
         fail("shape key %s at keyframe %s (t=%.3f s, frame %.3f) is %.6f in Blender, %.6f in the file%s"
              % (name, i, t, at, value, want, why))
-    print("PASS: %s: %d shape keys named as extras.targetNames, animated as in the file" % (path, len(names)))
+    print("PASS: %s: %d shape keys named as extras.targetNames, shaped and animated as in the file" % (path, len(names)))
 
 
 main()
