@@ -76,14 +76,10 @@ vox_gltf_rejects(NAME GltfThreeChromium.RejectsAnimationThatDoesNotMove FIXTURE 
   FILE ${fixtures}/static.glb PATTERN "the face does not move")
 
 # voxface's own export: a sentence animated into head.glb and head.gltf, then every check of each.
-# OFF until `voxface animate AUDIO -o X.glb|X.gltf` exists; the exporter's merge turns it on.
-option(VOX_GLTF_EXPORT_TESTS "Check voxface's glTF export with the validator, Blender and three.js" OFF)
-if(VOX_GLTF_EXPORT_TESTS)
-  set(export ${CMAKE_CURRENT_BINARY_DIR}/export)
-  add_test(NAME GltfExport.AnimateSentenceToGlbAndGltf
-    COMMAND sh ${VOX_GLTF_DIR}/export_head.sh $<TARGET_FILE:voxface> ${export}/head.glb ${export}/head.gltf)
-  set_tests_properties(GltfExport.AnimateSentenceToGlbAndGltf PROPERTIES
-    FIXTURES_SETUP GltfHeadExport LABELS gltf TIMEOUT 300)
-  vox_gltf_checks(NAME HeadGlb FIXTURE GltfHeadExport FILE ${export}/head.glb)
-  vox_gltf_checks(NAME HeadGltf FIXTURE GltfHeadExport FILE ${export}/head.gltf)
-endif()
+set(export ${CMAKE_CURRENT_BINARY_DIR}/export)
+add_test(NAME GltfExport.AnimateSentenceToGlbAndGltf
+  COMMAND sh ${VOX_GLTF_DIR}/export_head.sh $<TARGET_FILE:voxface> ${export}/head.glb ${export}/head.gltf)
+set_tests_properties(GltfExport.AnimateSentenceToGlbAndGltf PROPERTIES
+  FIXTURES_SETUP GltfHeadExport LABELS gltf TIMEOUT 300)
+vox_gltf_checks(NAME HeadGlb FIXTURE GltfHeadExport FILE ${export}/head.glb)
+vox_gltf_checks(NAME HeadGltf FIXTURE GltfHeadExport FILE ${export}/head.gltf)
