@@ -53,16 +53,21 @@ class GltfExporter final : public Exporter {
   std::vector<std::string> extensions() const override { return {binary_ ? ".glb" : ".gltf"}; }
   void Write(const Motion& motion, const ExportContext& context, const std::string& path) const override {
     detail::Guard([&] {
+      // Everything before the file opens fails naming it; AtomicFile names it itself.
+      vox::head::Head head;
+      vox::head::HeadClip clip;
+      vox::head::MorphTargets morph;
+      vox::head::GltfOptions options;
+      const vox::model::VoxfaceModel* model = nullptr;
       vox::WithContext(path, [&] {
         if (context.model == nullptr) vox::Fail("the 3D head needs the model (its reference face)");
         const vox::model::VoxfaceModel& m = context.model->impl().model;
+        model = &m;
         if (m.reference_png.empty()) vox::Fail("the model has no reference face image to make the head from");
         const auto [width, height] = PngSize(m.reference_png);
-        const vox::head::Head head =
-            vox::head::FitHead(m.face_space.point_names(), m.reference_points, width, height);
+        head = vox::head::FitHead(m.face_space.point_names(), m.reference_points, width, height);
         const vox::runtime::Animation& a = motion.impl().animation;
         const vox::controls::Controls& c = motion.impl().controls;
-        vox::head::HeadClip clip;
         clip.fps = a.frame_rate.value();
         clip.points = a.points;
         // The blendshapes the model drives; the undriven ones are always 0.
@@ -76,14 +81,15 @@ class GltfExporter final : public Exporter {
         clip.blendshapes.resize(a.frames(), static_cast<Eigen::Index>(driven.size()));
         for (std::size_t k = 0; k < driven.size(); ++k)
           clip.blendshapes.col(static_cast<Eigen::Index>(k)) = c.blendshapes.col(driven[k]);
-        vox::head::GltfOptions options;
         options.binary = binary_;
         options.generator = std::string("voxface ") + VOX_VERSION;
         options.copyright = kMeshCredit + TextureCredit(m.provenance);
-        vox::AtomicFile file(path);
-        vox::head::WriteHeadGltf(head, m.reference_png, clip, options, file.stream());
-        file.Commit();
+        // The targets now, so a motion they cannot carry fails before the file is opened.
+        morph = vox::head::ComputeMorphTargets(head, clip);
       });
+      vox::AtomicFile file(path);
+      vox::head::WriteHeadGltf(head, model->reference_png, morph, clip.fps, options, file.stream());
+      file.Commit();
     });
   }
 

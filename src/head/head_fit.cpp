@@ -63,6 +63,44 @@ void CheckPoints(const Eigen::MatrixX2d& p, int width, int height) {
     Fail("the reference points are degenerate (collinear or coincident): no 3D head fits them");
 }
 
+// Where each vertex takes its colour from: its own place in the frame, except below the temples
+// outside the tracked face outline (iBUG 0-16), where the frame shows background or hair: the
+// canonical cheeks reach past a narrower jaw between the contour's landmarks, and a turned head
+// shows them. Those take the colour just inside the outline at their height (kInset px in).
+Eigen::MatrixX2d InsideOutline(const Eigen::MatrixX3d& x, const std::vector<MatchedLandmark>& matched) {
+  constexpr double kInset = 2.0;
+  Eigen::MatrixX2d out = x.leftCols<2>();
+  std::array<Eigen::Vector2d, 17> contour;
+  int found = 0;
+  for (const MatchedLandmark& m : matched)
+    for (int i = 0; i < 17; ++i)
+      if (Ibug68Vertices()[i] == m.vertex) {
+        contour[static_cast<std::size_t>(i)] = x.row(m.vertex).head<2>().transpose();
+        ++found;
+      }
+  if (found != 17) return out;  // a point set without the outline: the frame as it is
+  // The outline's x at height y along one chain (0 -> 8 or 16 -> 8, top to the chin).
+  const auto chain_x = [&](int from, int step, double y) {
+    for (int i = from; i != 8; i += step) {
+      const Eigen::Vector2d a = contour[static_cast<std::size_t>(i)], b = contour[static_cast<std::size_t>(i + step)];
+      if (y >= std::min(a.y(), b.y()) && y <= std::max(a.y(), b.y()) && a.y() != b.y())
+        return a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+    }
+    return std::nan("");
+  };
+  const double top = std::max(contour[0].y(), contour[16].y()), chin = contour[8].y();
+  for (Eigen::Index v = 0; v < out.rows(); ++v) {
+    double& u = out(v, 0);
+    double& w = out(v, 1);
+    if (w <= top) continue;
+    w = std::min(w, chin - kInset);
+    const double left = chain_x(0, 1, w), right = chain_x(16, -1, w);
+    if (std::isnan(left) || std::isnan(right) || right - left <= 2 * kInset) continue;
+    u = std::clamp(u, left + kInset, right - kInset);
+  }
+  return out;
+}
+
 }  // namespace
 
 double ScreenArea(const Eigen::MatrixX3d& x, const std::array<int, 3>& t) {
@@ -166,8 +204,9 @@ Head FitHead(const std::vector<std::string>& names, const Eigen::MatrixXd& point
     head.cavity_triangles.push_back({ca, cb, n + r});
   }
   head.uv = Eigen::MatrixX2d::Zero(total, 2);
-  head.uv.col(0).head(n) = (posed.col(0) / width).cwiseMax(0.0).cwiseMin(1.0);
-  head.uv.col(1).head(n) = (posed.col(1) / height).cwiseMax(0.0).cwiseMin(1.0);
+  const Eigen::MatrixX2d texel = InsideOutline(posed, matched);
+  head.uv.col(0).head(n) = (texel.col(0) / width).cwiseMax(0.0).cwiseMin(1.0);
+  head.uv.col(1).head(n) = (texel.col(1) / height).cwiseMax(0.0).cwiseMin(1.0);
   return head;
 }
 

@@ -7,7 +7,9 @@
 // 2D misfit at the landmarks spread over the mesh by the smooth deformation of deformer.h, so
 // every landmark vertex lands on its point exactly; depth is the posed canonical depth.
 // Texture: each vertex's place in the reference frame is its texture coordinate, so a frontal
-// view of the unmoved head reproduces the frame. Motion: the same deformation of the points'
+// view of the unmoved head reproduces the frame — except where the mesh reaches past the
+// tracked face outline (below the temples), which takes the colour just inside it instead of
+// the background's. Motion: the same deformation of the points'
 // displacements from the reference (Pose).
 //
 // Image frame (every position here): x right and y down in the reference's pixels, z away from

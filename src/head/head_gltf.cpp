@@ -68,9 +68,13 @@ std::vector<float> Linear(const std::array<double, 3>& srgb, float alpha) {
 
 void WriteHeadGltf(const Head& head, const std::vector<std::uint8_t>& png, const HeadClip& clip,
                    const GltfOptions& options, std::ostream& out) {
+  WriteHeadGltf(head, png, ComputeMorphTargets(head, clip), clip.fps, options, out);
+}
+
+void WriteHeadGltf(const Head& head, const std::vector<std::uint8_t>& png, const MorphTargets& morph, double fps,
+                   const GltfOptions& options, std::ostream& out) {
   if (png.empty()) Fail("the model has no reference image to texture the head with");
-  if (!(clip.fps > 0 && std::isfinite(clip.fps))) Fail("frame rate {} is not positive", clip.fps);
-  const MorphTargets morph = ComputeMorphTargets(head, clip);
+  if (!(fps > 0 && std::isfinite(fps))) Fail("frame rate {} is not positive", fps);
   const int n = head.face_vertices, v = head.vertices();
   GlFrame frame{Eigen::RowVector3d(morph.base.col(0).head(n).mean(), morph.base.col(1).head(n).mean(),
                                    morph.base.col(2).head(n).mean()),
@@ -146,7 +150,7 @@ void WriteHeadGltf(const Head& head, const std::vector<std::uint8_t>& png, const
   if (!targets.empty()) {
     const Eigen::Index T = morph.weights.rows();
     std::vector<float> times(static_cast<std::size_t>(T));
-    for (Eigen::Index t = 0; t < T; ++t) times[static_cast<std::size_t>(t)] = static_cast<float>(t / clip.fps);
+    for (Eigen::Index t = 0; t < T; ++t) times[static_cast<std::size_t>(t)] = static_cast<float>(static_cast<double>(t) / fps);
     // Output: for each keyframe, one weight per target (glTF §3.11.2).
     const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w = morph.weights;
     const int input = g.AddFloats(times, 1, true, Target::kNone);

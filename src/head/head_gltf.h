@@ -51,8 +51,11 @@ struct MorphTargets {
 };
 MorphTargets ComputeMorphTargets(const Head& head, const HeadClip& clip);
 
-// `png`: the reference frame's PNG bytes (the texture). Throws vox::Error on a clip without
-// frames or with non-finite values.
+// `png`: the reference frame's PNG bytes (the texture); `morph` from ComputeMorphTargets (which
+// throws vox::Error on a clip without frames or with non-finite values), at `fps`.
+void WriteHeadGltf(const Head& head, const std::vector<std::uint8_t>& png, const MorphTargets& morph, double fps,
+                   const GltfOptions& options, std::ostream& out);
+// ComputeMorphTargets(head, clip), then the above.
 void WriteHeadGltf(const Head& head, const std::vector<std::uint8_t>& png, const HeadClip& clip,
                    const GltfOptions& options, std::ostream& out);
 

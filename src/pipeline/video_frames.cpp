@@ -84,6 +84,8 @@ class HeadFrames final : public FrameRenderer {
   // The inside of the mouth in the reference's own colour where it shows one (MouthInterior).
   static render::HeadViewOptions Options(const model::VoxfaceModel& m, const cv::Mat& reference) {
     render::HeadViewOptions o;
+    // The head alone, large: four fifths of the frame, room left for a turn.
+    o.fill = 0.8;
     if (track::ibug68::IsIbug68(m.face_space.point_names())) {
       const std::vector<cv::Point2f> points = ReferencePoints(m);
       const cv::Scalar c = render::MouthInterior(reference, InnerRing(points)).colour();

@@ -11,6 +11,7 @@ void HeadViewOptions::Validate() const {
   if (width < 0 || height < 0 || width > 8192 || height > 8192)
     Fail("3D view: size {}x{} not in 0..8192", width, height);
   if (!(pivot_behind >= 0 && pivot_behind <= 50)) Fail("3D view: pivot {} not in [0, 50]", pivot_behind);
+  if (!(fill >= 0 && fill <= 1)) Fail("3D view: fill {} not in [0, 1]", fill);
 }
 
 HeadView::HeadView(const head::Head& head, const cv::Mat& texture, const HeadViewOptions& options)
@@ -22,9 +23,18 @@ HeadView::HeadView(const head::Head& head, const cv::Mat& texture, const HeadVie
   if (texture.cols < head.width || texture.rows < head.height)
     Fail("3D view: the reference image ({}x{}) is smaller than the head's ({}x{})", texture.cols, texture.rows,
          head.width, head.height);
-  zoom_ = std::min(static_cast<double>(raster_.width()) / head.width, static_cast<double>(raster_.height()) / head.height);
-  offset_x_ = 0.5 * (raster_.width() - zoom_ * head.width);
-  offset_y_ = 0.5 * (raster_.height() - zoom_ * head.height);
+  const double w = raster_.width(), h = raster_.height();
+  if (options_.fill > 0) {
+    const auto face = head.rest.topRows(head.face_vertices);
+    const Eigen::RowVector3d lo = face.colwise().minCoeff(), hi = face.colwise().maxCoeff();
+    zoom_ = options_.fill * std::min(w / (hi(0) - lo(0)), h / (hi(1) - lo(1)));
+    offset_x_ = 0.5 * w - zoom_ * 0.5 * (lo(0) + hi(0));
+    offset_y_ = 0.5 * h - zoom_ * 0.5 * (lo(1) + hi(1));
+  } else {
+    zoom_ = std::min(w / head.width, h / head.height);
+    offset_x_ = 0.5 * (w - zoom_ * head.width);
+    offset_y_ = 0.5 * (h - zoom_ * head.height);
+  }
   // The pivot, from the unmoved head so that speech never shifts it: the face's centre across,
   // its furthest depth plus the neck's distance.
   const int n = head.face_vertices;

@@ -12,9 +12,13 @@
 namespace vox::render {
 
 struct HeadViewOptions {
-  // Output size; 0 takes the reference image's. The reference frame is scaled to fit it,
-  // centred (letterboxed where the aspect differs).
+  // Output size; 0 takes the reference image's.
   int width = 0, height = 0;
+  // 0: the reference frame's field of view, scaled to fit the output and centred (at the
+  // reference's size, a frontal head is exactly where the frame shows the face). Above 0: the
+  // face's box (the unmoved head's) fills this fraction of the output's height (or width),
+  // centred: a head alone needs no room for a body.
+  double fill = 0;
   // Around the head, which is only a face: a plain dark grey reads as a studio backdrop and
   // shows the silhouette when the head turns (BGR).
   cv::Vec3b background{46, 46, 46};
@@ -38,7 +42,7 @@ class HeadView {
 
   int width() const { return raster_.width(); }
   int height() const { return raster_.height(); }
-  // Where the reference frame's pixel (x, y) lands in the output at yaw 0.
+  // Where the reference frame's pixel (x, y) lands in the output at yaw 0 (no motion).
   cv::Point2d ToOutput(double x, double y) const { return {offset_x_ + zoom_ * x, offset_y_ + zoom_ * y}; }
 
  private:

@@ -3,6 +3,7 @@
 // that moves what it should and holds what it should.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -58,10 +59,37 @@ TEST(HeadFit, FacesTheCameraAndTexturesFromTheFrame) {
   int facing = 0;
   for (const auto& t : h.face_triangles) facing += ScreenArea(h.rest, t) > 0;
   EXPECT_GT(facing, 0.95 * static_cast<double>(h.face_triangles.size()));
+  // The outline (iBUG 0-16) closed across the temples: a vertex well inside takes its colour
+  // from its own place; every texel below the temples lies inside (never the background).
+  std::vector<Eigen::Vector2d> outline;
+  for (int i = 0; i <= 16; ++i) outline.push_back(DefaultModel().reference_points.row(i).transpose());
+  // Signed distance to the outline, positive inside.
+  const auto depth = [&](const Eigen::Vector2d& p) {
+    bool in = false;
+    double nearest = 1e300;
+    for (std::size_t a = 0, b = outline.size() - 1; a < outline.size(); b = a++) {
+      const Eigen::Vector2d pa = outline[a], pb = outline[b];
+      if ((pa.y() > p.y()) != (pb.y() > p.y()) &&
+          p.x() < pa.x() + (p.y() - pa.y()) / (pb.y() - pa.y()) * (pb.x() - pa.x()))
+        in = !in;
+      const double t = std::clamp((p - pa).dot(pb - pa) / (pb - pa).squaredNorm(), 0.0, 1.0);
+      nearest = std::min(nearest, (p - pa - t * (pb - pa)).norm());
+    }
+    return in ? nearest : -nearest;
+  };
+  const double temples = std::max(outline[0].y(), outline[16].y());
+  int kept = 0, moved = 0;
   for (int v = 0; v < h.face_vertices; ++v) {
-    EXPECT_NEAR(h.uv(v, 0) * h.width, h.rest(v, 0), 1e-9) << v;
-    EXPECT_NEAR(h.uv(v, 1) * h.height, h.rest(v, 1), 1e-9) << v;
+    const Eigen::Vector2d texel(h.uv(v, 0) * h.width, h.uv(v, 1) * h.height), at = h.rest.row(v).head<2>();
+    if (at.y() <= temples || depth(at) > 3.0) {
+      EXPECT_LT((texel - at).norm(), 1e-9) << v;
+      ++kept;
+    } else {
+      EXPECT_GT(depth(texel), -1.0) << v << " takes its colour outside the face";
+      ++moved;
+    }
   }
+  EXPECT_GT(kept, 5 * moved) << "most of the face is textured where it is";
   // The nose tip is nearer the camera than the ears.
   EXPECT_LT(h.rest(Ibug68Vertices()[30], 2), h.rest(Ibug68Vertices()[0], 2));
   // The cavity lies behind the lips.
