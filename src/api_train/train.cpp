@@ -15,6 +15,11 @@ TrainResult Train(const std::vector<ClipInput>& clips, const TrainOptions& optio
     if (clips.empty()) vox::Fail("train: no clips");
     std::vector<vox::pipeline::ClipInput> inputs;
     for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks});
+    // Before tracking anything (hours for a large corpus): enough frames for the states?
+    const long frames = vox::pipeline::CountClipFrames(inputs);
+    if (frames > 0 && frames < o.hmm.states)
+      vox::Fail("--states {} is more than the {} video frames of the {} clip(s); give more video or fewer --states",
+                o.hmm.states, frames, inputs.size());
 
     const std::vector<vox::pipeline::ClipData> data = vox::pipeline::LoadClips(
         inputs, o.clips, [&](size_t i, size_t n, const vox::pipeline::ClipData& c) {

@@ -20,8 +20,14 @@ struct OpenAudioOptions {
   int raw_rate = 0;
   // Channel count of raw PCM on standard input (interleaved signed 16-bit little-endian).
   int raw_channels = 1;
+  // Longest recording accepted, seconds (docs/limits.md). 4 hours: a film's dialogue at most;
+  // animate holds per-frame matrices (~100 MB an hour at 25 fps) and a longer file is more
+  // likely a mistake than speech. A file whose header says longer fails at once; a stream
+  // without a length fails when it passes the limit.
+  double max_seconds = 4 * 3600.0;
 
-  // Throws vox::Error for a target rate outside 4..384 kHz or a negative/absurd raw format.
+  // Throws vox::Error for a target rate outside 4..384 kHz, a negative/absurd raw format or a
+  // limit that is not positive.
   void Validate() const;
 };
 

@@ -13,10 +13,12 @@ namespace {
 
 class DecodedSource final : public AudioSource {
  public:
-  DecodedSource(std::unique_ptr<FrameDecoder> decoder, std::string name, int target_rate)
+  DecodedSource(std::unique_ptr<FrameDecoder> decoder, std::string name, int target_rate, double max_seconds)
       : decoder_(std::move(decoder)),
         name_(std::move(name)),
         target_rate_(target_rate),
+        max_frames_(static_cast<std::size_t>(max_seconds * decoder_->rate())),
+        max_seconds_(max_seconds),
         resampler_(decoder_->rate(), target_rate),
         frames_(kDecodeBlockFrames * static_cast<std::size_t>(decoder_->channels())) {}
 
@@ -61,6 +63,8 @@ class DecodedSource final : public AudioSource {
                static_cast<double>(frames_decoded_ + i) / decoder_->rate());
       }
       frames_decoded_ += n;
+      if (frames_decoded_ > max_frames_)
+        Fail("{}: longer than the {:g} s limit (OpenAudioOptions::max_seconds; docs/limits.md)", name_, max_seconds_);
       resampler_.Process(frames_.data(), n, ready_);
     }
     // The interface promises [-1, 1]: float files may exceed full scale, and resampling a
@@ -72,6 +76,8 @@ class DecodedSource final : public AudioSource {
   std::unique_ptr<FrameDecoder> decoder_;
   std::string name_;
   int target_rate_;
+  std::size_t max_frames_;
+  double max_seconds_;
   Resampler resampler_;
   std::vector<float> frames_;  // one block, interleaved, downmixed in place
   std::vector<float> ready_;   // resampled output not yet returned
@@ -88,10 +94,18 @@ std::unique_ptr<AudioSource> MakeDecodedSource(std::unique_ptr<FrameDecoder> dec
   VOX_ASSERT(decoder != nullptr);
   if (decoder->rate() <= 0 || decoder->channels() <= 0)
     Fail("{}: invalid stream ({} Hz, {} channels)", name, decoder->rate(), decoder->channels());
+  if (decoder->rate() < kMinSourceRate || decoder->rate() > kMaxSourceRate)
+    Fail("{}: a sample rate of {} Hz is outside {}..{} Hz (docs/limits.md)", name, decoder->rate(), kMinSourceRate,
+         kMaxSourceRate);
+  if (decoder->channels() > kMaxChannels)
+    Fail("{}: {} channels is more than the {} accepted (docs/limits.md)", name, decoder->channels(), kMaxChannels);
+  if (decoder->frames() > 0 && static_cast<double>(decoder->frames()) > options.max_seconds * decoder->rate())
+    Fail("{}: {:.0f} s is longer than the {:g} s limit (OpenAudioOptions::max_seconds; docs/limits.md)", name,
+         static_cast<double>(decoder->frames()) / decoder->rate(), options.max_seconds);
   const std::string context = name;  // `name` moves into the source below
   return WithContext(context, [&] {
     return std::unique_ptr<AudioSource>(
-        new DecodedSource(std::move(decoder), std::move(name), options.target_rate));
+        new DecodedSource(std::move(decoder), std::move(name), options.target_rate, options.max_seconds));
   });
 }
 

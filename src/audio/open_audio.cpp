@@ -49,7 +49,23 @@ void CheckReadableFile(const std::string& path) {
   std::fclose(f);
 }
 
+// A file whose first bytes are all printable text is no audio or video format; said at once,
+// before a decoder's sniffer (libsndfile's MP3 reader prints "Illegal Audio-MPEG-Header" notes
+// to stderr while it searches) gets to guess.
+void RefuseText(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return;
+  std::array<unsigned char, 512> head;
+  const std::size_t n = std::fread(head.data(), 1, head.size(), f);
+  std::fclose(f);
+  const bool text = n > 0 && std::all_of(head.begin(), head.begin() + static_cast<std::ptrdiff_t>(n), [](unsigned char c) {
+    return c == '\n' || c == '\r' || c == '\t' || (c >= 0x20 && c < 0x7f);
+  });
+  if (text) Fail("{}: a text file, not audio or video", path);
+}
+
 std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
+  RefuseText(path);
   if (IsContainer(path)) return OpenFfmpegDecoder(path);
   std::string sndfile_why;
   if (auto decoder = OpenSndfileDecoder(path, sndfile_why)) return decoder;
@@ -92,8 +108,9 @@ void OpenAudioOptions::Validate() const {
     Fail("audio: target_rate {} Hz is outside 4000..384000", target_rate);
   if (raw_rate < 0 || raw_rate > 384000)
     Fail("audio: raw_rate {} Hz is outside 1..384000 (0 = not given)", raw_rate);
-  if (raw_channels < 1 || raw_channels > 64)
-    Fail("audio: raw_channels {} is outside 1..64", raw_channels);
+  if (raw_channels < 1 || raw_channels > kMaxChannels)
+    Fail("audio: raw_channels {} is outside 1..{}", raw_channels, kMaxChannels);
+  if (!(max_seconds > 0)) Fail("audio: max_seconds {} is not positive", max_seconds);
 }
 
 std::unique_ptr<AudioSource> OpenRawPcm(std::FILE* stream, const std::string& name,

@@ -17,6 +17,7 @@ class SndfileDecoder final : public FrameDecoder {
 
   int rate() const override { return info_.samplerate; }
   int channels() const override { return info_.channels; }
+  long long frames() const override { return static_cast<long long>(info_.frames); }
 
   std::size_t ReadFrames(float* interleaved, std::size_t max_frames) override {
     const sf_count_t n = sf_readf_float(file_, interleaved, static_cast<sf_count_t>(max_frames));

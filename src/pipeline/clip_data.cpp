@@ -70,6 +70,18 @@ audio::FeatureTable ExtractClipFeatures(const std::string& video, const audio::F
 
 }  // namespace
 
+long CountClipFrames(const std::vector<ClipInput>& inputs) {
+  long frames = 0;
+  for (const ClipInput& input : inputs) {
+    const video::VideoInfo info = video::OpenVideo(input.video)->info();
+    if (info.frame_count > 0)
+      frames += static_cast<long>(info.frame_count);
+    else if (info.fps.num > 0 && info.fps.den > 0)
+      frames += std::lround(info.duration_s * info.fps.value());
+  }
+  return frames;
+}
+
 ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options) {
   options.Validate();
   const std::unique_ptr<track::Tracker> tracker = input.tracks.empty() ? track::MakeTracker(options.track) : nullptr;
@@ -114,8 +126,8 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
     const int t = tracks.frames();
     if (clip.audio_frames < 1) Fail("no audio frames");
     if (std::abs(clip.audio_frames - t) > options.max_frame_mismatch)
-      Fail("audio gives {} frames at {} fps but the {} has {} (more than {} apart)", clip.audio_frames,
-           fo.fps.ToString(), input.tracks.empty() ? "video" : "tracks file", t,
+      Fail("{}: {} frames, but the audio gives {} at {} fps (more than {} apart)",
+           input.tracks.empty() ? "the video's tracks" : input.tracks, t, clip.audio_frames, fo.fps.ToString(),
            options.max_frame_mismatch);
     clip.features.resize(t, table.values.cols());
     const int common = std::min(t, clip.audio_frames);

@@ -75,6 +75,11 @@ struct ClipData {
 // without an audio track, audio too short to analyse, no face found, a tracks file of another
 // length, audio and video more than max_frame_mismatch frames apart.
 ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options);
+
+// The clips' video frames as their containers state them (duration x fps where the count is
+// not stored), read from the headers alone: for checks before hours of tracking. Throws
+// vox::Error naming a clip that does not open.
+long CountClipFrames(const std::vector<ClipInput>& inputs);
 // The same with a tracker built once by the caller (used when input.tracks is empty).
 ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker);
 

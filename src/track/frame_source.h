@@ -43,8 +43,12 @@ class VideoFileSource : public FrameSource {
 
  private:
   std::string path_;
+  void CheckDamage();  // at the end of a pass: fail on heavy damage, say truncation once
+
   std::unique_ptr<video::VideoReader> reader_;
   video::VideoFrame frame_;
+  int64_t delivered_ = 0;  // frames of this pass
+  bool warned_ = false;
   double fps_ = 0;
 };
 

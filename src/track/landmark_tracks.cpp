@@ -56,6 +56,9 @@ Similarity FromSeries(const PoseSeries& s, int t, cv::Point2d centre, double iod
   return p;
 }
 
+// Below this share of frames with a face, a clip is refused (see LandmarkTracks).
+constexpr double kMinFaceFraction = 0.75;
+
 }  // namespace
 
 Tracks LandmarkTracks(const RawLandmarks& raw, const SmootherOptions& options, bool smooth,
@@ -63,6 +66,21 @@ Tracks LandmarkTracks(const RawLandmarks& raw, const SmootherOptions& options, b
   const int t_count = raw.frames(), k_count = ibug68::kPoints;
   const int found = static_cast<int>(std::count(raw.found.begin(), raw.found.end(), 1));
   if (found == 0) Fail("{}: no face found in any of its {} frames", video, t_count);
+  // A clip the face leaves for long is not a face speaking: smoothing would invent the missing
+  // part, and training would learn it (docs/limits.md).
+  if (found < kMinFaceFraction * t_count) {
+    int gap = 0, longest = 0, longest_end = 0;
+    for (int t = 0; t < t_count; ++t) {
+      gap = raw.found[t] ? 0 : gap + 1;
+      if (gap > longest) longest = gap, longest_end = t;
+    }
+    Fail("{}: no face in {} of its {} frames (the longest gap: frames {}-{}); a clip needs the face in at "
+         "least {:.0f} % of its frames",
+         video, t_count - found, t_count, longest_end - longest + 1, longest_end, 100 * kMinFaceFraction);
+  }
+  if (found < t_count)
+    LogInfo("track: {}: no face in {} of {} frames; their points are carried over with confidence 0", video,
+            t_count - found, t_count);
   const double iod = MedianIod(raw);
   if (!(iod > 1)) Fail("{}: the face found is under 2 px wide", video);
   const auto start = std::chrono::steady_clock::now();

@@ -21,10 +21,6 @@ struct FeaturesArgs {
 };
 
 void RunFeatures(FeaturesArgs& args) {
-  if (args.rate != "video" && args.rate != "analysis")
-    throw voxface::Error(fmt::format("--rate: '{}' must be 'video' or 'analysis'", args.rate));
-  args.options.analysis_rate = args.rate == "analysis";
-  if (!args.options.analysis_rate) args.options.fps = voxface::ParseFrameRate(args.fps);
   CheckOutputPath(args.output, {args.input});
   voxface::WriteFeatures(args.input, args.output, args.options);
 }
@@ -45,6 +41,18 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--frames", o.frames, "Exact number of video frames (the video's own count); 0 = ceil(duration*fps)")
       ->capture_default_str();
   app->add_option("--sample-rate", o.sample_rate, "Analysis sample rate in Hz")->capture_default_str();
+  // --rate and --fps are command-line mistakes when wrong: reported with the others (exit 2).
+  app->parse_complete_callback([args] {
+    if (args->rate != "video" && args->rate != "analysis")
+      throw CLI::ValidationError("--rate", "'" + args->rate + "' must be 'video' or 'analysis'");
+    args->options.analysis_rate = args->rate == "analysis";
+    if (args->options.analysis_rate) return;
+    try {
+      args->options.fps = voxface::ParseFrameRate(args->fps);
+    } catch (const std::exception& e) {
+      throw CLI::ValidationError("--fps", e.what());
+    }
+  });
   return [args] { RunFeatures(*args); };
 }
 

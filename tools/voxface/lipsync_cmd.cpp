@@ -36,7 +36,6 @@ void RunLipsync(const LipsyncArgs& a) {
     events->Start(a.input);
   }
   try {
-    voxface::CheckLipsyncOptions(a.options);
     CheckOutputPath(a.output, {a.input});
     if (a.quiet || a.machine_readable) voxface::SetLogLevel(voxface::LogLevel::kQuiet);
     if (!a.dialog.empty())
@@ -78,6 +77,14 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--threads", a->threads, "Accepted for Rhubarb compatibility (voxface runs one utterance)");
   app->add_option("--consoleLevel", a->console_level, "Accepted for Rhubarb compatibility");
   app->add_option("--model", a->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
+  // Rhubarb's option values are checked while parsing: a wrong one is a usage error (exit 2).
+  app->parse_complete_callback([a] {
+    try {
+      voxface::CheckLipsyncOptions(a->options);
+    } catch (const std::exception& e) {
+      throw CLI::ValidationError(e.what());
+    }
+  });
   return [a] { RunLipsync(*a); };
 }
 
