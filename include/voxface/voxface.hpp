@@ -43,6 +43,12 @@ using LogCallback = std::function<void(LogLevel level, const std::string& messag
 VOXFACE_API void SetLogCallback(LogCallback callback);
 // Messages above this level are not produced at all (default kInfo).
 VOXFACE_API void SetLogLevel(LogLevel level);
+
+// Every output is written to "<output>.tmp-<pid>" and renamed into place when complete. This
+// installs handlers for SIGINT, SIGTERM and SIGHUP that remove the temporaries being written
+// and then end the process as the signal would have (the CLI calls it first thing). An
+// application with its own handlers should not call it.
+VOXFACE_API void RemoveTemporariesOnSignals();
 VOXFACE_API LogLevel GetLogLevel();
 // Sends one line through the library's log (to the callback, or stderr) unless `level` is above
 // the current one: an application's messages then share the library's stream.

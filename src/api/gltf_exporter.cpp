@@ -69,7 +69,7 @@ class GltfExporter final : public Exporter {
         const vox::runtime::Animation& a = motion.impl().animation;
         const vox::controls::Controls& c = motion.impl().controls;
         clip.fps = a.frame_rate.value();
-        clip.points = a.points;
+        clip.points = &a.points;
         // The blendshapes the model drives; the undriven ones are always 0.
         const std::vector<std::string>& names = vox::controls::ArkitNames();
         std::vector<Eigen::Index> driven;

@@ -1,6 +1,7 @@
 // Version, errors and logging of the public API.
 #include "api/api_impl.h"
 #include "core/log.h"
+#include "core/temporaries.h"
 
 namespace voxface {
 
@@ -17,6 +18,8 @@ void SetLogCallback(LogCallback callback) {
     callback(static_cast<LogLevel>(level), message);
   });
 }
+
+void RemoveTemporariesOnSignals() { vox::InstallTemporaryCleanup(); }
 
 void SetLogLevel(LogLevel level) { vox::SetVerbosity(static_cast<vox::Verbosity>(level)); }
 

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/temporaries.h"
 
 namespace vox {
 
@@ -14,8 +15,12 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
   temp_ += fmt::format(".tmp-{}", ::getpid());
   if (path_.has_parent_path() && !std::filesystem::is_directory(path_.parent_path()))
     Fail("{}: cannot write: folder {} does not exist", path_.string(), path_.parent_path().string());
+  RegisterTemporary(temp_.string());  // before it exists: a signal now finds nothing to unlink
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) Fail("{}: cannot open for writing", path_.string());
+  if (!out_) {
+    UnregisterTemporary(temp_.string());
+    Fail("{}: cannot open for writing", path_.string());
+  }
 }
 
 AtomicFile::~AtomicFile() {
@@ -23,6 +28,7 @@ AtomicFile::~AtomicFile() {
     out_.close();
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
+    UnregisterTemporary(temp_.string());
   }
 }
 
@@ -36,6 +42,7 @@ void AtomicFile::Commit() {
   std::filesystem::rename(temp_, path_, ec);
   if (ec) Fail("{}: cannot rename temporary into place: {}", path_.string(), ec.message());
   committed_ = true;
+  UnregisterTemporary(temp_.string());
 }
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {

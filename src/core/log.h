@@ -12,7 +12,9 @@
 // copy of this stage (libvoxface exports only the public API, so libvoxface_train carries its
 // own objects): these four keep default visibility, so the dynamic linker binds every caller to
 // the first copy loaded and SetLogCallback / SetLogLevel reach the training library's messages.
+#ifndef VOX_PROCESS_WIDE
 #define VOX_PROCESS_WIDE __attribute__((visibility("default")))
+#endif
 
 namespace vox {
 

@@ -152,7 +152,7 @@ void WriteHeadGltf(const Head& head, const std::vector<std::uint8_t>& png, const
     std::vector<float> times(static_cast<std::size_t>(T));
     for (Eigen::Index t = 0; t < T; ++t) times[static_cast<std::size_t>(t)] = static_cast<float>(static_cast<double>(t) / fps);
     // Output: for each keyframe, one weight per target (glTF §3.11.2).
-    const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w = morph.weights;
+    const auto& w = morph.weights;
     const int input = g.AddFloats(times, 1, true, Target::kNone);
     const int output = g.AddFloats(std::span<const float>(w.data(), static_cast<std::size_t>(w.size())), 1, false,
                                    Target::kNone);

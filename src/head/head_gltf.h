@@ -30,7 +30,7 @@ namespace vox::head {
 
 struct HeadClip {
   double fps = 25;
-  Eigen::MatrixXd points;                // T x 2P: the model's points per frame
+  const Eigen::MatrixXd* points = nullptr;  // T x 2P: the model's points per frame (not owned)
   Eigen::MatrixXd blendshapes;           // T x B in [0, 1] (may be T x 0)
   std::vector<std::string> blendshape_names;  // B
 };
@@ -47,7 +47,8 @@ struct MorphTargets {
   Eigen::MatrixX3d base;                 // V x 3 the clip's mean head, image frame
   std::vector<std::string> names;        // N
   std::vector<Eigen::MatrixX3d> shapes;  // N displacements, V x 3, image frame
-  Eigen::MatrixXf weights;               // T x N in [0, 1]
+  // T x N in [0, 1], row-major: the animation's output as glTF stores it (frame by frame).
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights;
 };
 MorphTargets ComputeMorphTargets(const Head& head, const HeadClip& clip);
 

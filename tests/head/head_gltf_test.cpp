@@ -24,21 +24,23 @@ using testing::ReferenceFrame;
 
 // 40 frames: the jaw opens and closes twice, the mouth widens once; a made-up "jawOpen"
 // control follows the opening and "mouthSmile" the widening.
-HeadClip MouthClip() {
+// The frames live in `points`, which the clip points to.
+HeadClip MouthClip(Eigen::MatrixXd& points) {
   HeadClip c;
   c.fps = 25;
   const Eigen::RowVectorXd ref = ReferenceFrame(DefaultModel());
   const int T = 40;
-  c.points = ref.replicate(T, 1);
+  points = ref.replicate(T, 1);
+  c.points = &points;
   c.blendshapes.resize(T, 2);
   c.blendshape_names = {"jawOpen", "mouthSmile"};
   const auto& names = face::Ibug68Names();
   for (int t = 0; t < T; ++t) {
     const double open = 0.5 - 0.5 * std::cos(2 * 3.14159265358979 * t / 20.0);
     const double wide = std::max(0.0, std::sin(3.14159265358979 * t / 40.0));
-    for (const int i : {5, 6, 7, 8, 9, 10, 11, 55, 56, 57, 58, 59, 65, 66, 67}) c.points(t, 2 * PointIndex(names[i]) + 1) += 9 * open;
-    c.points(t, 2 * PointIndex("mouth_l")) -= 4 * wide;
-    c.points(t, 2 * PointIndex("mouth_r")) += 4 * wide;
+    for (const int i : {5, 6, 7, 8, 9, 10, 11, 55, 56, 57, 58, 59, 65, 66, 67}) points(t, 2 * PointIndex(names[i]) + 1) += 9 * open;
+    points(t, 2 * PointIndex("mouth_l")) -= 4 * wide;
+    points(t, 2 * PointIndex("mouth_r")) += 4 * wide;
     c.blendshapes(t, 0) = open;
     c.blendshapes(t, 1) = 0.8 * wide * wide;  // not linear in the motion: the modes take the rest
   }
@@ -90,7 +92,8 @@ std::string Write(const HeadClip& clip, bool binary) {
 }
 
 TEST(HeadGltf, WeightsTimesTargetsReproduceEveryFrame) {
-  const HeadClip clip = MouthClip();
+  Eigen::MatrixXd points;
+  const HeadClip clip = MouthClip(points);
   const Glb g = ParseGlb(Write(clip, true));
   const auto& mesh = g.json["meshes"][0];
   EXPECT_EQ(g.json["nodes"][0]["name"], "voxface_head");
@@ -126,7 +129,7 @@ TEST(HeadGltf, WeightsTimesTargetsReproduceEveryFrame) {
   double worst = 0;
   Eigen::MatrixX3d posed;
   for (int t = 0; t < 40; ++t) {
-    h.Pose(clip.points.row(t), posed);
+    h.Pose(points.row(t), posed);
     for (int v = 0; v < h.vertices(); ++v) {
       for (int c = 0; c < 3; ++c) {
         double x = base[3 * v + c];
@@ -141,7 +144,8 @@ TEST(HeadGltf, WeightsTimesTargetsReproduceEveryFrame) {
 }
 
 TEST(HeadGltf, TheTextFormCarriesTheSameBuffer) {
-  const HeadClip clip = MouthClip();
+  Eigen::MatrixXd points;
+  const HeadClip clip = MouthClip(points);
   const Glb g = ParseGlb(Write(clip, true));
   const nlohmann::json text = nlohmann::json::parse(Write(clip, false));
   const std::string uri = text["buffers"][0]["uri"];
@@ -154,16 +158,21 @@ TEST(HeadGltf, TheTextFormCarriesTheSameBuffer) {
 }
 
 TEST(HeadGltf, OneFrameAndBadInput) {
-  HeadClip one = MouthClip();
-  one.points.conservativeResize(1, Eigen::NoChange);
+  Eigen::MatrixXd points, one_frame;
+  HeadClip one = MouthClip(points);
+  one_frame = points.topRows(1);
+  one.points = &one_frame;
   one.blendshapes.conservativeResize(1, Eigen::NoChange);
   const Glb g = ParseGlb(Write(one, true));
   EXPECT_EQ(g.json["meshes"][0]["extras"]["targetNames"].size(), 2u);  // no modes from one frame
-  HeadClip nan = MouthClip();
-  nan.points(3, 7) = std::nan("");
+  Eigen::MatrixXd bad;
+  HeadClip nan = MouthClip(bad);
+  bad(3, 7) = std::nan("");
   EXPECT_THROW(Write(nan, true), Error);
-  HeadClip none = MouthClip();
-  none.points.resize(0, none.points.cols());
+  Eigen::MatrixXd empty;
+  HeadClip none = MouthClip(points);
+  empty.resize(0, points.cols());
+  none.points = &empty;
   none.blendshapes.resize(0, 2);
   EXPECT_THROW(Write(none, true), Error);
 }

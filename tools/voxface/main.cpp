@@ -33,6 +33,8 @@ std::vector<std::string> Arguments(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace vox::cli;
+  // An interrupted run leaves no "OUT.tmp-PID" behind.
+  voxface::RemoveTemporariesOnSignals();
   const std::string version = voxface::Version();
   CLI::App app{"voxface " + version + ": voice-driven facial animation (Brand & Shan, TR-98-20)"};
   app.require_subcommand(1);
