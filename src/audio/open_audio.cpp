@@ -49,6 +49,26 @@ void CheckReadableFile(const std::string& path) {
   std::fclose(f);
 }
 
+// True when `head` (a file's first bytes) is all printable text: no audio or video format.
+bool IsText(std::string_view head) {
+  return !head.empty() && std::all_of(head.begin(), head.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return c == '\n' || c == '\r' || c == '\t' || (c >= 0x20 && c < 0x7f);
+  });
+}
+
+// A file whose first bytes are all printable text is no audio or video format; said at once,
+// before a decoder's sniffer (libsndfile's MP3 reader prints "Illegal Audio-MPEG-Header" notes
+// to stderr while it searches) gets to guess.
+void RefuseText(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return;
+  std::array<char, 512> head;
+  const std::size_t n = std::fread(head.data(), 1, head.size(), f);
+  std::fclose(f);
+  if (IsText(std::string_view(head.data(), n))) Fail("{}: a text file, not audio or video", path);
+}
+
 // libsndfile first, FFmpeg second; `sndfile` and `ffmpeg` open the same input, `path` names it.
 template <typename Sndfile, typename Ffmpeg>
 std::unique_ptr<FrameDecoder> FirstDecoder(const std::string& path, Sndfile&& sndfile, Ffmpeg&& ffmpeg) {
@@ -67,6 +87,7 @@ std::unique_ptr<FrameDecoder> FirstDecoder(const std::string& path, Sndfile&& sn
 }
 
 std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
+  RefuseText(path);
   if (IsContainer(path)) return OpenFfmpegDecoder(path);
   return FirstDecoder(
       path, [&](std::string& why) { return OpenSndfileDecoder(path, why); },
@@ -100,8 +121,9 @@ void OpenAudioOptions::Validate() const {
     Fail("audio: target_rate {} Hz is outside 4000..384000", target_rate);
   if (raw_rate < 0 || raw_rate > 384000)
     Fail("audio: raw_rate {} Hz is outside 1..384000 (0 = not given)", raw_rate);
-  if (raw_channels < 1 || raw_channels > 64)
-    Fail("audio: raw_channels {} is outside 1..64", raw_channels);
+  if (raw_channels < 1 || raw_channels > kMaxChannels)
+    Fail("audio: raw_channels {} is outside 1..{}", raw_channels, kMaxChannels);
+  if (!(max_seconds > 0)) Fail("audio: max_seconds {} is not positive", max_seconds);
 }
 
 std::unique_ptr<AudioSource> OpenRawPcm(std::FILE* stream, const std::string& name,
@@ -123,6 +145,7 @@ std::unique_ptr<AudioSource> OpenAudioBytes(std::shared_ptr<const std::string> b
   options.Validate();
   VOX_ASSERT(bytes != nullptr);
   if (bytes->empty()) Fail("{}: no bytes, not an audio file", name);
+  if (IsText(std::string_view(*bytes).substr(0, 512))) Fail("{}: a text file, not audio or video", name);
   if (IsContainer(name)) return MakeDecodedSource(OpenFfmpegDecoder(bytes, name), name, options);
   return MakeDecodedSource(
       FirstDecoder(
