@@ -14,7 +14,7 @@ extern "C" {
 
 #include "audio/ffmpeg_log.h"
 #include "core/error.h"
-#include "core/ffmpeg_memory_input.h"
+#include "core/ffmpeg_input.h"
 #include "core/log.h"
 
 namespace vox::audio {
@@ -62,7 +62,8 @@ class FfmpegDecoder final : public FrameDecoder {
     }
     if (opened < 0) Fail("{}: not a readable audio or video file ({})", path_, AvError(opened));
     format_.reset(raw);
-    if (int rc = avformat_find_stream_info(format_.get(), nullptr); rc < 0)
+    // The probe decodes a frame of every stream, a video's too: limited as the video reader is.
+    if (int rc = FindStreamInfo(format_.get(), kDefaultMaxVideoPixels); rc < 0)
       Fail("{}: cannot read stream info ({})", path_, AvError(rc));
     const AVCodec* codec = nullptr;
     stream_ = av_find_best_stream(format_.get(), AVMEDIA_TYPE_AUDIO, -1, -1, &codec, 0);

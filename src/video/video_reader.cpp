@@ -9,11 +9,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
-#include "core/ffmpeg_memory_input.h"
+#include "core/ffmpeg_input.h"
 #include "core/log.h"
 #include "video/ffmpeg_util.h"
 
 namespace vox::video {
+
+// The audio decoder probes a container's video streams with the same limit.
+static_assert(VideoReaderOptions{}.max_pixels == kDefaultMaxVideoPixels);
 
 void VideoReaderOptions::Validate() const {
   if (threads < 0) Fail("video reader: threads must be >= 0 (0 = one per core), got {}", threads);
@@ -91,7 +94,7 @@ class FfmpegVideoReader final : public VideoReader {
     // FFmpeg's "tty" demuxer shows any .txt file as ANSI art; a text file is not a video.
     if (std::string_view(format_->iformat->name) == "tty")
       Fail("{}: looks like a text file, not a video", path_);
-    if (int rc = avformat_find_stream_info(format_.get(), nullptr); rc < 0)
+    if (int rc = FindStreamInfo(format_.get(), options.max_pixels); rc < 0)
       Fail("{}: cannot read stream information ({})", path_, AvErrorText(rc));
     stream_index_ = FindVideoStream(format_.get());
     if (stream_index_ < 0) Fail("{}: has no video stream", path_);

@@ -2,6 +2,7 @@
 // times equal to reading the file, nested opens refused, absurd or changing frame sizes refused,
 // and no negative frame time. The fuzz target's inputs are in tests/data/fuzz-regressions/.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <memory>
 #include <string>
@@ -101,6 +102,23 @@ TEST(VideoMemory, NoFrameTimeIsNegative) {
   ASSERT_FALSE(frames.empty());
   EXPECT_EQ(frames[0].time_s, 0.0);
   for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_GT(frames[i].time_s, frames[i - 1].time_s);
+}
+
+// fuzz_video: FFmpeg's stream probe decodes a frame of each stream before the reader sees the
+// header, and one VP8 keyframe of this 2.5 KB WebM says 13618 x 9014: the probe allocated and
+// cleared ~400 MB (2.5 s under ASan) and then the reader refused the size. The probe's decoders
+// now carry the reader's pixel limit: that keyframe is a damaged packet, the 32 x 24 frames read.
+TEST(VideoMemory, TheStreamProbeHonoursThePixelLimit) {
+  const std::string path = kRegressions + "video-probe-13618x9014.webm";
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  auto reader = OpenVideo(path);
+  EXPECT_EQ(reader->info().width, 32);
+  EXPECT_EQ(ReadAll(*reader).size(), 2u);
+  EXPECT_EQ(reader->errors(), 1);
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024) << "KB of peak memory added by the probe";
 }
 
 }  // namespace

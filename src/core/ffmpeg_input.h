@@ -1,7 +1,7 @@
-// FFmpeg input from a file's bytes in memory: a read-only, seekable AVIOContext over a shared
-// buffer, for the from-memory entry points of the audio decoder (audio/ffmpeg_source.h) and the
-// video reader (video/video_reader.h). Header-only, so that core itself links no FFmpeg: only the
-// two stages that include it do, and both already link libavformat.
+// FFmpeg input helpers shared by the audio decoder (audio/ffmpeg_source.h) and the video reader
+// (video/video_reader.h): reading a file's bytes from memory through a read-only, seekable
+// AVIOContext, and probing streams with a frame-size limit. Header-only, so that core itself
+// links no FFmpeg: only the two stages that include it do, and both already link libavformat.
 #pragma once
 
 #include <algorithm>
@@ -10,9 +10,11 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 extern "C" {
 #include <libavformat/avformat.h>
+#include <libavutil/dict.h>
 #include <libavutil/error.h>
 #include <libavutil/mem.h>
 }
@@ -20,6 +22,22 @@ extern "C" {
 #include "core/error.h"
 
 namespace vox {
+
+// The largest video frame decoded by default, in pixels: 2^26 (8192 x 8192, about 200 MB as BGR),
+// twice 8K UHD (docs/limits.md; video::VideoReaderOptions::max_pixels).
+inline constexpr std::int64_t kDefaultMaxVideoPixels = std::int64_t{1} << 26;
+
+// avformat_find_stream_info with every stream's probing decoder limited to `max_pixels` a frame
+// (AVCodecContext::max_pixels). FFmpeg decodes a frame of each stream to learn its parameters, so a
+// header claiming 16383 x 16383 had it allocate and clear 400 MB during the probe, before any of
+// our checks (2.5 s for a 2.5 KB WebM, found by fuzz_video).
+inline int FindStreamInfo(AVFormatContext* format, std::int64_t max_pixels) {
+  std::vector<AVDictionary*> options(format->nb_streams, nullptr);
+  for (AVDictionary*& d : options) av_dict_set_int(&d, "max_pixels", max_pixels, 0);
+  const int rc = avformat_find_stream_info(format, options.empty() ? nullptr : options.data());
+  for (AVDictionary*& d : options) av_dict_free(&d);
+  return rc;
+}
 
 class FfmpegMemoryInput {
  public:
