@@ -8,6 +8,10 @@
 #
 # Usage: fuzz/run.sh BUILD SECONDS [TARGET...]   (default: every fuzz/fuzz_*.cpp)
 # RUNS=N also stops each target after N inputs (the acceptance runs: RUNS=1000000 SECONDS=1800).
+# TIMEOUT=S kills an input after S seconds (default 1). libFuzzer times inputs by the wall clock,
+# so on a machine busy with other work a 20 ms input can be stalled past 1 s; long runs on a
+# shared machine use TIMEOUT=5, and every input slower than 1 s (a slow-unit artifact) is replayed
+# afterwards: one that is still slower than 1 s alone fails the run like a timeout.
 set -uo pipefail
 build=${1:?usage: fuzz/run.sh BUILD SECONDS [TARGET...]}
 seconds=${2:?usage: fuzz/run.sh BUILD SECONDS [TARGET...]}
@@ -33,8 +37,8 @@ run_one() {
   [ -n "${RUNS:-}" ] && extra+=("-runs=$RUNS")
   local start=$SECONDS
   UBSAN_OPTIONS=print_stacktrace=1 nice -n 10 "$build/fuzz/$target" \
-    -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=512 \
-    -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${extra[@]}" "$work/corpus" \
+    -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" -report_slow_units=1 \
+    -rss_limit_mb=2048 -malloc_limit_mb=512 -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${extra[@]}" "$work/corpus" \
     >"$work/log" 2>&1
   echo "$? $((SECONDS - start))" >"$work/status"
 }
@@ -53,11 +57,26 @@ for t in "${targets[@]}"; do
   read -r rc took <"$work/status"
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log" | tail -1)
-  problems=$(find "$work/artifacts" -type f | wc -l)
+  problems=$(find "$work/artifacts" -type f ! -name 'slow-unit-*' | wc -l)
+  notes=()
+  for a in "$work"/artifacts/slow-unit-* "$work"/artifacts/timeout-*; do
+    [ -e "$a" ] || continue
+    # The best of three replays: the input's own time, not the machine's load at the time.
+    ms=$(for _ in 1 2 3; do "$build/fuzz/$t" -runs=1 -timeout=10 "$a" 2>&1 | sed -n 's/^Executed .* in \([0-9]*\) ms$/\1/p'; done | sort -n | head -1)
+    if [[ "$a" == */timeout-* ]]; then
+      notes+=("$(basename "$a") replays in ${ms:-?} ms (a timeout fails the run either way)")
+    elif [ "${ms:-99999}" -ge 1000 ]; then
+      problems=$((problems + 1))
+      notes+=("$a: replays in ${ms:-?} ms")
+    else
+      notes+=("slow only under load (replays in $ms ms): $a")
+    fi
+  done
   verdict=$([ "$rc" -eq 0 ] && [ "$problems" -eq 0 ] && echo ok || echo "FAILED (rc $rc; see $work/log)")
   [ "$verdict" = ok ] || failed=1
   printf '%-22s %12s %9s %7s  %s %s\n' "$t" "${execs:-?}" "${rate:-?}" "$took" "$problems" "$verdict"
-  for a in "$work"/artifacts/*; do [ -e "$a" ] && echo "    $a"; done
+  for a in "$work"/artifacts/*; do [ -e "$a" ] && [[ "$a" != */slow-unit-* ]] && echo "    $a"; done
+  for n in "${notes[@]}"; do echo "    $n"; done
 done
 echo "fuzz-run: ${#targets[@]} targets, $seconds s each, $((SECONDS - start)) s wall"
 exit $failed
