@@ -134,6 +134,9 @@ class FfmpegVideoReader final : public VideoReader {
       Fail("{}: bad video codec parameters ({})", path_, AvErrorText(rc));
     codec_->thread_count = options.threads;
     codec_->pkt_timebase = stream_->time_base;
+    // The decoder itself refuses frames past the limit before allocating them (docs/limits.md),
+    // whatever a later packet claims.
+    codec_->max_pixels = static_cast<int64_t>(kMaxFrameSide) * kMaxFrameSide;
     if (int rc = avcodec_open2(codec_.get(), decoder, nullptr); rc < 0)
       Fail("{}: cannot open the {} decoder ({})", path_, decoder->name, AvErrorText(rc));
   }
@@ -141,6 +144,9 @@ class FfmpegVideoReader final : public VideoReader {
   void FillInfo() {
     info_.width = stream_->codecpar->width;
     info_.height = stream_->codecpar->height;
+    if (info_.width > kMaxFrameSide || info_.height > kMaxFrameSide)
+      Fail("{}: a {}x{} video is larger than the {} px a side accepted (docs/limits.md)", path_, info_.width,
+           info_.height, kMaxFrameSide);
     // r_frame_rate / avg_frame_rate as FFmpeg reconciles them; kept exact (30000/1001).
     AVRational rate = av_guess_frame_rate(format_.get(), stream_, nullptr);
     if (rate.num > 0 && rate.den > 0) {
@@ -187,6 +193,8 @@ class FfmpegVideoReader final : public VideoReader {
 
   void Convert(VideoFrame* out) {
     const int w = frame_->width, h = frame_->height;
+    if (w <= 0 || h <= 0 || w > kMaxFrameSide || h > kMaxFrameSide)
+      Fail("{}: a decoded frame of {}x{} is outside 1..{} px a side", path_, w, h, kMaxFrameSide);
     bool full_range = frame_->color_range == AVCOL_RANGE_JPEG;
     AVPixelFormat src = WithoutJpegRange(static_cast<AVPixelFormat>(frame_->format), &full_range);
     sws_.reset(sws_getCachedContext(sws_.release(), w, h, src, w, h, AV_PIX_FMT_BGR24,

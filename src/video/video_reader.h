@@ -11,6 +11,10 @@
 
 namespace vox::video {
 
+// Videos with a side past this are refused before any frame is allocated (8K UHD is 7680):
+// a face needs far fewer pixels, and a forged header could otherwise ask for gigabytes.
+inline constexpr int kMaxFrameSide = 8192;
+
 struct VideoInfo {
   int width = 0;
   int height = 0;

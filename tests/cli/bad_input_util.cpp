@@ -168,6 +168,8 @@ void MakeInput(const std::string& spec, const fs::path& dir) {
            "-f lavfi -i sine=duration=4 -filter_complex '[0:v]fps=25,format=yuv420p[a];[1:v]format=yuv420p[b];"
            "[a][b]concat=n=2:v=1[v]' -map '[v]' -map 2:a -c:v mpeg4 -q:v 2 -c:a aac -shortest",
            out);
+  } else if (kind == "video-wide") {  // one 9000 x 16 raw frame: past the frame-size limit
+    Ffmpeg("-f lavfi -i color=size=9000x16:rate=25:duration=0.04 -c:v rawvideo -pix_fmt yuv420p -f nut", out);
   } else if (kind == "dir") {
     fs::create_directories(out);
   } else {
