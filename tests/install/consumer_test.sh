@@ -20,11 +20,11 @@ for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvo
 done
 # Only the public headers: nothing of src/ leaks into include/.
 [ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 6 ] || fail "include/voxface holds more than the 6 public headers"
-# Only the public API leaves the libraries: of the internal vox:: namespace, only the log's
-# process-wide state (src/core/log.h says why).
+# Only the public API leaves the libraries: of the internal vox:: namespace, only the log's and
+# the temporaries' process-wide state (src/core/log.h, src/core/temporaries.h say why).
 for f in lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
   leaked=$(nm -D --defined-only "$tmp/p/$f" | c++filt | grep ' vox::' |
-           grep -Ev ' vox::(GetVerbosity|SetVerbosity|SetLogSink|EmitLog)\(' || true)
+           grep -Ev ' vox::(GetVerbosity|SetVerbosity|SetLogSink|EmitLog|RegisterTemporary|UnregisterTemporary|RemoveLiveTemporaries|InstallTemporaryCleanup)\(' || true)
   [ -z "$leaked" ] || fail "$f exports internal symbols: $(echo "$leaked" | head -3)"
 done
 objdump -p "$tmp/p/lib/libvoxface.so.0.1.0" | grep -q 'SONAME *libvoxface.so.0$' || fail "libvoxface's SONAME is not libvoxface.so.0"
