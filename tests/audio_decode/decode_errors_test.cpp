@@ -73,10 +73,9 @@ TEST(DecodeErrors, TextFileNamedWav) {
   TempDir dir;
   const std::string path = dir.File("notes.wav");
   WriteText(path, "These are meeting notes, not audio.\nSecond line.\n");
+  // Refused before any decoder guesses (libsndfile's MP3 sniffer prints notes to stderr).
   const std::string message = DecodeError(path);
-  ExpectOneLineNaming(message, path, "not a supported audio file");
-  EXPECT_NE(message.find("libsndfile:"), std::string::npos) << message;
-  EXPECT_NE(message.find("FFmpeg:"), std::string::npos) << message;
+  ExpectOneLineNaming(message, path, "a text file, not audio or video");
 }
 
 TEST(DecodeErrors, VideoWithoutAudioTrack) {

@@ -84,8 +84,9 @@ TEST(LipsyncCli, EveryFormatHasRhubarbsLayout) {
 TEST(LipsyncCli, BadInputFailsInOneLineAndWritesNothing) {
   const fs::path wav = SpeechWav();
   const fs::path out = wav.parent_path() / "never.tsv";
+  // A wrong option value is a command-line mistake: exit 2, as every voxface usage error.
   auto [rc, text] = Lipsync("-q --extendedShapes Q -o " + out.string() + " " + wav.string());
-  EXPECT_EQ(rc, 1);
+  EXPECT_EQ(rc, 2);
   EXPECT_NE(text.find("Q is not a valid Shape value."), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(out));
   std::tie(rc, text) = Lipsync("-q -o " + out.string() + " /no/such.wav");
