@@ -49,36 +49,49 @@ void CheckReadableFile(const std::string& path) {
   std::fclose(f);
 }
 
+// True when `head` (a file's first bytes) is all printable text: no audio or video format.
+bool IsText(std::string_view head) {
+  return !head.empty() && std::all_of(head.begin(), head.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return c == '\n' || c == '\r' || c == '\t' || (c >= 0x20 && c < 0x7f);
+  });
+}
+
 // A file whose first bytes are all printable text is no audio or video format; said at once,
 // before a decoder's sniffer (libsndfile's MP3 reader prints "Illegal Audio-MPEG-Header" notes
 // to stderr while it searches) gets to guess.
 void RefuseText(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) return;
-  std::array<unsigned char, 512> head;
+  std::array<char, 512> head;
   const std::size_t n = std::fread(head.data(), 1, head.size(), f);
   std::fclose(f);
-  const bool text = n > 0 && std::all_of(head.begin(), head.begin() + static_cast<std::ptrdiff_t>(n), [](unsigned char c) {
-    return c == '\n' || c == '\r' || c == '\t' || (c >= 0x20 && c < 0x7f);
-  });
-  if (text) Fail("{}: a text file, not audio or video", path);
+  if (IsText(std::string_view(head.data(), n))) Fail("{}: a text file, not audio or video", path);
 }
 
-std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
-  RefuseText(path);
-  if (IsContainer(path)) return OpenFfmpegDecoder(path);
+// libsndfile first, FFmpeg second; `sndfile` and `ffmpeg` open the same input, `path` names it.
+template <typename Sndfile, typename Ffmpeg>
+std::unique_ptr<FrameDecoder> FirstDecoder(const std::string& path, Sndfile&& sndfile, Ffmpeg&& ffmpeg) {
   std::string sndfile_why;
-  if (auto decoder = OpenSndfileDecoder(path, sndfile_why)) return decoder;
+  if (auto decoder = sndfile(sndfile_why)) return decoder;
   // libsndfile does not know the format: let FFmpeg try (AC-3, WavPack, odd WAV codecs, ...).
   // If it fails too, report both verdicts in one line.
   try {
-    return OpenFfmpegDecoder(path);
+    return ffmpeg();
   } catch (const Error& ffmpeg_error) {
     std::string ffmpeg_why = ffmpeg_error.what();
     if (ffmpeg_why.rfind(path + ": ", 0) == 0) ffmpeg_why.erase(0, path.size() + 2);
     Fail("{}: not a supported audio file (libsndfile: {}; FFmpeg: {})", path, sndfile_why,
          ffmpeg_why);
   }
+}
+
+std::unique_ptr<FrameDecoder> OpenFileDecoder(const std::string& path) {
+  RefuseText(path);
+  if (IsContainer(path)) return OpenFfmpegDecoder(path);
+  return FirstDecoder(
+      path, [&](std::string& why) { return OpenSndfileDecoder(path, why); },
+      [&] { return OpenFfmpegDecoder(path); });
 }
 
 // A decoder's frames averaged to one channel, at its rate.
@@ -125,6 +138,20 @@ std::unique_ptr<AudioSource> OpenAudio(const std::string& path, const OpenAudioO
   if (path == "-") return OpenRawPcm(stdin, "<stdin>", options);
   CheckReadableFile(path);
   return MakeDecodedSource(OpenFileDecoder(path), path, options);
+}
+
+std::unique_ptr<AudioSource> OpenAudioBytes(std::shared_ptr<const std::string> bytes,
+                                            const std::string& name, const OpenAudioOptions& options) {
+  options.Validate();
+  VOX_ASSERT(bytes != nullptr);
+  if (bytes->empty()) Fail("{}: no bytes, not an audio file", name);
+  if (IsText(std::string_view(*bytes).substr(0, 512))) Fail("{}: a text file, not audio or video", name);
+  if (IsContainer(name)) return MakeDecodedSource(OpenFfmpegDecoder(bytes, name), name, options);
+  return MakeDecodedSource(
+      FirstDecoder(
+          name, [&](std::string& why) { return OpenSndfileDecoder(bytes, name, why); },
+          [&] { return OpenFfmpegDecoder(bytes, name); }),
+      name, options);
 }
 
 std::unique_ptr<FrameDecoder> OpenNativeAudio(const std::string& path, int max_channels) {
