@@ -67,7 +67,9 @@ TEST(MemoryDecode, ContainerFromMemoryEqualsTheFile) {
 
 TEST(MemoryDecode, BadBytesAreOneLineNamingTheSource) {
   EXPECT_EQ(BytesError("", "x.wav"), "x.wav: no bytes, not an audio file");
-  const std::string garbage = BytesError(std::string(300, 'z'), "x.bin");
+  EXPECT_EQ(BytesError(std::string(300, 'z'), "x.txt"), "x.txt: a text file, not audio or video");
+  // Binary garbage gets both decoders' verdicts.
+  const std::string garbage = BytesError(std::string(300, '\x01'), "x.bin");
   EXPECT_EQ(garbage.rfind("x.bin: not a supported audio file (libsndfile: ", 0), 0u) << garbage;
   EXPECT_NE(garbage.find("; FFmpeg: "), std::string::npos) << garbage;
   EXPECT_EQ(garbage.find('\n'), std::string::npos) << garbage;
