@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test demo bench clean default-model docs-options fuzz fuzz-run
+.PHONY: all deps configure build test test-sanitize test-tsan demo bench clean default-model docs-options fuzz fuzz-run
 
 all: build
 
@@ -18,6 +18,18 @@ build: configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+# The suite under sanitizers, each in its own build folder (tests/sanitizers/run.sh; docs/DEVELOPING.md
+# "Sanitizers"): ASan + UBSan (GCC) over the whole suite less the tests listed with their reasons
+# in tests/sanitizers/asan_trimmed.txt; TSan over the tests that run threads (tsan_tests.txt).
+# Any sanitizer report fails the run, also one from a child process whose failure a test expects.
+ASAN_BUILD ?= build-asan
+TSAN_BUILD ?= build-tsan
+test-sanitize: deps
+	tests/sanitizers/run.sh asan $(ASAN_BUILD) $(JOBS)
+
+test-tsan: deps
+	tests/sanitizers/run.sh tsan $(TSAN_BUILD) $(JOBS)
 
 # The main job: a sentence spoken by espeak-ng, animated with the embedded default model
 # (models/default.vxf, trained on GRID s1 with the dlib landmark tracker), as motion data, as
