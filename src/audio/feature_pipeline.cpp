@@ -8,8 +8,8 @@ namespace vox::audio {
 
 void FeaturePipelineOptions::Validate() const {
   features.Validate();
-  if (!analysis_rate && (fps.num <= 0 || fps.den <= 0 || fps.value() > 1000.0))
-    Fail("feature options: frame rate {} is outside (0, 1000]", fps.ToString());
+  if (!analysis_rate && !fps.IsFrameRate())
+    Fail("feature options: frame rate {} is outside (0, 1000] (or its terms exceed 2^31 - 1)", fps.ToString());
   if (num_video_frames < 0) Fail("feature options: negative video frame count");
 }
 

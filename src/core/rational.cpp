@@ -14,6 +14,11 @@ std::string Rational::ToString() const {
   return den == 1 ? fmt::format("{}", num) : fmt::format("{}/{}", num, den);
 }
 
+bool Rational::IsFrameRate() const {
+  constexpr std::int64_t kMaxTerm = 2147483647;
+  return num >= 1 && den >= 1 && num <= kMaxTerm && den <= kMaxTerm && value() <= kMaxFps;
+}
+
 Rational Rational::Parse(const std::string& text) {
   Rational r{0, 1};
   try {
@@ -35,10 +40,13 @@ Rational Rational::Parse(const std::string& text) {
   } catch (const std::logic_error&) {
     Fail("--fps: '{}' is not a frame rate (use e.g. 25, 30000/1001 or 29.97)", text);
   }
-  if (r.den <= 0 || r.num <= 0 || r.value() > 1000.0)
-    Fail("--fps: {} is outside (0, 1000] frames per second", text);
-  const std::int64_t g = std::gcd(r.num, r.den);
-  return {r.num / g, r.den / g};
+  if (r.den > 0 && r.num > 0) {
+    const std::int64_t g = std::gcd(r.num, r.den);
+    r = {r.num / g, r.den / g};
+  }
+  if (!r.IsFrameRate())
+    Fail("--fps: {} is outside (0, 1000] frames per second (or its terms exceed 2^31 - 1)", text);
+  return r;
 }
 
 }  // namespace vox

@@ -77,8 +77,9 @@ void CheckHmm(const hmm::GaussianHmm& m, const std::string& what) {
 }  // namespace
 
 void VoxfaceModel::Validate() const {
-  if (frame_rate.num <= 0 || frame_rate.den <= 0)
-    Fail("model frame rate {}/{} is not positive", frame_rate.num, frame_rate.den);
+  if (!frame_rate.IsFrameRate())
+    Fail("model frame rate {}/{} is not a frame rate (positive terms up to 2^31 - 1, at most {} fps)",
+         frame_rate.num, frame_rate.den, Rational::kMaxFps);
   const int p = face_space.points();
   if (p == 0) Fail("model face space has no points");
   if (face_space.components() == 0) Fail("model face space has no PCA components");

@@ -47,6 +47,12 @@ TEST(Rational, ParsesRatesAndNtscDecimals) {
   EXPECT_THROW(Rational::Parse("fast"), Error);
   EXPECT_THROW(Rational::Parse("0"), Error);
   EXPECT_THROW(Rational::Parse("25/0"), Error);
+  EXPECT_THROW(Rational::Parse("1001"), Error);
+  // Terms past 2^31 - 1 are refused even when the rate itself is ordinary, unless they reduce.
+  EXPECT_THROW(Rational::Parse("1/70368744177664001"), Error);
+  EXPECT_THROW(Rational::Parse("2147483648/2147483647"), Error);
+  EXPECT_EQ(Rational::Parse("4294967296/171798691840").num, 1);
+  EXPECT_EQ(Rational::Parse("4294967296/171798691840").den, 40);
 }
 
 // A 20 ms 1 kHz burst centred on video frame t's time t/fps lands its energy peak on frame t.

@@ -148,6 +148,18 @@ TEST(VoxfaceModel, ValidateNamesTheInconsistency) {
   fs::remove(path);
   EXPECT_THROW(SaveModel(m, path), Error);
   EXPECT_FALSE(fs::exists(path));
+  // Found by fuzz_model_animate: 1/70368744177664001 fps passed as "positive" and overflowed the
+  // animator's sample_rate * den (signed overflow); any term past 2^31 - 1 or a rate over 1000 fps
+  // is refused at load.
+  for (const Rational r : {Rational{1, 70368744177664001}, Rational{2147483648, 2147483647}, Rational{1001, 1},
+                           Rational{0, 1}, Rational{25, -1}}) {
+    m = SampleModel();
+    m.frame_rate = r;
+    EXPECT_NE(message(m).find("is not a frame rate"), std::string::npos) << r.num << "/" << r.den;
+  }
+  m = SampleModel();
+  m.frame_rate = {2147483647, 2147484};  // the largest terms, just under 1000 fps
+  EXPECT_EQ(message(m), "");
 }
 
 TEST(VoxfaceModel, TruncatedCorruptAndMissingFilesGiveOneLineErrors) {
