@@ -6,11 +6,10 @@
 #include <filesystem>
 #include <string_view>
 
-#include <opencv2/imgproc.hpp>
-
 #include "core/error.h"
 #include "core/ffmpeg_input.h"
 #include "core/log.h"
+#include "video/bgr_converter.h"
 #include "video/ffmpeg_util.h"
 
 namespace vox::video {
@@ -37,36 +36,6 @@ int FindVideoStream(AVFormatContext* format) {
     if (format->streams[i]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO && usable(static_cast<int>(i)))
       return static_cast<int>(i);
   return -1;
-}
-
-// swscale wants the range as a flag, not as the deprecated full-range "J" pixel formats.
-AVPixelFormat WithoutJpegRange(AVPixelFormat f, bool* full_range) {
-  switch (f) {
-    case AV_PIX_FMT_YUVJ420P: *full_range = true; return AV_PIX_FMT_YUV420P;
-    case AV_PIX_FMT_YUVJ422P: *full_range = true; return AV_PIX_FMT_YUV422P;
-    case AV_PIX_FMT_YUVJ444P: *full_range = true; return AV_PIX_FMT_YUV444P;
-    case AV_PIX_FMT_YUVJ440P: *full_range = true; return AV_PIX_FMT_YUV440P;
-    default: return f;
-  }
-}
-
-// Reuses `m` only if nobody else holds it, so a frame the caller kept is never overwritten.
-void PrepareMat(cv::Mat* m, int rows, int cols, int type) {
-  bool reusable = m->u != nullptr && m->u->refcount == 1 && !m->isSubmatrix() && m->rows == rows &&
-                  m->cols == cols && m->type() == type;
-  if (!reusable) *m = cv::Mat(rows, cols, type);
-}
-
-// swscale's SIMD converters write past the last pixel of a packed BGR24 picture (24 bytes for
-// 360x288 yuv420p with FFmpeg 5.1, found as heap corruption in the GRID tests), so the BGR
-// buffer gets one spare row and the frame is a view of its first `rows` rows. Reused, like
-// PrepareMat, only while nobody else holds it.
-void PrepareBgr(cv::Mat* m, int rows, int cols) {
-  const auto needed = static_cast<std::ptrdiff_t>(rows + 1) * cols * 3;
-  bool reusable = m->u != nullptr && m->u->refcount == 1 && m->rows == rows && m->cols == cols &&
-                  m->type() == CV_8UC3 && m->data == m->datastart &&
-                  m->step[0] == static_cast<size_t>(cols) * 3 && m->datalimit - m->datastart >= needed;
-  if (!reusable) *m = cv::Mat(rows + 1, cols, CV_8UC3).rowRange(0, rows);
 }
 
 class FfmpegVideoReader final : public VideoReader {
@@ -225,20 +194,7 @@ class FfmpegVideoReader final : public VideoReader {
       Fail("{}: frame size changes mid-stream at frame {} ({}x{} -> {}x{}), unsupported", path_,
            decoded_, first_width_, first_height_, w, h);
     }
-    bool full_range = frame_->color_range == AVCOL_RANGE_JPEG;
-    AVPixelFormat src = WithoutJpegRange(static_cast<AVPixelFormat>(frame_->format), &full_range);
-    sws_.reset(sws_getCachedContext(sws_.release(), w, h, src, w, h, AV_PIX_FMT_BGR24,
-                                    SWS_BILINEAR, nullptr, nullptr, nullptr));
-    if (!sws_) Fail("{}: cannot convert pixel format {} to BGR", path_, av_get_pix_fmt_name(src));
-    // Honour the stream's matrix (BT.709 for HD, BT.601 otherwise) and range, as vf_scale does.
-    sws_setColorspaceDetails(sws_.get(), sws_getCoefficients(frame_->colorspace), full_range ? 1 : 0,
-                             sws_getCoefficients(SWS_CS_DEFAULT), 1, 0, 1 << 16, 1 << 16);
-    PrepareBgr(&out->bgr, h, w);
-    uint8_t* dst[4] = {out->bgr.data, nullptr, nullptr, nullptr};
-    int dst_stride[4] = {static_cast<int>(out->bgr.step[0]), 0, 0, 0};
-    sws_scale(sws_.get(), frame_->data, frame_->linesize, 0, h, dst, dst_stride);
-    PrepareMat(&out->gray, h, w, CV_8UC1);
-    cv::cvtColor(out->bgr, out->gray, cv::COLOR_BGR2GRAY);
+    converter_.Convert(*frame_, path_, &out->bgr, &out->gray);
 
     double t = decoded_ == 0 ? 0.0 : last_time_s_ + frame_step_s_;
     const int64_t pts = frame_->best_effort_timestamp;
@@ -266,7 +222,7 @@ class FfmpegVideoReader final : public VideoReader {
   CodecContextPtr codec_;
   PacketPtr packet_;
   FramePtr frame_;
-  SwsPtr sws_;
+  BgrConverter converter_;
   AVStream* stream_ = nullptr;
   int stream_index_ = -1;
   int64_t start_pts_ = AV_NOPTS_VALUE;
