@@ -18,6 +18,15 @@ AVPixelFormat WithoutJpegRange(AVPixelFormat f, bool* full_range) {
   }
 }
 
+// swscale's special unscaled yuv-to-rgb SIMD converters (FFmpeg 5.1, used for yuv420p / yuv422p
+// of even height) leave the last w % 16 columns unwritten when that remainder is 1-7 on a
+// picture wider than 16: an 854x480 frame had 6 garbage columns, 1366 wide would too. Accurate
+// rounding keeps swscale on its general path, right at every width but 4x slower (0.44 instead of
+// 0.11 ms a 640x480 frame), and with pixels a level or two apart from the fast path's; so the fast
+// path stays where it is right (GRID's 360, 640, 1280, 1920), and the tracker sees the same
+// pixels there as before. tests/video/bgr_converter_test.cpp checks every width to 40 and 854.
+bool FastPathWritesEveryColumn(int w) { return w <= 16 || w % 16 == 0 || w % 16 >= 8; }
+
 bool Unshared(const cv::Mat& m) { return m.u != nullptr && m.u->refcount == 1; }
 
 void PrepareGray(cv::Mat* m, int rows, int cols) {
@@ -44,16 +53,13 @@ void BgrConverter::Convert(const AVFrame& frame, const std::string& name, cv::Ma
   const int w = frame.width, h = frame.height;
   bool full_range = frame.color_range == AVCOL_RANGE_JPEG;
   const AVPixelFormat src = WithoutJpegRange(static_cast<AVPixelFormat>(frame.format), &full_range);
-  // Accurate rounding keeps swscale off its special unscaled yuv-to-rgb SIMD converters, which
-  // (FFmpeg 5.1) leave the last w % 8 columns of a yuv420p picture unwritten: an 854x480 frame
-  // had 6 columns of garbage; the general path is right at every size, at 0.44 ms instead of
-  // 0.11 ms a 640x480 frame (tests/video/bgr_converter_test.cpp).
   if (!sws_isSupportedInput(src)) {
     const char* format = av_get_pix_fmt_name(src);  // null for a format FFmpeg does not know
     Fail("{}: cannot convert pixel format {} to BGR", name, format ? format : "(unknown)");
   }
+  const int accuracy = FastPathWritesEveryColumn(w) ? 0 : SWS_ACCURATE_RND;
   sws_.reset(sws_getCachedContext(sws_.release(), w, h, src, w, h, AV_PIX_FMT_BGR24,
-                                  SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr));
+                                  SWS_BILINEAR | accuracy, nullptr, nullptr, nullptr));
   if (!sws_) Fail("{}: cannot convert pixel format {} to BGR", name, av_get_pix_fmt_name(src));
   // Honour the stream's matrix (BT.709 for HD, BT.601 otherwise) and range, as vf_scale does.
   sws_setColorspaceDetails(sws_.get(), sws_getCoefficients(frame.colorspace), full_range ? 1 : 0,

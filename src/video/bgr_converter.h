@@ -16,7 +16,7 @@ class BgrConverter {
   // swscale writes past the last pixel of a packed BGR24 picture: 24 bytes at 360x288 yuv420p on
   // its fast path (found as heap corruption in the GRID tests), 45 bytes for a 1-pixel-wide frame
   // (found by fuzz_video: a 2-pixel-wide stream overran the one spare row the buffer had then
-  // and corrupted the heap inside libavcodec), at most 6 bytes on the accurate path used now
+  // and corrupted the heap inside libavcodec), at most 6 bytes on the accurate path
   // (measured over yuv, nv12, gray, rgb and yuyv pictures of 1-600 x 1-40 pixels, FFmpeg 5.1).
   // Every BGR buffer has this much writable memory past its picture, many times that.
   static constexpr std::ptrdiff_t kSlackBytes = 512;

@@ -1,7 +1,7 @@
 // The BGR conversion keeps swscale's writes inside its buffer and writes every pixel: fuzz_video
 // found heap corruption inside libavcodec after 2-pixel-wide frames, where swscale's SIMD overran
 // the one spare row the BGR buffer had (swscale is not instrumented, so ASan saw only the damaged
-// heap later), and the same fast path left the last w % 8 columns unwritten (854x480: 6 columns).
+// heap later), and the same fast path left the last w % 16 columns unwritten (854x480: 6 columns).
 // A canary after each picture shows how far the converter writes, at narrow and ordinary sizes.
 #include <gtest/gtest.h>
 
@@ -43,6 +43,7 @@ TEST(BgrConverter, WritesStayInsideTheBufferAtEverySize) {
   sizes.push_back({360, 288});
   sizes.push_back({561, 7});
   sizes.push_back({854, 480});
+  sizes.push_back({1366, 4});
   std::ptrdiff_t worst = 0;
   for (const AVPixelFormat format : formats) {
     BgrConverter converter;
