@@ -13,9 +13,6 @@ src=$(cd "$here/../.." && pwd)
 # A list file: one entry per line, '#' starts a comment (the entry's why). Prints the entries.
 entries() { sed -e 's/#.*//' -e 's/[[:space:]]*$//' -e '/^$/d' "$1"; }
 
-# Not what the suite tests (benchmarks), or not loadable under a sanitizer (the Python extension
-# in a python3 that is not built with it): not built at all.
-flags="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOX_BUILD_BENCHMARKS=OFF -DVOX_BUILD_PYTHON=OFF"
 case $mode in
   asan)
     list=$here/asan_trimmed.txt
@@ -34,7 +31,13 @@ case $mode in
 esac
 regex=$(entries "$list" | awk '{print $NF}' | paste -sd'|' -)
 
-cmake -S "$src" -B "$build" $flags -DVOX_SANITIZE=$sanitize
+# Not what the suite tests (benchmarks), or not loadable under a sanitizer (the Python extension
+# in a python3 that is not built with it): not built at all. -O1 -g1: what the sanitizers'
+# authors recommend (fast enough to run; every report's stack has file:line), and less compile
+# time than -O2 -g on CI's two cores. NDEBUG as in Release: the code under test is what users run.
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOX_SANITIZE=$sanitize \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  -DVOX_BUILD_BENCHMARKS=OFF -DVOX_BUILD_PYTHON=OFF
 # shellcheck disable=SC2086 # several targets
 cmake --build "$build" -j "$jobs" --target $targets
 
