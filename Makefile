@@ -31,20 +31,18 @@ test-sanitize: deps
 test-tsan: deps
 	tests/sanitizers/run.sh tsan $(TSAN_BUILD) $(JOBS)
 
-# The main job: a sentence spoken by espeak-ng, animated with the embedded default model
-# (models/default.vxf, trained on GRID s1 with the dlib landmark tracker), as motion data, as
-# a preview video with sound (the motion as learnt, --gain 1), as the textured 3D head turning
-# slowly (video and glTF); then the TR-98-20 Figure 4 experiment.
+# The main job: a sentence spoken by espeak-ng, animated once with the embedded default model
+# (models/default.vxf, trained on GRID s1 with the dlib landmark tracker) and written as motion
+# data, a preview video with sound (the motion as learnt, --gain 1), the textured 3D head turning
+# slowly (video and glTF) and Rhubarb's mouth cues; then the TR-98-20 Figure 4 experiment.
 DEMO_TEXT ?= Place blue at F two now. Set the green lamp by seven, please.
 demo: build
 	mkdir -p out
 	espeak-ng -v en -s 150 -w out/demo.wav "$(DEMO_TEXT)"
-	$(BUILD)/bin/voxface animate out/demo.wav -o out/demo.json
-	$(BUILD)/bin/voxface animate out/demo.wav -o out/demo.mp4
-	$(BUILD)/bin/voxface animate out/demo.wav -o out/demo-3d.mp4 --view 3d --yaw 15
-	$(BUILD)/bin/voxface animate out/demo.wav -o out/demo.glb
+	$(BUILD)/bin/voxface animate out/demo.wav -o out/demo.json -o out/demo.mp4 -o out/demo.3d.mp4 --yaw 15 \
+	  -o out/demo.glb -o out/demo.tsv
 	$(BUILD)/bin/voxface demo figure8 --out out/figure8
-	@echo "demo: wrote out/demo.json, out/demo.mp4, out/demo-3d.mp4 (the 3D head), out/demo.glb (glTF with morph targets), out/figure8/report.json and out/figure8/figure8.png"
+	@echo "demo: wrote out/demo.json, out/demo.mp4, out/demo.3d.mp4 (the 3D head), out/demo.glb (glTF with morph targets), out/demo.tsv (Rhubarb's mouth cues), out/figure8/report.json and out/figure8/figure8.png"
 
 bench: build
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done

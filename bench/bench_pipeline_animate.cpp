@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "audio/feature_config_json.h"
-#include "audio/feature_pipeline.h"
+#include "features/feature_config_json.h"
+#include "features/feature_pipeline.h"
 #include "hmm/gaussian.h"
 #include "runtime/animate.h"
 #include "pipeline/clip_data.h"
@@ -98,10 +98,10 @@ model::VoxfaceModel MakeModel() {
     m.facial.outputs.push_back({Eigen::VectorXd::NullaryExpr(d, [&] { return 3 * g(rng); }),
                                 a * a.transpose() + Eigen::MatrixXd::Identity(d, d)});
   }
-  audio::FeaturePipelineOptions features = pipeline::DefaultVocalFeatures();
-  audio::FeatureTable table;
+  features::FeaturePipelineOptions features = pipeline::DefaultVocalFeatures();
+  features::FeatureTable table;
   LoopSource source(60 * kRate);
-  audio::ExtractFeatures(source, features, &table);
+  features::ExtractFeatures(source, features, &table);
   std::vector<int> path(static_cast<std::size_t>(table.values.rows()));
   for (std::size_t t = 0; t < path.size(); ++t) path[t] = static_cast<int>(t / 10) % kStates;
   hmm::GaussianFitOptions fit;
@@ -109,7 +109,7 @@ model::VoxfaceModel MakeModel() {
   m.vocal.initial = m.facial.initial;
   m.vocal.transition = m.facial.transition;
   m.vocal.outputs = hmm::FitGaussiansFromPaths({table.values}, {path}, kStates, fit);
-  m.feature_config = audio::FeatureConfigToJson(features);
+  m.feature_config = features::FeatureConfigToJson(features);
   m.feature_columns = table.columns;
   m.Validate();
   return m;

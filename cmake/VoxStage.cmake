@@ -1,11 +1,14 @@
 # vox_stage(NAME DEPS ...): one static library per pipeline stage, built from every .cpp in
 # src/NAME/, so a new source file needs no CMake edit. Headers are included as "stage/file.h"
 # relative to src/. DEPS lists only the stages (and packages) this stage really uses.
+# RUNTIME marks the stages libvoxface holds (src/CMakeLists.txt): their vox:: functions keep
+# default visibility so that libvoxface can export them, under its private version node
+# (src/api/libvoxface.map), to libvoxface_train; every other stage stays hidden.
 function(vox_stage name)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "RUNTIME" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   # The objects once, for two users: the stage's static library (tests, benchmarks) and the
-  # shared libraries of the public API (src/api/CMakeLists.txt), built from the stages' objects.
+  # shared library that holds them (libvoxface or libvoxface_train, src/CMakeLists.txt).
   # An object library's objects go only to the targets that link it directly, so the stages'
   # object libraries depend on each other's (for include paths and packages) and the static
   # libraries on each other's (for the objects).
@@ -20,6 +23,13 @@ function(vox_stage name)
     endif()
   endforeach()
   add_library(vox_${name}_objects OBJECT ${srcs})
+  if(ARG_RUNTIME)
+    # -fno-semantic-interposition: GCC may still inline and call directly within a file as it
+    # does for hidden functions (nothing is meant to interpose vox:: functions), so the code
+    # generated is what it was when these objects were hidden.
+    set_target_properties(vox_${name}_objects PROPERTIES CXX_VISIBILITY_PRESET default)
+    target_compile_options(vox_${name}_objects PRIVATE -fno-semantic-interposition)
+  endif()
   target_include_directories(vox_${name}_objects PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(vox_${name}_objects PUBLIC ${object_deps})
   target_compile_definitions(vox_${name}_objects PUBLIC VOX_VERSION="${PROJECT_VERSION}")

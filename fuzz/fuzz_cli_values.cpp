@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include "audio/feature_set.h"
+#include "features/feature_set.h"
 #include "controls/mouth_cues.h"
-#include "controls/rhubarb_format.h"
+#include "export/rhubarb_files.h"
 #include "core/option_table.h"
 #include "core/rational.h"
 #include "fuzz_util.h"
@@ -25,8 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return vox::fuzz::Run([&] {
     switch (data[0] % 9) {
       case 0: vox::Rational::Parse(text); break;
-      case 1: vox::audio::ParseFeatureGroups(text); break;
-      case 2: vox::controls::ParseRhubarbFormat(text); break;
+      case 1: vox::features::ParseFeatureGroups(text); break;
+      case 2: exporting::ParseRhubarbFormat(text); break;
       case 3: vox::controls::TargetShapeSet(text); break;
       case 4: vox::synth::ParseRemapMode(text); break;
       case 5: vox::hmm::ParseEstimator(text); break;

@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "audio/audio_source.h"
-#include "audio/feature_config_json.h"
-#include "audio/feature_pipeline.h"
-#include "audio/frame_sink.h"
+#include "features/feature_config_json.h"
+#include "features/feature_pipeline.h"
+#include "features/frame_sink.h"
 #include "audio/memory_source.h"
 #include "fuzz_util.h"
 
@@ -38,9 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const nlohmann::json j = nlohmann::json::parse(vox::fuzz::AsText(data, size), nullptr, false);
   if (j.is_discarded()) return 0;
   return vox::fuzz::Run([&] {
-    const vox::audio::FeaturePipelineOptions options = vox::audio::FeatureConfigFromJson(j);
+    const vox::features::FeaturePipelineOptions options = vox::features::FeatureConfigFromJson(j);
     try {
-      vox::audio::FeatureConfigFromJson(vox::audio::FeatureConfigToJson(options));
+      vox::features::FeatureConfigFromJson(vox::features::FeatureConfigToJson(options));
     } catch (const vox::Error& e) {
       std::fprintf(stderr, "fuzz: an accepted configuration does not read back: %s\n",
                    vox::DescribeException(e).c_str());
@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const std::vector<float>& s = Chirp();
     auto source = vox::audio::OpenSamples(s.data(), s.size(), 16000, 1, "chirp", {});
-    vox::audio::FeatureTable table;
-    vox::audio::ExtractFeatures(*source, options, &table);
+    vox::features::FeatureTable table;
+    vox::features::ExtractFeatures(*source, options, &table);
   });
 }

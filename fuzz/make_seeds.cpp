@@ -14,8 +14,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sndfile.h>
 
-#include "audio/feature_config_json.h"
-#include "audio/feature_pipeline.h"
+#include "features/feature_config_json.h"
+#include "features/feature_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
@@ -48,7 +48,7 @@ hmm::GaussianHmm SmallHmm(int n, int d, std::mt19937_64& rng) {
 }
 
 // A model Animator accepts: 4 points, its feature columns those of `features` at 16 kHz.
-model::VoxfaceModel TinyModel(const audio::FeaturePipelineOptions& features, int states, bool image) {
+model::VoxfaceModel TinyModel(const features::FeaturePipelineOptions& features, int states, bool image) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> g(0, 1);
   Eigen::MatrixXd clip(20, 8);
@@ -57,8 +57,8 @@ model::VoxfaceModel TinyModel(const audio::FeaturePipelineOptions& features, int
   model::VoxfaceModel m;
   m.mesh_edges = {{0, 1}, {1, 2}, {2, 3}};
   m.face_space = face::FaceSpace::Fit({clip}, {"lip_top", "lip_bottom", "corner_l", "corner_r"}, {});
-  m.feature_config = audio::FeatureConfigToJson(features);
-  m.feature_columns = audio::FeaturePipeline(features, 16000, "seed").column_names();
+  m.feature_config = features::FeatureConfigToJson(features);
+  m.feature_columns = features::FeaturePipeline(features, 16000, "seed").column_names();
   m.facial = SmallHmm(states, 2 * m.face_space.components(), rng);
   m.vocal = SmallHmm(states, static_cast<int>(m.feature_columns.size()), rng);
   m.vocal.initial = m.facial.initial;
@@ -125,20 +125,20 @@ void Make(const fs::path& out, const fs::path& default_model) {
     fs::create_directories(out / target);
     return out / target;
   };
-  audio::FeaturePipelineOptions energy_only;
-  energy_only.features.groups = {audio::FeatureGroup::kEnergy};
-  const audio::FeaturePipelineOptions defaults;
+  features::FeaturePipelineOptions energy_only;
+  energy_only.features.groups = {features::FeatureGroup::kEnergy};
+  const features::FeaturePipelineOptions defaults;
   // The container target gets only the 4 KB model: the 18 KB one (22 feature dimensions) adds
   // nothing to the sections' checks and runs 4x slower; the animate target needs its features.
   for (const std::string target : {"fuzz_model", "fuzz_model_animate"})
     model::SaveModel(TinyModel(energy_only, 2, true), dir(target) / "energy-2states-png.vxf");
   model::SaveModel(TinyModel(defaults, 3, false), dir("fuzz_model_animate") / "default-features-3states.vxf");
 
-  audio::FeaturePipelineOptions every;
-  every.features.groups = audio::ParseFeatureGroups("rasta-plp,plp,lpc,lpcc,formants,energy,bands,pitch");
+  features::FeaturePipelineOptions every;
+  every.features.groups = features::ParseFeatureGroups("rasta-plp,plp,lpc,lpcc,formants,energy,bands,pitch");
   every.deltas = every.normalize = true;
-  WriteFileAtomically(dir("fuzz_feature_config") / "default.json", audio::FeatureConfigToJson(defaults).dump());
-  WriteFileAtomically(dir("fuzz_feature_config") / "every-group.json", audio::FeatureConfigToJson(every).dump());
+  WriteFileAtomically(dir("fuzz_feature_config") / "default.json", features::FeatureConfigToJson(defaults).dump());
+  WriteFileAtomically(dir("fuzz_feature_config") / "every-group.json", features::FeatureConfigToJson(every).dump());
 
   const fs::path tracks = dir("fuzz_tracks");
   track::WriteTracksCsv(SmallTracks({"eye_l_outer", "nose_tip", "chin"}), tracks / "voxface-tracks.csv");

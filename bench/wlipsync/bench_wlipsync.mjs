@@ -1,5 +1,5 @@
 // Times wLipSync (npm `wlipsync` 1.3.1, a WASM port of uLipSync's MFCC lip sync) offline in
-// node on the same 16 kHz mono audio as bench/bench_audio_features.cpp, for bench/RESULTS.md.
+// node on the same 16 kHz mono audio as bench/bench_features.cpp, for bench/RESULTS.md.
 //
 // wLipSync ships as a WebAudio AudioWorklet, but its worklet (dist/audio-processor.js) is a thin
 // loop over the exports of dist/wlipsync.wasm: load_profile / precompute_profile, set_input,

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -239,15 +240,33 @@ class VOXFACE_API Animator {
 };
 
 // Where a Motion is written. Exporters are found by name ("json") or by a path's extension
-// (".json", case-insensitive); a format is one Exporter registered once.
+// (".json", case-insensitive; the longest one a path ends with wins, so "x.controls.csv" is the
+// controls); a format is one Exporter registered once (docs/api.md lists the built-in ones).
 struct ExportContext {
-  const Model* model = nullptr;  // for formats that need it (the MP4 preview's reference face)
+  const Model* model = nullptr;  // for formats that need it (the player's, the head's, the MP4's face)
   std::string audio_path;        // the audio the motion came from (muxed into video formats)
   // The MP4 preview's picture: "2d" warps the reference photo, "3d" renders the textured 3D
   // head (docs/head3d.md), turning it by up to `yaw_degrees` (|yaw| <= 60; 0 = frontal) in a
   // slow 8 s sway so the depth shows.
   std::string view = "2d";
   double yaw_degrees = 0;
+  // The MP4 preview's size in pixels, both even; 0 x 0: the model's reference frame size.
+  int width = 0;
+  int height = 0;
+  // Rhubarb Lip Sync's cue files (rhubarb-tsv, -xml, -json, -dat; docs/lipsync.md): its
+  // --extendedShapes, --datFrameRate (24-100) and --datUsePrestonBlair.
+  std::string extended_shapes = "GHX";
+  double dat_frame_rate = 24;
+  bool dat_use_preston_blair = false;
+};
+
+// What a format reads besides the motion's points: the registry records it, so callers can
+// check before the work that what a format needs is there.
+struct ExportNeeds {
+  bool model = false;     // ExportContext::model
+  bool audio = false;     // ExportContext::audio_path, a file on disk
+  bool controls = false;  // the motion's controls (computed when first asked for, then shared)
+  bool training = false;  // made by libvoxface_train (link voxface::train)
 };
 
 class VOXFACE_API Exporter {
@@ -258,10 +277,16 @@ class VOXFACE_API Exporter {
   virtual std::vector<std::string> extensions() const = 0;
   // Writes `motion` to `path` atomically (no half-written file on failure); throws Error.
   virtual void Write(const Motion& motion, const ExportContext& context, const std::string& path) const = 0;
+  // What it reads; by default nothing beyond the motion.
+  virtual ExportNeeds needs() const;
+  // The same bytes to a stream (text formats; `voxface lipsync` without -o writes to stdout). By
+  // default throws Error: the format is written to files only.
+  virtual void WriteStream(const Motion& motion, const ExportContext& context, std::ostream& out) const;
 };
 
-// Adds a format (replacing one of the same name). The library registers json and csv; the
-// training library adds mp4.
+// Adds a format (replacing one of the same name). The library registers json, csv,
+// controls-json, controls-csv, rhubarb-tsv, rhubarb-xml, rhubarb-json, rhubarb-dat, html, glb and
+// gltf; mp4 is known but written only once the training library is loaded, which registers it.
 VOXFACE_API void RegisterExporter(std::shared_ptr<const Exporter> exporter);
 // By name, or else by the extension of `name_or_path`; throws Error listing the known formats.
 VOXFACE_API std::shared_ptr<const Exporter> FindExporter(const std::string& name_or_path);

@@ -108,14 +108,15 @@ void BindMotion(py::module_& m) {
             Guarded([&] { Export(x, p, ExportContext{model, audio}, format); });
           },
           py::arg("path"), py::arg("format") = "", py::kw_only(), py::arg("model") = nullptr, py::arg("audio") = "",
-          "Writes with the exporter for `format`, or else for the path's extension (.json, .csv;\n"
-          ".mp4 after voxface.track was loaded, with the model and the audio path to mux).")
+          "Writes with the exporter for `format`, or else for the path's extension (.json, .csv,\n"
+          ".controls.json, .tsv, .html, .glb, ... docs/api.md; the player, the head and .mp4 with the\n"
+          "model, .html and .mp4 with the audio path; .mp4 once voxface.track was used).")
       .def("__repr__", [](const Motion& x) {
         return "<voxface.Motion " + std::to_string(x.frames()) + " frames at " +
                std::to_string(x.fps().num) + "/" + std::to_string(x.fps().den) + " fps, " +
                std::to_string(x.point_count()) + " points>";
       });
-  m.def("exporter_names", [] { return ExporterNames(); }, "The formats save() knows (mp4 once track is loaded).");
+  m.def("exporter_names", [] { return ExporterNames(); }, "The formats save() knows (mp4 is written once voxface.track was used).");
 }
 
 }  // namespace voxface::python

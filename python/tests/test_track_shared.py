@@ -39,6 +39,24 @@ def test_shared_track_grid_clip_matches_the_cli(shared_dir, tmp_path):
         assert np.allclose(body[:, header.index(f"{name}_conf")], tr["confidence"][:, k], atol=0.0051)
 
 
-def test_shared_track_makes_mp4_export_available(shared_dir):
+def test_shared_track_makes_mp4_export_available(shared_dir, model, speech_wav, speech_motion, tmp_path):
     voxface.track(grid_clip(shared_dir), threads=2)
     assert "mp4" in voxface.exporter_names()
+    out = tmp_path / "speech.mp4"
+    speech_motion.save(out, model=model, audio=str(speech_wav))
+    assert out.stat().st_size > 1000
+
+
+def test_shared_log_level_reaches_the_tracker(shared_dir, capfd):
+    # _voxface_track's library calls the log in libvoxface, the one _voxface set: one level for
+    # both modules although neither is imported RTLD_GLOBAL.
+    clip = grid_clip(shared_dir)
+    try:
+        voxface.set_log_level("debug")
+        voxface.track(clip, tracker="mesh")
+        assert "track init: face" in capfd.readouterr().err
+        voxface.set_log_level("quiet")
+        voxface.track(clip, tracker="mesh")
+        assert capfd.readouterr().err == ""
+    finally:
+        voxface.set_log_level("info")

@@ -9,19 +9,9 @@
 The compiled parts are _voxface (libvoxface: no OpenCV) and _voxface_track (libvoxface_train),
 which track() imports on first use. docs/python.md has the whole API.
 """
-import os as _os
-import sys as _sys
-
-# libvoxface's symbols into the global scope, so libvoxface_train (loaded by track()) binds to
-# the same log state (src/core/log.h) and set_log_level reaches the tracker's messages too.
-_flags = _sys.getdlopenflags()
-_sys.setdlopenflags(_flags | _os.RTLD_GLOBAL)
-try:
-    from . import _voxface  # noqa: F401
-finally:
-    _sys.setdlopenflags(_flags)
-
-from ._voxface import (  # noqa: E402,F401
+# _voxface_track's libvoxface_train links libvoxface and calls into it, so both modules share one
+# log level and sink (set_log_level reaches the tracker's messages) with no RTLD_GLOBAL.
+from ._voxface import (  # noqa: F401
     Error,
     Model,
     Motion,

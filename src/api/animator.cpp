@@ -2,7 +2,7 @@
 #include <optional>
 #include <utility>
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 #include "audio/memory_source.h"
 
 namespace voxface {
@@ -24,7 +24,7 @@ struct Animator::Impl {
   Motion Animate(const float* samples, std::size_t count, int rate, int channels, const std::string& name) const {
     return detail::Guard([&] {
       auto source = vox::audio::OpenSamples(samples, count, rate, channels, name, animator.open_options());
-      return detail::WrapMotion(animator.Run(*source), model.impl().model);
+      return detail::WrapMotion(animator.Run(*source), model);
     });
   }
 };
@@ -41,7 +41,7 @@ const AnimateOptions& Animator::options() const { return impl_->options; }
 Motion Animator::AnimateFile(const std::string& path) const {
   return detail::Guard([&] {
     auto source = vox::audio::OpenAudio(path, impl_->animator.open_options());
-    return detail::WrapMotion(impl_->animator.Run(*source), impl_->model.impl().model);
+    return detail::WrapMotion(impl_->animator.Run(*source), impl_->model);
   });
 }
 

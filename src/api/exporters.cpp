@@ -1,122 +1,101 @@
-// The exporter registry and the two formats the runtime writes itself (runtime/motion_writer.h).
+// The public exporters (voxface.hpp) over the export stage's one registry (export/registry.h):
+// a built-in format is handed out as an Exporter that builds its request from the Motion, and an
+// application's own Exporter is registered there too, so names and extensions resolve in one
+// place for both.
 #include <filesystem>
-#include <map>
-#include <mutex>
 
-#include "api/api_impl.h"
-#include "core/file_format.h"
-#include "controls/controls_writer.h"
-#include "core/atomic_file.h"
-#include "runtime/motion_writer.h"
+#include "api/internal.h"
+#include "export/registry.h"
 
 namespace voxface {
 namespace {
 
-
-class MotionFileExporter final : public Exporter {
- public:
-  MotionFileExporter(std::string name, vox::runtime::MotionFormat format) : name_(std::move(name)), format_(format) {}
-  std::string name() const override { return name_; }
-  std::vector<std::string> extensions() const override { return {"." + name_}; }
-  void Write(const Motion& motion, const ExportContext&, const std::string& path) const override {
-    // The JSON carries the controls too (controls/controls_writer.h); the CSV is the points.
-    detail::Guard([&] {
-      vox::runtime::WriteMotion(motion.impl().animation, path, format_,
-                                format_ == vox::runtime::MotionFormat::kJson ? &motion.impl().controls : nullptr);
-    });
-  }
-
- private:
-  std::string name_;
-  vox::runtime::MotionFormat format_;
-};
-
-// The controls alone: .controls.json (every control) and .controls.csv (Live Link Face's
-// ARKit layout, which Unreal's importer and Blender add-ons read).
-class ControlsExporter final : public Exporter {
- public:
-  explicit ControlsExporter(bool csv) : csv_(csv) {}
-  std::string name() const override { return csv_ ? "controls-csv" : "controls-json"; }
-  std::vector<std::string> extensions() const override { return {csv_ ? ".controls.csv" : ".controls.json"}; }
-  void Write(const Motion& motion, const ExportContext&, const std::string& path) const override {
-    detail::Guard([&] {
-      vox::AtomicFile file(path);
-      const double fps = motion.impl().animation.frame_rate.value();
-      if (csv_)
-        vox::controls::WriteLiveLinkCsv(motion.impl().controls, fps, file.stream());
-      else
-        vox::controls::WriteControlsJson(motion.impl().controls, fps, file.stream());
-      file.Commit();
-    });
-  }
-
- private:
-  bool csv_;
-};
-
-struct Registry {
-  std::mutex mutex;
-  std::map<std::string, std::shared_ptr<const Exporter>> by_name;
-  Registry() {
-    by_name["json"] = std::make_shared<MotionFileExporter>("json", vox::runtime::MotionFormat::kJson);
-    by_name["csv"] = std::make_shared<MotionFileExporter>("csv", vox::runtime::MotionFormat::kCsv);
-    by_name["controls-json"] = std::make_shared<ControlsExporter>(false);
-    by_name["controls-csv"] = std::make_shared<ControlsExporter>(true);
-    by_name["html"] = detail::MakeHtmlExporter();
-    by_name["glb"] = detail::MakeGltfExporter(true);
-    by_name["gltf"] = detail::MakeGltfExporter(false);
-  }
-};
-
-Registry& TheRegistry() {
-  static Registry registry;
-  return registry;
+ExportNeeds PublicNeeds(const vox::exporting::Needs& n) {
+  return {n.model, n.audio, n.controls != 0, n.training};
 }
+
+vox::exporting::ExportRequest Request(const Motion& motion, const ExportContext& context) {
+  vox::exporting::ExportRequest r;
+  r.animation = &motion.impl().animation;
+  r.model = context.model != nullptr ? &context.model->impl().model : nullptr;
+  r.audio_path = context.audio_path;
+  r.settings.view = context.view;
+  r.settings.yaw_degrees = context.yaw_degrees;
+  r.settings.width = context.width;
+  r.settings.height = context.height;
+  r.settings.extended_shapes = context.extended_shapes;
+  r.settings.dat_frame_rate = context.dat_frame_rate;
+  r.settings.dat_use_preston_blair = context.dat_use_preston_blair;
+  const Motion::Impl* impl = &motion.impl();
+  r.controls = [impl](unsigned parts) -> const vox::controls::Controls& { return impl->Controls(parts); };
+  return r;
+}
+
+// A built-in format as the public interface.
+class BuiltinExporter final : public Exporter {
+ public:
+  explicit BuiltinExporter(std::shared_ptr<const vox::exporting::Format> format) : format_(std::move(format)) {}
+  std::string name() const override { return format_->name(); }
+  std::vector<std::string> extensions() const override { return format_->extensions(); }
+  ExportNeeds needs() const override { return PublicNeeds(format_->needs()); }
+  void Write(const Motion& motion, const ExportContext& context, const std::string& path) const override {
+    detail::Guard([&] { format_->Write(Request(motion, context), path); });
+  }
+  void WriteStream(const Motion& motion, const ExportContext& context, std::ostream& out) const override {
+    detail::Guard([&] { format_->Stream(Request(motion, context), out); });
+  }
+
+ private:
+  std::shared_ptr<const vox::exporting::Format> format_;
+};
+
+// An application's Exporter in the registry. It is only ever written through the public API,
+// which hands the application's own object back (FindExporter), so Write here is never reached
+// with a request alone.
+class ApplicationFormat final : public vox::exporting::Format {
+ public:
+  explicit ApplicationFormat(std::shared_ptr<const Exporter> exporter) : exporter_(std::move(exporter)) {}
+  std::string name() const override { return exporter_->name(); }
+  std::vector<std::string> extensions() const override { return exporter_->extensions(); }
+  vox::exporting::Needs needs() const override {
+    const ExportNeeds n = exporter_->needs();
+    return {n.model, n.audio, n.controls ? vox::controls::kAllControls : 0u, n.training};
+  }
+  void Write(const vox::exporting::ExportRequest&, const std::filesystem::path& path) const override {
+    vox::Fail("{}: the {} format is an application's exporter; write it through voxface::Export", path.string(),
+              name());
+  }
+  const std::shared_ptr<const Exporter>& exporter() const { return exporter_; }
+
+ private:
+  std::shared_ptr<const Exporter> exporter_;
+};
 
 }  // namespace
 
 Exporter::~Exporter() = default;
 
+ExportNeeds Exporter::needs() const { return {}; }
+
+void Exporter::WriteStream(const Motion&, const ExportContext&, std::ostream&) const {
+  throw Error("the " + name() + " format is written to a file only, not to a stream");
+}
+
 void RegisterExporter(std::shared_ptr<const Exporter> exporter) {
   if (!exporter) throw Error("RegisterExporter: no exporter");
-  Registry& r = TheRegistry();
-  const std::lock_guard lock(r.mutex);
-  r.by_name[vox::ToLower(exporter->name())] = std::move(exporter);
+  detail::Guard([&] { vox::exporting::RegisterFormat(std::make_shared<ApplicationFormat>(std::move(exporter))); });
 }
 
 std::vector<std::string> ExporterNames() {
-  Registry& r = TheRegistry();
-  const std::lock_guard lock(r.mutex);
-  std::vector<std::string> names;
-  for (const auto& [name, e] : r.by_name) names.push_back(name);
-  return names;
+  return detail::Guard([] { return vox::exporting::FormatNames(); });
 }
 
 std::shared_ptr<const Exporter> FindExporter(const std::string& name_or_path) {
-  Registry& r = TheRegistry();
-  const std::lock_guard lock(r.mutex);
-  const std::string key = vox::ToLower(name_or_path);
-  if (const auto it = r.by_name.find(key); it != r.by_name.end()) return it->second;
-  // The longest extension the name ends with wins, so "x.controls.csv" is the controls and
-  // "x.csv" the points.
-  const std::string lower = vox::ToLower(std::filesystem::path(name_or_path).filename().string());
-  std::shared_ptr<const Exporter> best;
-  std::size_t best_length = 0;
-  std::string known;
-  for (const auto& [name, e] : r.by_name)
-    for (const std::string& x : e->extensions()) {
-      const std::string ext = vox::ToLower(x);
-      if (lower.size() > ext.size() && lower.compare(lower.size() - ext.size(), ext.size(), ext) == 0 &&
-          ext.size() > best_length) {
-        best = e;
-        best_length = ext.size();
-      }
-      known += (known.empty() ? "" : ", ") + x;
-    }
-  if (best) return best;
-  const std::string ext = vox::LowerExtension(name_or_path);
-  throw Error(name_or_path + ": unknown output format '" + (ext.empty() ? name_or_path : ext) + "' (known: " +
-              known + ")");
+  return detail::Guard([&]() -> std::shared_ptr<const Exporter> {
+    std::shared_ptr<const vox::exporting::Format> format = vox::exporting::FindFormat(name_or_path);
+    if (const auto* app = dynamic_cast<const ApplicationFormat*>(format.get())) return app->exporter();
+    return std::make_shared<BuiltinExporter>(std::move(format));
+  });
 }
 
 void Export(const Motion& motion, const std::string& path, const ExportContext& context, const std::string& format) {

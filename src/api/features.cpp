@@ -2,28 +2,28 @@
 // feature_pipeline.h) behind the public options, as `voxface features` runs it.
 #include "voxface/features.hpp"
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 #include "audio/audio_source.h"
-#include "audio/feature_pipeline.h"
-#include "audio/feature_writer.h"
-#include "audio/frame_sink.h"
+#include "features/feature_pipeline.h"
+#include "features/feature_writer.h"
+#include "features/frame_sink.h"
 #include "core/atomic_file.h"
 
 namespace voxface {
 namespace {
 
-std::string GroupList(const std::vector<vox::audio::FeatureGroup>& groups) {
+std::string GroupList(const std::vector<vox::features::FeatureGroup>& groups) {
   std::string list;
-  for (vox::audio::FeatureGroup g : groups) {
+  for (vox::features::FeatureGroup g : groups) {
     if (!list.empty()) list += ',';
-    list += vox::audio::FeatureGroupName(g);
+    list += vox::features::FeatureGroupName(g);
   }
   return list;
 }
 
-vox::audio::FeaturePipelineOptions Internal(const FeatureOptions& o) {
-  vox::audio::FeaturePipelineOptions p;
-  if (!o.groups.empty()) p.features.groups = vox::audio::ParseFeatureGroups(o.groups);
+vox::features::FeaturePipelineOptions Internal(const FeatureOptions& o) {
+  vox::features::FeaturePipelineOptions p;
+  if (!o.groups.empty()) p.features.groups = vox::features::ParseFeatureGroups(o.groups);
   if (o.lpc_order != 0) p.features.lpc.order = o.lpc_order;
   p.analysis_rate = o.analysis_rate;
   if (!o.analysis_rate) p.fps = vox::Rational{o.fps.num, o.fps.den};
@@ -43,7 +43,7 @@ std::unique_ptr<vox::audio::AudioSource> Open(const std::string& path, const Fea
 }  // namespace
 
 FeatureOptions DefaultFeatureOptions() {
-  const vox::audio::FeaturePipelineOptions p;
+  const vox::features::FeaturePipelineOptions p;
   FeatureOptions o;
   o.groups = GroupList(p.features.groups);
   o.fps = {p.fps.num, p.fps.den};
@@ -61,10 +61,10 @@ FrameRate ParseFrameRate(const std::string& text) {
 
 FeatureTable ExtractFeatures(const std::string& path, const FeatureOptions& options) {
   return detail::Guard([&] {
-    const vox::audio::FeaturePipelineOptions p = Internal(options);
+    const vox::features::FeaturePipelineOptions p = Internal(options);
     auto source = Open(path, options);
-    vox::audio::FeatureTable table;
-    vox::audio::ExtractFeatures(*source, p, &table);
+    vox::features::FeatureTable table;
+    vox::features::ExtractFeatures(*source, p, &table);
     FeatureTable out;
     out.columns = std::move(table.columns);
     out.times = std::move(table.times);
@@ -78,14 +78,14 @@ FeatureTable ExtractFeatures(const std::string& path, const FeatureOptions& opti
 
 void WriteFeatures(const std::string& path, const std::string& output, const FeatureOptions& options) {
   detail::Guard([&] {
-    const vox::audio::FeaturePipelineOptions p = Internal(options);
+    const vox::features::FeaturePipelineOptions p = Internal(options);
     // The format from the name before any work, so a typo costs nothing.
-    const vox::audio::FeatureFormat format = vox::audio::FeatureFormatForPath(output);
+    const vox::features::FeatureFormat format = vox::features::FeatureFormatForPath(output);
     auto source = Open(path, options);
     vox::AtomicFile file(output);
-    vox::audio::FeatureWriter writer(&file.stream(), format, p.analysis_rate ? "analysis" : p.fps.ToString(),
+    vox::features::FeatureWriter writer(&file.stream(), format, p.analysis_rate ? "analysis" : p.fps.ToString(),
                                      source->sample_rate());
-    vox::audio::ExtractFeatures(*source, p, &writer);
+    vox::features::ExtractFeatures(*source, p, &writer);
     file.Commit();
   });
 }

@@ -1,5 +1,5 @@
 // Version, errors and logging of the public API.
-#include "api/api_impl.h"
+#include "api/internal.h"
 #include "core/log.h"
 #include "core/temporaries.h"
 

@@ -1,50 +1,60 @@
-// voxface lip sync (include/voxface/lipsync.hpp): the motion's per-frame mouth shapes
-// (controls/mouth_shapes.h) through Rhubarb's timing rules (controls/mouth_cues.h) and writers
-// (controls/rhubarb_format.h).
+// voxface lip sync (include/voxface/lipsync.hpp): a thin convenience over the export stage's
+// Rhubarb formats (export/rhubarb_files.h, "rhubarb-tsv" ... "rhubarb-dat"), which `voxface
+// animate -o x.tsv` writes too: the motion's per-frame mouth shapes through Rhubarb's timing
+// rules, restricted to --extendedShapes, in Rhubarb's own bytes.
 #include "voxface/lipsync.hpp"
 
-#include "api/api_impl.h"
-#include "controls/rhubarb_format.h"
-#include "core/atomic_file.h"
+#include "api/internal.h"
+#include "core/file_format.h"
+#include "export/registry.h"
+#include "export/rhubarb_files.h"
 
 namespace voxface {
 namespace {
 
-struct Parsed {
-  vox::controls::RhubarbExportOptions exporter;
-  vox::controls::MouthCueOptions cues;
-};
-
-Parsed Parse(const LipsyncOptions& o) {
-  Parsed p;
-  const auto format = vox::controls::ParseRhubarbFormat(o.format);
+vox::exporting::RhubarbFormat Parse(const LipsyncOptions& o) {
+  const auto format = vox::exporting::ParseRhubarbFormat(o.format);
   if (!format) vox::Fail("'{}' is not a valid ExportFormat value (use tsv, xml, json or dat).", o.format);
-  p.exporter.format = *format;
-  p.exporter.target_shapes = vox::controls::TargetShapeSet(o.extended_shapes);
-  p.exporter.dat_frame_rate = o.dat_frame_rate;
-  p.exporter.dat_use_preston_blair = o.dat_use_preston_blair;
-  if (p.exporter.format == vox::controls::RhubarbFormat::kDat && !(o.dat_frame_rate >= 24 && o.dat_frame_rate <= 100))
-    vox::Fail("Frame rate must be between 24 and 100 fps.");
-  p.cues.target = p.exporter.target_shapes;
-  return p;
+  return *format;
 }
 
-std::vector<vox::controls::MouthCue> Cues(const Motion& motion, const Parsed& p) {
-  const vox::runtime::Animation& a = motion.impl().animation;
-  const double duration = a.sample_rate > 0 ? static_cast<double>(a.samples) / a.sample_rate : 0.0;
-  return vox::controls::TimedCues(motion.impl().controls.shapes, a.frame_rate.value(), p.cues, duration);
+ExportContext Context(const std::string& sound_file, const LipsyncOptions& o) {
+  ExportContext c;
+  c.audio_path = sound_file;
+  c.extended_shapes = o.extended_shapes;
+  c.dat_frame_rate = o.dat_frame_rate;
+  c.dat_use_preston_blair = o.dat_use_preston_blair;
+  return c;
+}
+
+// The registry's format for options.format ("rhubarb-tsv", ...), its options checked.
+std::shared_ptr<const Exporter> CueExporter(const LipsyncOptions& o) {
+  vox::exporting::ExportSettings settings;
+  settings.extended_shapes = o.extended_shapes;
+  settings.dat_frame_rate = o.dat_frame_rate;
+  settings.dat_use_preston_blair = o.dat_use_preston_blair;
+  vox::exporting::RhubarbOptions(Parse(o), settings);
+  return FindExporter("rhubarb-" + vox::ToLower(o.format));
 }
 
 }  // namespace
 
 void CheckLipsyncOptions(const LipsyncOptions& options) {
-  detail::Guard([&] { Parse(options); });
+  detail::Guard([&] { CueExporter(options); });
 }
 
 std::vector<Motion::MouthCue> LipsyncCues(const Motion& motion, const LipsyncOptions& options) {
   return detail::Guard([&] {
+    vox::exporting::ExportSettings settings;
+    settings.extended_shapes = options.extended_shapes;
+    const vox::exporting::RhubarbExportOptions o = vox::exporting::RhubarbOptions(Parse(options), settings);
+    const vox::runtime::Animation& a = motion.impl().animation;
+    vox::controls::MouthCueOptions cues;
+    cues.target = o.target_shapes;
+    const double duration = a.sample_rate > 0 ? static_cast<double>(a.samples) / a.sample_rate : 0.0;
     std::vector<Motion::MouthCue> out;
-    for (const vox::controls::MouthCue& c : Cues(motion, Parse(options)))
+    for (const vox::controls::MouthCue& c : vox::controls::TimedCues(
+             motion.impl().Controls(vox::controls::kMouth).shapes, a.frame_rate.value(), cues, duration))
       out.push_back({c.start, c.end, vox::controls::MouthShapeLetter(c.shape)});
     return out;
   });
@@ -52,33 +62,26 @@ std::vector<Motion::MouthCue> LipsyncCues(const Motion& motion, const LipsyncOpt
 
 void WriteLipsync(const Motion& motion, const std::string& sound_file, const LipsyncOptions& options,
                   std::ostream& out) {
-  detail::Guard([&] {
-    const Parsed p = Parse(options);
-    vox::controls::WriteRhubarb(Cues(motion, p), vox::controls::RhubarbSoundFile(sound_file), p.exporter, out);
-  });
+  detail::Guard([&] { return CueExporter(options); })->WriteStream(motion, Context(sound_file, options), out);
 }
 
 void WriteLipsyncFile(const Motion& motion, const std::string& sound_file, const LipsyncOptions& options,
                       const std::string& path) {
-  detail::Guard([&] {
-    vox::AtomicFile file(path);
-    WriteLipsync(motion, sound_file, options, file.stream());
-    file.Commit();
-  });
+  detail::Guard([&] { return CueExporter(options); })->Write(motion, Context(sound_file, options), path);
 }
 
 struct LipsyncEvents::Impl {
-  vox::controls::RhubarbEventWriter writer;
+  vox::exporting::RhubarbEventWriter writer;
 };
 
-LipsyncEvents::LipsyncEvents(std::ostream& out) : impl_(std::make_unique<Impl>(Impl{vox::controls::RhubarbEventWriter(out)})) {}
+LipsyncEvents::LipsyncEvents(std::ostream& out) : impl_(std::make_unique<Impl>(Impl{vox::exporting::RhubarbEventWriter(out)})) {}
 LipsyncEvents::~LipsyncEvents() = default;
 void LipsyncEvents::Start(const std::string& input_file) { impl_->writer.Start(input_file); }
 void LipsyncEvents::Progress(double fraction) { impl_->writer.Progress(fraction); }
 void LipsyncEvents::Success() { impl_->writer.Success(); }
 void LipsyncEvents::Failure(const std::string& reason) { impl_->writer.Failure(reason); }
 void LipsyncEvents::Log(const std::string& level, const std::string& message) {
-  using L = vox::controls::RhubarbLogLevel;
+  using L = vox::exporting::RhubarbLogLevel;
   const L l = level == "Trace" ? L::kTrace
               : level == "Debug" ? L::kDebug
               : level == "Info"  ? L::kInfo

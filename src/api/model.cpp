@@ -1,7 +1,7 @@
 // voxface::Model: a loaded .vxf behind a shared pointer.
 #include <memory>
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 
 namespace voxface {
 namespace {

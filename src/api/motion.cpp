@@ -1,7 +1,7 @@
 // voxface::Motion over the runtime's Animation (points T x 2P, coefficients T x K).
 #include <utility>
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 
 namespace voxface {
 namespace {
@@ -21,6 +21,9 @@ std::vector<double> RowMajor(const Eigen::MatrixXd& m) {
   Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.data(), m.rows(), m.cols()) = m;
   return out;
 }
+
+// Every control, as the accessors hand them out (computed on the first call).
+const vox::controls::Controls& AllControls(const Motion& m) { return m.impl().Controls(vox::controls::kAllControls); }
 
 }  // namespace
 
@@ -85,40 +88,79 @@ int64_t Motion::samples() const { return impl_->animation.samples; }
 int Motion::sample_rate() const { return impl_->animation.sample_rate; }
 
 const std::vector<std::string>& Motion::blendshape_names() const { return vox::controls::ArkitNames(); }
-std::vector<double> Motion::blendshapes() const { return RowMajor(impl_->controls.blendshapes); }
-const std::vector<std::string>& Motion::undriven_blendshapes() const { return impl_->controls.undriven; }
+std::vector<double> Motion::blendshapes() const { return RowMajor(AllControls(*this).blendshapes); }
+const std::vector<std::string>& Motion::undriven_blendshapes() const { return AllControls(*this).undriven; }
 const std::vector<std::string>& Motion::viseme_names() const { return vox::controls::VisemeNames(); }
-std::vector<double> Motion::visemes() const { return RowMajor(impl_->controls.visemes); }
-const std::vector<std::string>& Motion::action_unit_names() const { return impl_->controls.action_units; }
-std::vector<double> Motion::action_units() const { return RowMajor(impl_->controls.action_unit_values); }
+std::vector<double> Motion::visemes() const { return RowMajor(AllControls(*this).visemes); }
+const std::vector<std::string>& Motion::action_unit_names() const { return AllControls(*this).action_units; }
+std::vector<double> Motion::action_units() const { return RowMajor(AllControls(*this).action_unit_values); }
 std::vector<double> Motion::mouth_opening() const {
-  const Eigen::VectorXd& v = impl_->controls.opening;
+  const Eigen::VectorXd& v = AllControls(*this).opening;
   return {v.data(), v.data() + v.size()};
 }
 std::vector<double> Motion::voicing() const {
-  const Eigen::VectorXd& v = impl_->controls.voiced;
+  const Eigen::VectorXd& v = AllControls(*this).voiced;
   return {v.data(), v.data() + v.size()};
 }
 std::string Motion::mouth_shapes() const {
   std::string out;
-  for (vox::controls::MouthShape s : impl_->controls.shapes) out += vox::controls::MouthShapeLetter(s);
+  for (vox::controls::MouthShape s : AllControls(*this).shapes) out += vox::controls::MouthShapeLetter(s);
   return out;
 }
 std::vector<Motion::MouthCue> Motion::mouth_cues() const {
   std::vector<MouthCue> out;
-  for (const vox::controls::MouthCue& c : impl_->controls.cues)
+  for (const vox::controls::MouthCue& c : AllControls(*this).cues)
     out.push_back({c.start, c.end, vox::controls::MouthShapeLetter(c.shape)});
   return out;
 }
 
-Motion detail::WrapMotion(vox::runtime::Animation animation, const vox::model::VoxfaceModel& model) {
-  auto impl = std::make_unique<Motion::Impl>();
+Motion::Impl::Impl(const Impl& other) : animation(other.animation), model(other.model) {
+  const std::lock_guard lock(other.mutex_);
+  controls_ = other.controls_;
+  computed_ = other.computed_;
+}
+
+Motion::Impl& Motion::Impl::operator=(const Impl& other) {
+  if (this == &other) return *this;
+  Impl copy(other);
+  const std::lock_guard lock(mutex_);
+  animation = std::move(copy.animation);
+  model = std::move(copy.model);
+  controls_ = std::move(copy.controls_);
+  computed_ = copy.computed_;
+  return *this;
+}
+
+const vox::controls::Controls& Motion::Impl::Controls(unsigned parts) const {
+  const std::lock_guard lock(mutex_);
+  const unsigned missing = parts & ~computed_;
+  if (missing == 0 || !model) return controls_;
+  // From the points and the audio's energy; the cues end with the audio.
   const double duration =
       animation.sample_rate > 0 ? static_cast<double>(animation.samples) / animation.sample_rate : 0.0;
-  impl->controls = vox::controls::ComputeControls(model, animation.points, animation.energy,
-                                                  animation.frame_rate.value(), {}, duration);
-  impl->animation = std::move(animation);
-  return Motion(std::move(impl));
+  vox::controls::Controls c = vox::controls::ComputeControls(model->impl().model, animation.points, animation.energy,
+                                                             animation.frame_rate.value(), {}, duration, missing);
+  if ((missing & vox::controls::kBlendshapes) != 0) {
+    controls_.blendshapes = std::move(c.blendshapes);
+    controls_.undriven = std::move(c.undriven);
+  }
+  if ((missing & vox::controls::kMouth) != 0) {
+    controls_.visemes = std::move(c.visemes);
+    controls_.opening = std::move(c.opening);
+    controls_.voiced = std::move(c.voiced);
+    controls_.shapes = std::move(c.shapes);
+    controls_.cues = std::move(c.cues);
+  }
+  if ((missing & vox::controls::kActionUnits) != 0) {
+    controls_.action_units = std::move(c.action_units);
+    controls_.action_unit_values = std::move(c.action_unit_values);
+  }
+  computed_ |= missing;
+  return controls_;
+}
+
+Motion detail::WrapMotion(vox::runtime::Animation animation, const Model& model) {
+  return Motion(std::make_unique<Motion::Impl>(std::move(animation), model));
 }
 
 }  // namespace voxface

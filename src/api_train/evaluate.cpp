@@ -2,7 +2,7 @@
 // `voxface eval` runs it.
 #include <memory>
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 #include "api_train/train_impl.h"
 #include "core/atomic_file.h"
 

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 #include "core/atomic_file.h"
 #include "core/log.h"
 #include "eval/figure8_experiment.h"
-#include "eval/figure8_plot.h"
+#include "preview/figure8_plot.h"
 #include "voxface/train.hpp"
 
 namespace voxface {
@@ -35,7 +35,7 @@ std::string RunFigure8Demo(const Figure8Options& flags, const std::string& out_d
     const vox::eval::Figure8Result result = vox::eval::RunFigure8Experiment(options);
     const nlohmann::json report = vox::eval::Figure8Report(result, options);
     vox::WriteFileAtomically(dir / "report.json", report.dump(2) + "\n");
-    vox::eval::DrawFigure8(result, dir / "figure8.png");
+    vox::preview::DrawFigure8(result, dir / "figure8.png");
 
     for (const char* name : {"entropic", "conventional"}) {
       const auto& m = report[name];

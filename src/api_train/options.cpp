@@ -2,7 +2,7 @@
 // pipeline/train_option_fields.h, set and read by key as text.
 #include <memory>
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 #include "api_train/train_impl.h"
 #include "pipeline/train_option_fields.h"
 #include "track/track_option_fields.h"

@@ -2,10 +2,10 @@
 // API, as `voxface track` runs it.
 #include <memory>
 
-#include "api/api_impl.h"
+#include "api/internal.h"
 #include "api_train/train_impl.h"
 #include "core/file_format.h"
-#include "pipeline/track_overlay.h"
+#include "preview/track_overlay.h"
 
 namespace voxface {
 
@@ -91,7 +91,7 @@ Tracks Track(const std::string& video, const TrackOptions& options) {
 }
 
 void WriteTrackOverlay(const std::string& video, const Tracks& tracks, const std::string& path) {
-  detail::Guard([&] { vox::pipeline::WriteTrackOverlay(video, tracks.impl().tracks, path); });
+  detail::Guard([&] { vox::preview::WriteTrackOverlay(video, tracks.impl().tracks, path); });
 }
 
 }  // namespace voxface

@@ -12,25 +12,16 @@ extern "C" {
 #include <libswresample/swresample.h>
 }
 
-#include "audio/ffmpeg_log.h"
 #include "core/error.h"
-#include "core/ffmpeg_input.h"
 #include "core/log.h"
+#include "ffmpeg/handles.h"
+#include "ffmpeg/log.h"
+#include "ffmpeg/memory_input.h"
 
 namespace vox::audio {
 namespace {
 
-std::string AvError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-
-struct FormatCloser { void operator()(AVFormatContext* f) const { avformat_close_input(&f); } };
-struct CodecFreer { void operator()(AVCodecContext* c) const { avcodec_free_context(&c); } };
-struct PacketFreer { void operator()(AVPacket* p) const { av_packet_free(&p); } };
-struct FrameFreer { void operator()(AVFrame* f) const { av_frame_free(&f); } };
-struct SwrFreer { void operator()(SwrContext* s) const { swr_free(&s); } };
+using ffmpeg::AvErrorText;
 
 class FfmpegDecoder final : public FrameDecoder {
  public:
@@ -47,30 +38,30 @@ class FfmpegDecoder final : public FrameDecoder {
     // repeat what our one-line errors already say. Quieten them only while the level is still
     // FFmpeg's default, so a program that chose a level (e.g. --verbose) keeps it.
     if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
-    RouteFfmpegLog();
+    ffmpeg::RouteFfmpegLog();
     // The "file:" prefix pins the file protocol, so a name with a colon is never taken for a
     // URL and FFmpeg never opens the network on our behalf. Bytes in memory need no protocol.
     AVFormatContext* raw = nullptr;
     int opened = 0;
     if (bytes_) {
-      memory_ = std::make_unique<FfmpegMemoryInput>(bytes_, path_);
+      memory_ = std::make_unique<ffmpeg::FfmpegMemoryInput>(bytes_, path_);
       raw = memory_->NewFormatContext(path_);
       opened = avformat_open_input(&raw, nullptr, nullptr, nullptr);
     } else {
       const std::string url = "file:" + path_;
       opened = avformat_open_input(&raw, url.c_str(), nullptr, nullptr);
     }
-    if (opened < 0) Fail("{}: not a readable audio or video file ({})", path_, AvError(opened));
+    if (opened < 0) Fail("{}: not a readable audio or video file ({})", path_, AvErrorText(opened));
     format_.reset(raw);
     // The probe decodes a frame of every stream, a video's too: limited as the video reader is.
-    if (int rc = FindStreamInfo(format_.get(), kDefaultMaxVideoPixels); rc < 0)
-      Fail("{}: cannot read stream info ({})", path_, AvError(rc));
+    if (int rc = ffmpeg::FindStreamInfo(format_.get(), ffmpeg::kDefaultMaxVideoPixels); rc < 0)
+      Fail("{}: cannot read stream info ({})", path_, AvErrorText(rc));
     const AVCodec* codec = nullptr;
     stream_ = av_find_best_stream(format_.get(), AVMEDIA_TYPE_AUDIO, -1, -1, &codec, 0);
     if (stream_ == AVERROR_STREAM_NOT_FOUND) Fail("{}: no audio track", path_);
     if (stream_ == AVERROR_DECODER_NOT_FOUND || (stream_ >= 0 && codec == nullptr))
       Fail("{}: no decoder installed for its audio codec", path_);
-    if (stream_ < 0) Fail("{}: cannot select an audio track ({})", path_, AvError(stream_));
+    if (stream_ < 0) Fail("{}: cannot select an audio track ({})", path_, AvErrorText(stream_));
     const AVCodecParameters* par = format_->streams[stream_]->codecpar;
     // Demux only the audio: skipping the video packets roughly halves the work on GRID clips.
     for (unsigned i = 0; i < format_->nb_streams; ++i)
@@ -78,10 +69,10 @@ class FfmpegDecoder final : public FrameDecoder {
     codec_.reset(avcodec_alloc_context3(codec));
     if (!codec_) Fail("{}: out of memory allocating a decoder", path_);
     if (int rc = avcodec_parameters_to_context(codec_.get(), par); rc < 0)
-      Fail("{}: bad audio parameters ({})", path_, AvError(rc));
+      Fail("{}: bad audio parameters ({})", path_, AvErrorText(rc));
     codec_->thread_count = 1;  // single-threaded library; audio decoders gain nothing anyway
     if (int rc = avcodec_open2(codec_.get(), codec, nullptr); rc < 0)
-      Fail("{}: cannot open the {} decoder ({})", path_, codec->name, AvError(rc));
+      Fail("{}: cannot open the {} decoder ({})", path_, codec->name, AvErrorText(rc));
     rate_ = codec_->sample_rate;
     channels_ = codec_->ch_layout.nb_channels;
     if (rate_ <= 0 || channels_ <= 0)
@@ -121,7 +112,7 @@ class FfmpegDecoder final : public FrameDecoder {
         ++corrupt_packets_;
         continue;
       }
-      if (rc != AVERROR(EAGAIN)) Fail("{}: audio decode failed ({})", path_, AvError(rc));
+      if (rc != AVERROR(EAGAIN)) Fail("{}: audio decode failed ({})", path_, AvErrorText(rc));
       FeedPacket();
     }
   }
@@ -140,7 +131,7 @@ class FfmpegDecoder final : public FrameDecoder {
         avcodec_send_packet(codec_.get(), nullptr);  // flush: the decoder returns its tail
         return;
       }
-      if (rc < 0) Fail("{}: read failed ({})", path_, AvError(rc));
+      if (rc < 0) Fail("{}: read failed ({})", path_, AvErrorText(rc));
       const bool ours = packet_->stream_index == stream_;
       const int sent = ours ? avcodec_send_packet(codec_.get(), packet_.get()) : 0;
       av_packet_unref(packet_.get());
@@ -151,7 +142,7 @@ class FfmpegDecoder final : public FrameDecoder {
         ++corrupt_packets_;
         continue;
       }
-      if (sent < 0) Fail("{}: audio decode failed ({})", path_, AvError(sent));
+      if (sent < 0) Fail("{}: audio decode failed ({})", path_, AvErrorText(sent));
       return;
     }
   }
@@ -185,18 +176,18 @@ class FfmpegDecoder final : public FrameDecoder {
     auto* out = reinterpret_cast<uint8_t*>(pending_.data());
     const int got = swr_convert(swr_.get(), &out, f.nb_samples,
                                 const_cast<const uint8_t**>(f.extended_data), f.nb_samples);
-    if (got < 0) Fail("{}: sample conversion failed ({})", path_, AvError(got));
+    if (got < 0) Fail("{}: sample conversion failed ({})", path_, AvErrorText(got));
     pending_.resize(static_cast<std::size_t>(got) * static_cast<std::size_t>(channels_));
   }
 
   std::string path_;
   std::shared_ptr<const std::string> bytes_;
-  std::unique_ptr<FfmpegMemoryInput> memory_;  // before format_: it must outlive the demuxer
-  std::unique_ptr<AVFormatContext, FormatCloser> format_;
-  std::unique_ptr<AVCodecContext, CodecFreer> codec_;
-  std::unique_ptr<AVPacket, PacketFreer> packet_;
-  std::unique_ptr<AVFrame, FrameFreer> frame_;
-  std::unique_ptr<SwrContext, SwrFreer> swr_;
+  std::unique_ptr<ffmpeg::FfmpegMemoryInput> memory_;  // before format_: it must outlive the demuxer
+  ffmpeg::InputFormatPtr format_;
+  ffmpeg::CodecContextPtr codec_;
+  ffmpeg::PacketPtr packet_;
+  ffmpeg::FramePtr frame_;
+  ffmpeg::SwrPtr swr_;
   int swr_format_ = -1;
   int stream_ = -1;
   int rate_ = 0;

@@ -14,7 +14,7 @@ namespace vox::audio {
 // vox::Error naming the file when FFmpeg cannot read it, when it has no audio track, or when
 // no decoder for its codec is installed.
 std::unique_ptr<FrameDecoder> OpenFfmpegDecoder(const std::string& path);
-// The same from a file's bytes in memory, through a custom AVIOContext (core/ffmpeg_input.h);
+// The same from a file's bytes in memory, through a custom AVIOContext (ffmpeg/memory_input.h);
 // the decoder keeps `bytes` alive. `name` is used in errors.
 std::unique_ptr<FrameDecoder> OpenFfmpegDecoder(std::shared_ptr<const std::string> bytes,
                                                 const std::string& name);

@@ -8,6 +8,31 @@
 
 namespace vox::controls {
 
+namespace {
+
+// TR-98-20 §2.4: the motion as mixtures of facial action units, the face's rest as neutral.
+// The basis needs the eye corners for its unit; a point set without them gets no action units.
+void ComputeActionUnits(const face::FaceSpace& space, const Eigen::MatrixXd& points, Controls* c) {
+  const face::ActionUnitOptions au;
+  const auto& names = space.point_names();
+  if (std::find(names.begin(), names.end(), au.left_eye) != names.end() &&
+      std::find(names.begin(), names.end(), au.right_eye) != names.end()) {
+    const face::ActionUnitBasis basis = face::ActionUnitBasis::Build(names, space.mean_face(), au);
+    c->action_units = basis.units();
+    // In blocks of frames: Fit's displacements are T x 2P, 100 MB for an hour of 68 points.
+    c->action_unit_values.resize(points.rows(), static_cast<Eigen::Index>(c->action_units.size()));
+    constexpr Eigen::Index kBlock = 4096;
+    for (Eigen::Index t0 = 0; t0 < points.rows(); t0 += kBlock) {
+      const Eigen::Index n = std::min(kBlock, points.rows() - t0);
+      c->action_unit_values.middleRows(t0, n) = basis.Fit(points.middleRows(t0, n));
+    }
+  } else {
+    c->action_unit_values.resize(points.rows(), 0);
+  }
+}
+
+}  // namespace
+
 std::vector<MouthCue> TimedCues(const std::vector<MouthShape>& shapes, double fps, const MouthCueOptions& options,
                                 double duration) {
   if (shapes.empty()) return {};
@@ -17,39 +42,28 @@ std::vector<MouthCue> TimedCues(const std::vector<MouthShape>& shapes, double fp
 
 Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
                          const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options,
-                         double duration) {
+                         double duration, unsigned parts) {
   const face::FaceSpace& space = model.face_space;
   if (points.cols() != 2 * space.points()) Fail("controls: {} point columns for {} points", points.cols(), space.points());
-  const FaceMeasurer measurer(space.point_names(), space.mean_face());
-  const Calibration calibration = ModelCalibration(model);
-  const Eigen::MatrixXd measures = measurer.Compute(points);
   Controls c;
-  c.blendshapes = ArkitBlendshapes(measures, calibration, measurer);
-  c.undriven = UndrivenArkit(measurer);
-  const MouthFeatures mouth = ComputeMouthFeatures(measures, energy_db, calibration, options.voicing);
-  c.visemes = Visemes(mouth, options.visemes);
-  c.opening = mouth.open;
-  c.voiced = mouth.voiced;
-  c.shapes = ChooseMouthShapes(mouth, options.shapes);
-  c.cues = TimedCues(c.shapes, fps, options.cues, duration);
-  // TR-98-20 §2.4: the motion as mixtures of facial action units, the face's rest as neutral.
-  // The basis needs the eye corners for its unit; a point set without them gets no action units.
-  const face::ActionUnitOptions au;
-  const auto& names = space.point_names();
-  if (std::find(names.begin(), names.end(), au.left_eye) != names.end() &&
-      std::find(names.begin(), names.end(), au.right_eye) != names.end()) {
-    const face::ActionUnitBasis basis = face::ActionUnitBasis::Build(names, space.mean_face(), au);
-    c.action_units = basis.units();
-    // In blocks of frames: Fit's displacements are T x 2P, 100 MB for an hour of 68 points.
-    c.action_unit_values.resize(points.rows(), static_cast<Eigen::Index>(c.action_units.size()));
-    constexpr Eigen::Index kBlock = 4096;
-    for (Eigen::Index t0 = 0; t0 < points.rows(); t0 += kBlock) {
-      const Eigen::Index n = std::min(kBlock, points.rows() - t0);
-      c.action_unit_values.middleRows(t0, n) = basis.Fit(points.middleRows(t0, n));
+  if ((parts & (kBlendshapes | kMouth)) != 0) {
+    const FaceMeasurer measurer(space.point_names(), space.mean_face());
+    const Calibration calibration = ModelCalibration(model);
+    const Eigen::MatrixXd measures = measurer.Compute(points);
+    if ((parts & kBlendshapes) != 0) {
+      c.blendshapes = ArkitBlendshapes(measures, calibration, measurer);
+      c.undriven = UndrivenArkit(measurer);
     }
-  } else {
-    c.action_unit_values.resize(points.rows(), 0);
+    if ((parts & kMouth) != 0) {
+      const MouthFeatures mouth = ComputeMouthFeatures(measures, energy_db, calibration, options.voicing);
+      c.visemes = Visemes(mouth, options.visemes);
+      c.opening = mouth.open;
+      c.voiced = mouth.voiced;
+      c.shapes = ChooseMouthShapes(mouth, options.shapes);
+      c.cues = TimedCues(c.shapes, fps, options.cues, duration);
+    }
   }
+  if ((parts & kActionUnits) != 0) ComputeActionUnits(space, points, &c);
   return c;
 }
 

@@ -44,11 +44,22 @@ struct Controls {
 std::vector<MouthCue> TimedCues(const std::vector<MouthShape>& shapes, double fps, const MouthCueOptions& options,
                                 double duration);
 
+// The groups of controls, each its own pass over the frames, so that a writer computes only
+// what it writes (export/format.h Needs): the Live Link CSV reads the blendshapes, Rhubarb's cue
+// files the mouth shapes, the motion JSON all three.
+enum ControlPart : unsigned {
+  kBlendshapes = 1u << 0,  // blendshapes, undriven
+  kMouth = 1u << 1,        // visemes, opening, voiced, shapes, cues
+  kActionUnits = 1u << 2,  // action_units, action_unit_values
+  kAllControls = kBlendshapes | kMouth | kActionUnits,
+};
+
 // `points` T x 2P in the model's registered face (runtime::Animation::points); `energy_db` T
 // (empty: all voiced); `fps` the frames' rate; `duration` the audio's length in seconds, where
-// the cues end (0: T / fps).
+// the cues end (0: T / fps). Only the groups in `parts` are filled; the others stay empty. Each
+// group's values do not depend on which others are computed with it.
 Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
                          const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options = {},
-                         double duration = 0);
+                         double duration = 0, unsigned parts = kAllControls);
 
 }  // namespace vox::controls

@@ -7,11 +7,7 @@
 
 #include <string>
 
-// One registry per process although both shared libraries carry this stage (see core/log.h):
-// default visibility binds every caller to one copy.
-#ifndef VOX_PROCESS_WIDE
-#define VOX_PROCESS_WIDE __attribute__((visibility("default")))
-#endif
+// One registry per process: like the log (core/log.h), it lives in libvoxface alone.
 
 namespace vox {
 
@@ -20,12 +16,12 @@ namespace vox {
 inline constexpr int kMaxTemporaries = 64;
 inline constexpr int kMaxTemporaryPath = 4096;
 
-VOX_PROCESS_WIDE void RegisterTemporary(const std::string& path);
-VOX_PROCESS_WIDE void UnregisterTemporary(const std::string& path);
+void RegisterTemporary(const std::string& path);
+void UnregisterTemporary(const std::string& path);
 // Installs the handler for SIGINT, SIGTERM and SIGHUP (idempotent). Applications that handle
 // those signals themselves should call RemoveLiveTemporaries from their own handler instead.
-VOX_PROCESS_WIDE void InstallTemporaryCleanup();
+void InstallTemporaryCleanup();
 // Unlinks every registered temporary (async-signal-safe).
-VOX_PROCESS_WIDE void RemoveLiveTemporaries();
+void RemoveLiveTemporaries();
 
 }  // namespace vox

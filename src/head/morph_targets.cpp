@@ -1,4 +1,4 @@
-// ComputeMorphTargets (head_gltf.h): the motion in landmark space split into the controls'
+// ComputeMorphTargets (morph_targets.h): the motion in landmark space split into the controls'
 // blendshapes and the modes of what they leave, then carried to the mesh by the head's
 // deformation weights.
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/error.h"
-#include "head/head_gltf.h"
+#include "head/morph_targets.h"
 
 namespace vox::head {
 namespace {

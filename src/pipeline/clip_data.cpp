@@ -7,7 +7,7 @@
 
 
 #include "audio/audio_source.h"
-#include "audio/frame_sink.h"
+#include "features/frame_sink.h"
 #include "core/error.h"
 #include "track/face_template.h"
 #include "track/registration.h"
@@ -24,8 +24,8 @@ void ClipDataOptions::Validate() const {
   if (max_frame_mismatch < 0) Fail("clip data: max_frame_mismatch must be >= 0");
 }
 
-audio::FeaturePipelineOptions DefaultVocalFeatures() {
-  audio::FeaturePipelineOptions o;
+features::FeaturePipelineOptions DefaultVocalFeatures() {
+  features::FeaturePipelineOptions o;
   o.deltas = true;
   return o;
 }
@@ -61,10 +61,10 @@ std::vector<MeshEdge> EdgesFor(const track::Tracks& tr) {
   return face.edges;
 }
 
-audio::FeatureTable ExtractClipFeatures(const std::string& video, const audio::FeaturePipelineOptions& o) {
+features::FeatureTable ExtractClipFeatures(const std::string& video, const features::FeaturePipelineOptions& o) {
   std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(video, {});
-  audio::FeatureTable table;
-  audio::ExtractFeatures(*source, o, &table);
+  features::FeatureTable table;
+  features::ExtractFeatures(*source, o, &table);
   return table;
 }
 
@@ -117,10 +117,10 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
     clip.confidence = tracks.conf.rowwise().mean();
     if (!clip.points.allFinite()) Fail("tracked points are not finite");
 
-    audio::FeaturePipelineOptions fo = options.features;
+    features::FeaturePipelineOptions fo = options.features;
     fo.fps = info.fps;
     fo.num_video_frames = 0;  // the audio's own count, so a mismatch can be seen
-    audio::FeatureTable table = ExtractClipFeatures(input.video, fo);
+    features::FeatureTable table = ExtractClipFeatures(input.video, fo);
     clip.feature_columns = table.columns;
     clip.audio_frames = static_cast<int>(table.values.rows());
     const int t = tracks.frames();

@@ -20,7 +20,7 @@
 
 #include "core/rational.h"
 #include "core/mesh_edge.h"
-#include "audio/feature_pipeline.h"
+#include "features/feature_pipeline.h"
 #include "track/track_video.h"
 #include "track/tracker.h"
 #include "track/tracks.h"
@@ -33,7 +33,7 @@ struct ClipDataOptions {
   track::TrackVideoOptions track;
   // Audio features for the vocal HMM. `fps` and `num_video_frames` are set per clip from the
   // video; the rest is the model's feature configuration (see DefaultVocalFeatures()).
-  audio::FeaturePipelineOptions features;
+  features::FeaturePipelineOptions features;
   // Largest disagreement, in frames, between the video's tracked frame count and the audio's
   // frame count that is silently mended (last audio row repeated, or extra rows dropped). One
   // frame is the rounding slack of an audio track that ends a few ms before or after the video
@@ -45,7 +45,7 @@ struct ClipDataOptions {
 // The feature configuration a model is trained with: the audio stage's default set
 // (RASTA-PLP + LPC cepstra + log energy, TR-98-20 §2.1 "a mix of LPC and RASTA-PLP features")
 // with deltas, because TR-98-20 §3 drives its vocal HMM with "PLP bands, and velocities thereof".
-audio::FeaturePipelineOptions DefaultVocalFeatures();
+features::FeaturePipelineOptions DefaultVocalFeatures();
 
 // What to read for one clip: the video (sound and, unless `tracks` is given, the face) and an
 // optional tracks file made earlier or by another tool (track::ReadTracksFile's formats).

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "audio/feature_config_json.h"
+#include "features/feature_config_json.h"
 #include "controls/calibration.h"
 #include "core/error.h"
 #include "pipeline/train_option_fields.h"
@@ -125,7 +125,7 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
       synth::RemapVocalHmm(m.facial, observations, ClipFeatures(clips), options.remap, ClipNames(clips));
   m.vocal = vocal.vocal;
   m.remap = synth::RemapModeName(options.remap.mode);
-  m.feature_config = audio::FeatureConfigToJson(options.clips.features);
+  m.feature_config = features::FeatureConfigToJson(options.clips.features);
   m.feature_columns = first.feature_columns;
 
   const int ref = ReferenceFrame(first);

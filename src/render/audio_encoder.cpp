@@ -47,13 +47,13 @@ AudioEncoder::AudioEncoder(const std::string& name, AVFormatContext* format, int
   if (format->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   if (int rc = avcodec_open2(codec_.get(), codec, nullptr); rc < 0)
     Fail("{}: cannot open the AAC encoder at {} Hz, {} channels ({})", name_, rate, channels,
-         video::AvErrorText(rc));
+         ffmpeg::AvErrorText(rc));
 
   stream_ = avformat_new_stream(format, nullptr);
   if (!stream_) Fail("{}: cannot add an audio stream", name_);
   stream_->time_base = codec_->time_base;
   if (int rc = avcodec_parameters_from_context(stream_->codecpar, codec_.get()); rc < 0)
-    Fail("{}: cannot set audio stream parameters ({})", name_, video::AvErrorText(rc));
+    Fail("{}: cannot set audio stream parameters ({})", name_, ffmpeg::AvErrorText(rc));
 
   if (rate != input_rate) {
     SwrContext* swr = nullptr;
@@ -62,7 +62,7 @@ AudioEncoder::AudioEncoder(const std::string& name, AVFormatContext* format, int
     resampler_.reset(swr);
     if (rc < 0 || (rc = swr_init(swr)) < 0)
       Fail("{}: cannot resample audio {} -> {} Hz ({})", name_, input_rate, rate,
-           video::AvErrorText(rc));
+           ffmpeg::AvErrorText(rc));
   }
 
   frame_.reset(av_frame_alloc());
@@ -73,7 +73,7 @@ AudioEncoder::AudioEncoder(const std::string& name, AVFormatContext* format, int
   frame_->nb_samples = codec_->frame_size;
   av_channel_layout_copy(&frame_->ch_layout, &codec_->ch_layout);
   if (int rc = av_frame_get_buffer(frame_.get(), 0); rc < 0)
-    Fail("{}: cannot allocate an audio frame ({})", name_, video::AvErrorText(rc));
+    Fail("{}: cannot allocate an audio frame ({})", name_, ffmpeg::AvErrorText(rc));
 }
 
 void AudioEncoder::Write(const float* interleaved, size_t frames, const PacketSink& sink) {
@@ -108,7 +108,7 @@ void AudioEncoder::Resample(const float* interleaved, int frames) {
   uint8_t* dst = reinterpret_cast<uint8_t*>(resampled_.data());
   const int got = interleaved ? swr_convert(resampler_.get(), &dst, room, &src, frames)
                               : swr_convert(resampler_.get(), &dst, room, nullptr, 0);
-  if (got < 0) Fail("{}: resampling audio failed ({})", name_, video::AvErrorText(got));
+  if (got < 0) Fail("{}: resampling audio failed ({})", name_, ffmpeg::AvErrorText(got));
   pending_.insert(pending_.end(), resampled_.begin(),
                   resampled_.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(got) * ch));
 }
@@ -131,13 +131,13 @@ void AudioEncoder::Finish(const PacketSink& sink) {
   }
   pending_.clear();
   if (int rc = avcodec_send_frame(codec_.get(), nullptr); rc < 0)
-    Fail("{}: flushing the AAC encoder failed ({})", name_, video::AvErrorText(rc));
+    Fail("{}: flushing the AAC encoder failed ({})", name_, ffmpeg::AvErrorText(rc));
   Drain(sink);
 }
 
 void AudioEncoder::EncodeFrame(const float* interleaved, int n, const PacketSink& sink) {
   if (int rc = av_frame_make_writable(frame_.get()); rc < 0)
-    Fail("{}: cannot reuse the audio frame ({})", name_, video::AvErrorText(rc));
+    Fail("{}: cannot reuse the audio frame ({})", name_, ffmpeg::AvErrorText(rc));
   frame_->nb_samples = n;
   // The encoder wants one plane per channel.
   const auto ch = static_cast<size_t>(channels_);
@@ -148,7 +148,7 @@ void AudioEncoder::EncodeFrame(const float* interleaved, int n, const PacketSink
   frame_->pts = next_pts_;
   next_pts_ += n;
   if (int rc = avcodec_send_frame(codec_.get(), frame_.get()); rc < 0)
-    Fail("{}: AAC encoding failed ({})", name_, video::AvErrorText(rc));
+    Fail("{}: AAC encoding failed ({})", name_, ffmpeg::AvErrorText(rc));
   Drain(sink);
 }
 
@@ -156,7 +156,7 @@ void AudioEncoder::Drain(const PacketSink& sink) {
   while (true) {
     int rc = avcodec_receive_packet(codec_.get(), packet_.get());
     if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
-    if (rc < 0) Fail("{}: AAC encoding failed ({})", name_, video::AvErrorText(rc));
+    if (rc < 0) Fail("{}: AAC encoding failed ({})", name_, ffmpeg::AvErrorText(rc));
     sink(packet_.get(), codec_->time_base);
     av_packet_unref(packet_.get());
   }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "video/ffmpeg_util.h"
+#include "ffmpeg/handles.h"
 
 namespace vox::render {
 
@@ -41,10 +41,10 @@ class AudioEncoder {
 
   std::string name_;
   AVStream* stream_ = nullptr;  // owned by the format context
-  video::CodecContextPtr codec_;
-  video::SwrPtr resampler_;  // null when the input rate is encoded as is
-  video::FramePtr frame_;
-  video::PacketPtr packet_;
+  ffmpeg::CodecContextPtr codec_;
+  ffmpeg::SwrPtr resampler_;  // null when the input rate is encoded as is
+  ffmpeg::FramePtr frame_;
+  ffmpeg::PacketPtr packet_;
   std::vector<float> pending_;    // interleaved, at the encoder rate, not yet a whole AAC frame
   std::vector<float> resampled_;  // scratch for the resampler's output
   int input_rate_ = 0;

@@ -9,7 +9,8 @@ extern "C" {
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/audio_encoder.h"
-#include "video/ffmpeg_util.h"
+#include "ffmpeg/handles.h"
+#include "ffmpeg/log.h"
 
 namespace vox::render {
 
@@ -46,12 +47,12 @@ struct VideoWriter::Impl {
   std::string name;
   VideoWriterOptions options;
   std::unique_ptr<AVFormatContext, OutputFormatDeleter> format;
-  video::CodecContextPtr video_codec;
+  ffmpeg::CodecContextPtr video_codec;
   AVStream* video_stream = nullptr;
   std::optional<AudioEncoder> audio;
-  video::SwsPtr sws;
-  video::FramePtr yuv;
-  video::PacketPtr packet;
+  ffmpeg::SwsPtr sws;
+  ffmpeg::FramePtr yuv;
+  ffmpeg::PacketPtr packet;
   int64_t frames = 0;
   bool finished = false;
 
@@ -62,19 +63,19 @@ struct VideoWriter::Impl {
     // The temporary's name does not end in .mp4, so the container is named explicitly.
     std::string temp = file.temp_path().string();
     if (int rc = avformat_alloc_output_context2(&raw, nullptr, "mp4", temp.c_str()); rc < 0)
-      Fail("{}: cannot set up the mp4 muxer ({})", name, video::AvErrorText(rc));
+      Fail("{}: cannot set up the mp4 muxer ({})", name, ffmpeg::AvErrorText(rc));
     format.reset(raw);
     OpenVideoEncoder();
     if (options.audio_rate > 0)
       audio.emplace(name, format.get(), options.audio_rate, options.audio_channels,
                     options.audio_bitrate);
     if (int rc = avio_open(&format->pb, temp.c_str(), AVIO_FLAG_WRITE); rc < 0)
-      Fail("{}: cannot open for writing ({})", name, video::AvErrorText(rc));
+      Fail("{}: cannot open for writing ({})", name, ffmpeg::AvErrorText(rc));
     AVDictionary* mux_opts = nullptr;
     av_dict_set(&mux_opts, "movflags", "+faststart", 0);  // index first: plays while downloading
     int rc = avformat_write_header(format.get(), &mux_opts);
     av_dict_free(&mux_opts);
-    if (rc < 0) Fail("{}: cannot write the mp4 header ({})", name, video::AvErrorText(rc));
+    if (rc < 0) Fail("{}: cannot write the mp4 header ({})", name, ffmpeg::AvErrorText(rc));
   }
 
   void OpenVideoEncoder() {
@@ -86,7 +87,7 @@ struct VideoWriter::Impl {
     c->width = options.width;
     c->height = options.height;
     c->pix_fmt = AV_PIX_FMT_YUV420P;
-    c->framerate = video::ToAvRational(options.fps);
+    c->framerate = ffmpeg::ToAvRational(options.fps);
     c->time_base = av_inv_q(c->framerate);  // one tick per frame: pts = frame index
     c->thread_count = options.threads;
     // sws converts with BT.601 limited-range coefficients; say so, so players invert the same.
@@ -98,13 +99,13 @@ struct VideoWriter::Impl {
     av_opt_set(c->priv_data, "preset", options.preset.c_str(), 0);
     av_opt_set_int(c->priv_data, "crf", options.crf, 0);
     if (int rc = avcodec_open2(c, codec, nullptr); rc < 0)
-      Fail("{}: cannot open libx264 (preset {}) ({})", name, options.preset, video::AvErrorText(rc));
+      Fail("{}: cannot open libx264 (preset {}) ({})", name, options.preset, ffmpeg::AvErrorText(rc));
     video_stream = avformat_new_stream(format.get(), nullptr);
     if (!video_stream) Fail("{}: cannot add a video stream", name);
     video_stream->time_base = c->time_base;
     video_stream->avg_frame_rate = c->framerate;
     if (int rc = avcodec_parameters_from_context(video_stream->codecpar, c); rc < 0)
-      Fail("{}: cannot set video stream parameters ({})", name, video::AvErrorText(rc));
+      Fail("{}: cannot set video stream parameters ({})", name, ffmpeg::AvErrorText(rc));
 
     sws.reset(sws_getContext(options.width, options.height, AV_PIX_FMT_BGR24, options.width,
                              options.height, AV_PIX_FMT_YUV420P, SWS_BICUBIC, nullptr, nullptr, nullptr));
@@ -115,7 +116,7 @@ struct VideoWriter::Impl {
     yuv->width = options.width;
     yuv->height = options.height;
     if (int rc = av_frame_get_buffer(yuv.get(), 0); rc < 0)
-      Fail("{}: cannot allocate a video frame ({})", name, video::AvErrorText(rc));
+      Fail("{}: cannot allocate a video frame ({})", name, ffmpeg::AvErrorText(rc));
   }
 
   // Muxes one packet; the interleaver orders audio and video by time whatever the call order.
@@ -123,14 +124,14 @@ struct VideoWriter::Impl {
     av_packet_rescale_ts(p, codec_tb, stream->time_base);
     p->stream_index = stream->index;
     if (int rc = av_interleaved_write_frame(format.get(), p); rc < 0)
-      Fail("{}: writing failed ({})", name, video::AvErrorText(rc));
+      Fail("{}: writing failed ({})", name, ffmpeg::AvErrorText(rc));
   }
 
   void DrainVideo() {
     while (true) {
       int rc = avcodec_receive_packet(video_codec.get(), packet.get());
       if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
-      if (rc < 0) Fail("{}: H.264 encoding failed ({})", name, video::AvErrorText(rc));
+      if (rc < 0) Fail("{}: H.264 encoding failed ({})", name, ffmpeg::AvErrorText(rc));
       Mux(packet.get(), video_codec->time_base, video_stream);
     }
   }
@@ -142,7 +143,7 @@ struct VideoWriter::Impl {
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoWriterOptions& options) {
   WithContext(fmt::format("writing {}", path.string()), [&] { options.Validate(); });
-  video::SetFfmpegLogLevel();
+  ffmpeg::SetFfmpegLogLevel();
   impl_ = std::make_unique<Impl>(path, options);
 }
 
@@ -157,13 +158,13 @@ void VideoWriter::WriteFrame(const cv::Mat& bgr) {
     Fail("{}: frame {} is {}x{}, the video is {}x{}", s.name, s.frames, bgr.cols, bgr.rows,
          s.options.width, s.options.height);
   if (int rc = av_frame_make_writable(s.yuv.get()); rc < 0)
-    Fail("{}: cannot reuse the video frame ({})", s.name, video::AvErrorText(rc));
+    Fail("{}: cannot reuse the video frame ({})", s.name, ffmpeg::AvErrorText(rc));
   const uint8_t* src[1] = {bgr.data};
   const int src_stride[1] = {static_cast<int>(bgr.step[0])};
   sws_scale(s.sws.get(), src, src_stride, 0, bgr.rows, s.yuv->data, s.yuv->linesize);
   s.yuv->pts = s.frames++;
   if (int rc = avcodec_send_frame(s.video_codec.get(), s.yuv.get()); rc < 0)
-    Fail("{}: H.264 encoding failed ({})", s.name, video::AvErrorText(rc));
+    Fail("{}: H.264 encoding failed ({})", s.name, ffmpeg::AvErrorText(rc));
   s.DrainVideo();
 }
 
@@ -187,13 +188,13 @@ void VideoWriter::Finish() {
   if (s.finished) return;
   if (s.frames == 0) Fail("{}: no video frames were written", s.name);
   if (int rc = avcodec_send_frame(s.video_codec.get(), nullptr); rc < 0)
-    Fail("{}: flushing the H.264 encoder failed ({})", s.name, video::AvErrorText(rc));
+    Fail("{}: flushing the H.264 encoder failed ({})", s.name, ffmpeg::AvErrorText(rc));
   s.DrainVideo();
   if (s.audio) s.audio->Finish(s.AudioSink());
   if (int rc = av_write_trailer(s.format.get()); rc < 0)
-    Fail("{}: cannot finish the mp4 index ({})", s.name, video::AvErrorText(rc));
+    Fail("{}: cannot finish the mp4 index ({})", s.name, ffmpeg::AvErrorText(rc));
   if (int rc = avio_closep(&s.format->pb); rc < 0)
-    Fail("{}: closing failed ({})", s.name, video::AvErrorText(rc));
+    Fail("{}: closing failed ({})", s.name, ffmpeg::AvErrorText(rc));
   s.file.Commit();
   s.finished = true;
 }

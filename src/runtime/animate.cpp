@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <memory>
 
-#include "audio/frame_sink.h"
+#include "features/frame_sink.h"
 #include "core/error.h"
 #include "synth/pos_vel_states.h"
-#include "audio/feature_config_json.h"
+#include "features/feature_config_json.h"
 
 namespace vox::runtime {
 namespace {
@@ -16,8 +16,8 @@ const model::VoxfaceModel& Validated(const model::VoxfaceModel& m) {
   return m;
 }
 
-audio::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
-  audio::FeaturePipelineOptions o = audio::FeatureConfigFromJson(m.feature_config);
+features::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
+  features::FeaturePipelineOptions o = features::FeatureConfigFromJson(m.feature_config);
   o.analysis_rate = false;
   o.fps = m.frame_rate;
   o.num_video_frames = 0;  // ceil(duration * fps): every frame centred inside the audio
@@ -44,14 +44,14 @@ Animation Animator::Run(audio::AudioSource& source) const {
   if (rate != open_options().target_rate)
     Fail("{}: audio at {} Hz, the model's features are computed at {} Hz", source.name(), rate,
          open_options().target_rate);
-  audio::FeatureTable table;
-  std::unique_ptr<audio::NormalizingSink> normalizing;
-  audio::FrameSink* sink = &table;
+  features::FeatureTable table;
+  std::unique_ptr<features::NormalizingSink> normalizing;
+  features::FrameSink* sink = &table;
   if (features_.normalize) {
-    normalizing = std::make_unique<audio::NormalizingSink>(features_.normalization, &table);
+    normalizing = std::make_unique<features::NormalizingSink>(features_.normalization, &table);
     sink = normalizing.get();
   }
-  audio::FeaturePipeline pipeline(features_, rate, source.name());
+  features::FeaturePipeline pipeline(features_, rate, source.name());
   std::vector<float> block(1 << 14);
   int64_t total = 0;
   while (const std::size_t n = source.Read(block.data(), block.size())) {

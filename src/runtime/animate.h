@@ -16,8 +16,8 @@
 
 #include "core/rational.h"
 #include "audio/audio_source.h"
-#include "audio/feature_pipeline.h"
-#include "audio/frame_sink.h"
+#include "features/feature_pipeline.h"
+#include "features/frame_sink.h"
 #include "hmm/forward_backward.h"
 #include "hmm/gaussian_hmm.h"
 #include "hmm/viterbi.h"
@@ -79,7 +79,7 @@ class Animator {
   Animator(const model::VoxfaceModel& model, const AnimateOptions& options);
 
   // The feature pipeline options of the model (its feature configuration at its fps).
-  const audio::FeaturePipelineOptions& feature_options() const { return features_; }
+  const features::FeaturePipelineOptions& feature_options() const { return features_; }
   // How to open audio for it (16 kHz mono).
   audio::OpenAudioOptions open_options() const { return {}; }
 
@@ -98,7 +98,7 @@ class Animator {
  private:
   model::VoxfaceModel model_;
   AnimateOptions options_;
-  audio::FeaturePipelineOptions features_;
+  features::FeaturePipelineOptions features_;
   hmm::EmissionModel emissions_;
   synth::TrajectorySynthesizer synthesizer_;
 };

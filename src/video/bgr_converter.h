@@ -7,7 +7,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "video/ffmpeg_util.h"
+#include "ffmpeg/handles.h"
 
 namespace vox::video {
 
@@ -28,7 +28,7 @@ class BgrConverter {
   void Convert(const AVFrame& frame, const std::string& name, cv::Mat* bgr, cv::Mat* gray);
 
  private:
-  SwsPtr sws_;
+  ffmpeg::SwsPtr sws_;
 };
 
 }  // namespace vox::video

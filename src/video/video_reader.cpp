@@ -7,15 +7,16 @@
 #include <string_view>
 
 #include "core/error.h"
-#include "core/ffmpeg_input.h"
+#include "ffmpeg/memory_input.h"
 #include "core/log.h"
 #include "video/bgr_converter.h"
-#include "video/ffmpeg_util.h"
+#include "ffmpeg/handles.h"
+#include "ffmpeg/log.h"
 
 namespace vox::video {
 
 // The audio decoder probes a container's video streams with the same limit.
-static_assert(VideoReaderOptions{}.max_pixels == kDefaultMaxVideoPixels);
+static_assert(VideoReaderOptions{}.max_pixels == ffmpeg::kDefaultMaxVideoPixels);
 
 void VideoReaderOptions::Validate() const {
   if (threads < 0) Fail("video reader: threads must be >= 0 (0 = one per core), got {}", threads);
@@ -45,11 +46,11 @@ class FfmpegVideoReader final : public VideoReader {
                     const VideoReaderOptions& options)
       : path_(std::move(path)) {
     options.Validate();
-    SetFfmpegLogLevel();
+    ffmpeg::SetFfmpegLogLevel();
     AVFormatContext* raw = nullptr;
     int opened = 0;
     if (bytes) {
-      memory_ = std::make_unique<FfmpegMemoryInput>(std::move(bytes), path_);
+      memory_ = std::make_unique<ffmpeg::FfmpegMemoryInput>(std::move(bytes), path_);
       raw = memory_->NewFormatContext(path_);
       opened = avformat_open_input(&raw, nullptr, nullptr, nullptr);
     } else {
@@ -58,13 +59,13 @@ class FfmpegVideoReader final : public VideoReader {
       if (std::filesystem::is_directory(path_, ec)) Fail("{}: is a folder, not a video", path_);
       opened = avformat_open_input(&raw, path_.c_str(), nullptr, nullptr);
     }
-    if (opened < 0) Fail("{}: not a readable video ({})", path_, AvErrorText(opened));
+    if (opened < 0) Fail("{}: not a readable video ({})", path_, ffmpeg::AvErrorText(opened));
     format_.reset(raw);
     // FFmpeg's "tty" demuxer shows any .txt file as ANSI art; a text file is not a video.
     if (std::string_view(format_->iformat->name) == "tty")
       Fail("{}: looks like a text file, not a video", path_);
-    if (int rc = FindStreamInfo(format_.get(), options.max_pixels); rc < 0)
-      Fail("{}: cannot read stream information ({})", path_, AvErrorText(rc));
+    if (int rc = ffmpeg::FindStreamInfo(format_.get(), options.max_pixels); rc < 0)
+      Fail("{}: cannot read stream information ({})", path_, ffmpeg::AvErrorText(rc));
     stream_index_ = FindVideoStream(format_.get());
     if (stream_index_ < 0) Fail("{}: has no video stream", path_);
     stream_ = format_->streams[stream_index_];
@@ -101,7 +102,7 @@ class FfmpegVideoReader final : public VideoReader {
       }
       if (rc != AVERROR(EAGAIN)) {
         ++errors_;  // a damaged picture; the decoder resynchronises at the next one
-        LogDebug("{}: skipping undecodable frame ({})", path_, AvErrorText(rc));
+        LogDebug("{}: skipping undecodable frame ({})", path_, ffmpeg::AvErrorText(rc));
       }
       if (!draining_) Feed();
     }
@@ -119,13 +120,13 @@ class FfmpegVideoReader final : public VideoReader {
     codec_.reset(avcodec_alloc_context3(decoder));
     if (!codec_) Fail("{}: out of memory allocating the decoder", path_);
     if (int rc = avcodec_parameters_to_context(codec_.get(), stream_->codecpar); rc < 0)
-      Fail("{}: bad video codec parameters ({})", path_, AvErrorText(rc));
+      Fail("{}: bad video codec parameters ({})", path_, ffmpeg::AvErrorText(rc));
     codec_->thread_count = options.threads;
     // The decoder refuses (as a damaged packet) any frame above the limit before allocating it.
     codec_->max_pixels = options.max_pixels;
     codec_->pkt_timebase = stream_->time_base;
     if (int rc = avcodec_open2(codec_.get(), decoder, nullptr); rc < 0)
-      Fail("{}: cannot open the {} decoder ({})", path_, decoder->name, AvErrorText(rc));
+      Fail("{}: cannot open the {} decoder ({})", path_, decoder->name, ffmpeg::AvErrorText(rc));
   }
 
   // The header's size (0 x 0 when the demuxer does not know it yet) or a decoded frame's.
@@ -143,7 +144,7 @@ class FfmpegVideoReader final : public VideoReader {
     AVRational rate = av_guess_frame_rate(format_.get(), stream_, nullptr);
     if (rate.num > 0 && rate.den > 0) {
       av_reduce(&rate.num, &rate.den, rate.num, rate.den, INT_MAX);
-      info_.fps = ToRational(rate);
+      info_.fps = ffmpeg::ToRational(rate);
     }
     // The step for frames without a timestamp; 25 fps (PAL, GRID) when the rate is unknown.
     frame_step_s_ = info_.fps.num > 0 ? 1.0 / info_.fps.value() : 0.04;
@@ -162,7 +163,7 @@ class FfmpegVideoReader final : public VideoReader {
       if (rc < 0) {
         if (rc != AVERROR_EOF) {
           ++errors_;
-          LogDebug("{}: read error, treating as end of file ({})", path_, AvErrorText(rc));
+          LogDebug("{}: read error, treating as end of file ({})", path_, ffmpeg::AvErrorText(rc));
         }
         avcodec_send_packet(codec_.get(), nullptr);
         draining_ = true;
@@ -176,7 +177,7 @@ class FfmpegVideoReader final : public VideoReader {
       av_packet_unref(packet_.get());
       if (rc < 0 && rc != AVERROR(EAGAIN)) {
         ++errors_;
-        LogDebug("{}: skipping damaged packet ({})", path_, AvErrorText(rc));
+        LogDebug("{}: skipping damaged packet ({})", path_, ffmpeg::AvErrorText(rc));
         continue;
       }
       return;
@@ -217,11 +218,11 @@ class FfmpegVideoReader final : public VideoReader {
 
   std::string path_;
   VideoInfo info_;
-  std::unique_ptr<FfmpegMemoryInput> memory_;  // before format_: it must outlive the demuxer
-  InputFormatPtr format_;
-  CodecContextPtr codec_;
-  PacketPtr packet_;
-  FramePtr frame_;
+  std::unique_ptr<ffmpeg::FfmpegMemoryInput> memory_;  // before format_: it must outlive the demuxer
+  ffmpeg::InputFormatPtr format_;
+  ffmpeg::CodecContextPtr codec_;
+  ffmpeg::PacketPtr packet_;
+  ffmpeg::FramePtr frame_;
   BgrConverter converter_;
   AVStream* stream_ = nullptr;
   int stream_index_ = -1;

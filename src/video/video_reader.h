@@ -58,7 +58,7 @@ struct VideoReaderOptions {
   // (AVCodecContext::max_pixels), so a header claiming 60000 x 60000 fails at once instead of
   // allocating gigabytes. 2^26 (8192 x 8192, about 200 MB as BGR) is twice 8K UHD; no side may
   // exceed kMaxVideoSide either way.
-  std::int64_t max_pixels = std::int64_t{1} << 26;  // == kDefaultMaxVideoPixels (core/ffmpeg_input.h)
+  std::int64_t max_pixels = std::int64_t{1} << 26;  // == ffmpeg::kDefaultMaxVideoPixels (ffmpeg/memory_input.h)
   void Validate() const;
 };
 
@@ -69,7 +69,7 @@ inline constexpr int kMaxVideoSide = 16384;
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path);
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path, const VideoReaderOptions& options);
 // The same from a file's bytes in memory, through a custom AVIOContext that refuses nested
-// opens (core/ffmpeg_input.h); the reader keeps `bytes` alive, `name` is used in errors.
+// opens (ffmpeg/memory_input.h); the reader keeps `bytes` alive, `name` is used in errors.
 std::unique_ptr<VideoReader> OpenVideoBytes(std::shared_ptr<const std::string> bytes,
                                             const std::string& name,
                                             const VideoReaderOptions& options = {});

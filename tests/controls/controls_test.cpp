@@ -10,7 +10,7 @@
 #include "controls/arkit.h"
 #include "controls/calibration.h"
 #include "controls/controls.h"
-#include "controls/controls_writer.h"
+#include "export/controls_files.h"
 #include "controls/face_measures.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
@@ -190,16 +190,16 @@ TEST(Controls, VoicingSplitsSpeechFromSilence) {
 }
 
 TEST(ControlsWriter, LiveLinkLayoutAndTimecodes) {
-  EXPECT_EQ(LiveLinkTimecode(0, 25), "00:00:00:00.000");
-  EXPECT_EQ(LiveLinkTimecode(27, 25), "00:00:01:02.000");
-  EXPECT_EQ(LiveLinkTimecode(25 * 3661, 25), "01:01:01:00.000");
-  EXPECT_EQ(LiveLinkTimecode(1, 30000.0 / 1001), "00:00:00:01.000");
+  EXPECT_EQ(exporting::LiveLinkTimecode(0, 25), "00:00:00:00.000");
+  EXPECT_EQ(exporting::LiveLinkTimecode(27, 25), "00:00:01:02.000");
+  EXPECT_EQ(exporting::LiveLinkTimecode(25 * 3661, 25), "01:01:01:00.000");
+  EXPECT_EQ(exporting::LiveLinkTimecode(1, 30000.0 / 1001), "00:00:00:01.000");
   const model::VoxfaceModel& m = DefaultModel();
   Eigen::MatrixXd pts(3, m.face_space.mean_face().size());
   pts.rowwise() = m.face_space.mean_face();
   const Controls c = ComputeControls(m, pts, {}, 25);
   std::ostringstream csv;
-  WriteLiveLinkCsv(c, 25, csv);
+  exporting::WriteLiveLinkCsv(c, 25, csv);
   std::istringstream in(csv.str());
   std::string header, row;
   std::getline(in, header);
@@ -213,7 +213,7 @@ TEST(ControlsWriter, LiveLinkLayoutAndTimecodes) {
   EXPECT_EQ(row.rfind("00:00:00:00.000,61,", 0), 0u);
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), 62);
   std::ostringstream json;
-  WriteControlsJson(c, 25, json);
+  exporting::WriteControlsJson(c, 25, json);
   const nlohmann::json j = nlohmann::json::parse(json.str());
   EXPECT_EQ(j["frames"].size(), 3u);
   EXPECT_EQ(j["frames"][0]["blendshapes"].size(), 52u);

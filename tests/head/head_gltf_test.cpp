@@ -11,7 +11,7 @@
 #include "core/base64.h"
 #include "core/error.h"
 #include "face/ibug68_names.h"
-#include "head/head_gltf.h"
+#include "export/head_gltf.h"
 #include "head_test_util.h"
 
 namespace vox::head {
@@ -84,10 +84,10 @@ std::vector<float> Floats(const Glb& g, int accessor) {
 }
 
 std::string Write(const HeadClip& clip, bool binary) {
-  GltfOptions o;
+  exporting::GltfOptions o;
   o.binary = binary;
   std::ostringstream out;
-  WriteHeadGltf(DefaultHead(), DefaultModel().reference_png, clip, o, out);
+  exporting::WriteHeadGltf(DefaultHead(), DefaultModel().reference_png, clip, o, out);
   return out.str();
 }
 

@@ -20,13 +20,23 @@ for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvo
 done
 # Only the public headers: nothing of src/ leaks into include/.
 [ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 6 ] || fail "include/voxface holds more than the 6 public headers"
-# Only the public API leaves the libraries: of the internal vox:: namespace, only the log's and
-# the temporaries' process-wide state (src/core/log.h, src/core/temporaries.h say why).
-for f in lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
-  leaked=$(nm -D --defined-only "$tmp/p/$f" | c++filt | grep ' vox::' |
-           grep -Ev ' vox::(GetVerbosity|SetVerbosity|SetLogSink|EmitLog|RegisterTemporary|UnregisterTemporary|RemoveLiveTemporaries|InstallTemporaryCleanup)\(' || true)
-  [ -z "$leaked" ] || fail "$f exports internal symbols: $(echo "$leaked" | head -3)"
-done
+# What leaves the libraries (src/api/libvoxface.map): libvoxface's public API under VOXFACE_0 and
+# its runtime internals (vox::) only under VOXFACE_PRIVATE, for libvoxface_train; the training
+# library exports no vox:: at all, and no vox:: function is defined in both (one copy each).
+rt="$tmp/p/lib/libvoxface.so.0.1.0"
+tr="$tmp/p/lib/libvoxface_train.so.0.1.0"
+nm -D --defined-only --with-symbol-versions "$rt" | c++filt >"$tmp/rt.syms"
+leaked=$(grep ' vox::' "$tmp/rt.syms" | grep -v '@@VOXFACE_PRIVATE$' || true)
+[ -z "$leaked" ] || fail "libvoxface exports vox:: outside VOXFACE_PRIVATE: $(echo "$leaked" | head -3)"
+grep -q ' voxface::Model::Load(.*@@VOXFACE_0$' "$tmp/rt.syms" || fail "libvoxface's public API is not under VOXFACE_0"
+grep -q ' vf_model_load@@VOXFACE_0$' "$tmp/rt.syms" || fail "libvoxface's C API is not under VOXFACE_0"
+leaked=$(nm -D --defined-only "$tr" | c++filt | grep ' vox::' || true)
+[ -z "$leaked" ] || fail "libvoxface_train exports internal symbols: $(echo "$leaked" | head -3)"
+# Strong definitions (T: not an inline copy or a template instantiation, which C++ emits
+# wherever they are used) of vox:: functions in both libraries.
+strong() { nm -C --defined-only "$1" | sed -n 's/^[0-9a-f]* T \(vox::.*\)$/\1/p' | sort -u; }
+both=$(strong "$rt" >"$tmp/rt.t"; strong "$tr" >"$tmp/tr.t"; comm -12 "$tmp/rt.t" "$tmp/tr.t")
+[ -z "$both" ] || fail "vox:: functions defined in both libraries: $(echo "$both" | head -3)"
 objdump -p "$tmp/p/lib/libvoxface.so.0.1.0" | grep -q 'SONAME *libvoxface.so.0$' || fail "libvoxface's SONAME is not libvoxface.so.0"
 # Nothing installed points back at the build tree (the build RPATH is stripped on install).
 for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do

@@ -16,7 +16,7 @@
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 #include "pipeline/animate_test_util.h"
-#include "pipeline/animate_video.h"
+#include "preview/animate_video.h"
 #include "video/video_reader.h"
 
 namespace vox::pipeline {
@@ -112,7 +112,7 @@ TEST(AnimateVideo, ModelWithoutReferenceImageIsRefused) {
   const runtime::Animation a = animator.Run(*source);
   auto again = testing::MemorySource(testing::Recording({0.2, 0.2}, 150));
   const fs::path out = fs::temp_directory_path() / "voxface_noref.mp4";
-  EXPECT_THROW(WriteAnimationVideo(m, a, *again, out), Error);
+  EXPECT_THROW(preview::WriteAnimationVideo(m, a, *again, out), Error);
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -12,7 +12,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "pipeline/animate_test_util.h"
-#include "runtime/motion_writer.h"
+#include "export/motion_files.h"
+#include "export/registry.h"
 
 namespace vox::pipeline {
 namespace {
@@ -121,7 +122,7 @@ TEST(Animate, ModelFileRoundTripAnimatesIdentically) {
 TEST(MotionWriter, JsonAndCsvCarryEveryFrame) {
   const runtime::Animation a = Animate(Recording({0.4, 0.4}, 160));
   std::ostringstream js, csv;
-  runtime::WriteMotionJson(a, js);
+  exporting::WriteMotionJson(a, js);
   const nlohmann::json j = nlohmann::json::parse(js.str());
   EXPECT_EQ(j.at("fps").get<double>(), 25.0);
   EXPECT_EQ(j.at("point_names"), nlohmann::json(a.point_names));
@@ -132,7 +133,7 @@ TEST(MotionWriter, JsonAndCsvCarryEveryFrame) {
   EXPECT_EQ(f.at("state").get<int>(), a.states[7]);
   EXPECT_NEAR(f.at("confidence").get<double>(), a.confidence(7), 1e-5);
   EXPECT_NEAR(f.at("points").at("jaw")[1].get<double>(), a.points(7, 5), 1e-3);
-  runtime::WriteMotionCsv(a, csv);
+  exporting::WriteMotionCsv(a, csv);
   std::istringstream lines(csv.str());
   std::string header, row;
   std::getline(lines, header);
@@ -141,16 +142,21 @@ TEST(MotionWriter, JsonAndCsvCarryEveryFrame) {
   int rows = 0;
   while (std::getline(lines, row)) ++rows;
   EXPECT_EQ(rows, a.frames());
-  EXPECT_EQ(runtime::MotionFormatForPath("x/OUT.JSON"), runtime::MotionFormat::kJson);
-  EXPECT_EQ(runtime::MotionFormatForPath("out.csv"), runtime::MotionFormat::kCsv);
-  EXPECT_THROW(runtime::MotionFormatForPath("out.txt"), Error);
+  // The registry's "csv" format by its extension, any case; an unknown one names the path.
+  const std::shared_ptr<const exporting::Format> csv_format = exporting::FindFormat("x/OUT.CSV");
+  EXPECT_EQ(csv_format->name(), "csv");
+  EXPECT_EQ(exporting::FindFormat("x/OUT.JSON")->name(), "json");
+  EXPECT_THROW(exporting::FindFormat("out.txt"), Error);
   const auto path = std::filesystem::temp_directory_path() / "voxface_motion_test.csv";
-  runtime::WriteMotion(a, path, runtime::MotionFormat::kCsv);
+  exporting::ExportRequest request;
+  request.animation = &a;
+  csv_format->Write(request, path);
   EXPECT_EQ(ReadFile(path), csv.str());
   std::filesystem::remove(path);
   runtime::Animation broken = a;
   broken.states.pop_back();
-  EXPECT_THROW(runtime::WriteMotion(broken, path, runtime::MotionFormat::kJson), Error);
+  request.animation = &broken;
+  EXPECT_THROW(exporting::FindFormat("json")->Write(request, path), Error);
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 

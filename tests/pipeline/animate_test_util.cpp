@@ -1,4 +1,4 @@
-#include "audio/feature_config_json.h"
+#include "features/feature_config_json.h"
 #include "pipeline/animate_test_util.h"
 
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "audio/feature_pipeline.h"
+#include "features/feature_pipeline.h"
 #include "hmm/baum_welch.h"
 #include "pipeline/clip_data.h"
 #include "synth/vocal_hmm.h"
@@ -49,13 +49,13 @@ model::VoxfaceModel Train() {
   const std::vector<double> segments(16, 0.8);
   const std::vector<float> samples = Recording(segments, 140);
   // Features with a small configuration (RASTA-PLP + energy, no deltas) at 25 fps.
-  audio::FeaturePipelineOptions features = DefaultVocalFeatures();
-  features.features.groups = {audio::FeatureGroup::kRastaPlp, audio::FeatureGroup::kEnergy};
+  features::FeaturePipelineOptions features = DefaultVocalFeatures();
+  features.features.groups = {features::FeatureGroup::kRastaPlp, features::FeatureGroup::kEnergy};
   features.deltas = false;
   features.fps = {25, 1};
-  audio::FeatureTable table;
+  features::FeatureTable table;
   auto source = MemorySource(samples);
-  audio::ExtractFeatures(*source, features, &table);
+  features::ExtractFeatures(*source, features, &table);
   // The face: lip_top fixed, lip_bottom and jaw drop while the tone sounds, tracker noise.
   const Eigen::Index frames = table.values.rows();
   std::mt19937_64 rng(3);
@@ -78,7 +78,7 @@ model::VoxfaceModel Train() {
   train.max_iterations = 30;
   m.facial = hmm::TrainHmm(obs, train).model;
   m.vocal = synth::RemapVocalHmm(m.facial, obs, {table.values}, {}).vocal;
-  m.feature_config = audio::FeatureConfigToJson(features);
+  m.feature_config = features::FeatureConfigToJson(features);
   m.feature_columns = table.columns;
   m.remap = "hard";
   // Reference image: a face-like blob with dark lips at the mean points.

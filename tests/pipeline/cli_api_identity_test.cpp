@@ -15,7 +15,7 @@
 #include "audio/audio_source.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
-#include "runtime/motion_writer.h"
+#include "export/motion_files.h"
 
 namespace vox::runtime {
 namespace {
@@ -29,6 +29,8 @@ std::string Slurp(const fs::path& p) {
 
 // What `voxface animate` wrote before the rewrite: the runtime Animator and the motion writer
 // (with the controls the JSON has carried since).
+enum class MotionFormat { kJson, kCsv };
+
 std::string DirectPath(const std::string& audio, bool soft, MotionFormat format) {
   const model::VoxfaceModel model = model::LoadModel(fs::path(VOX_SOURCE_DIR) / "models/default.vxf");
   AnimateOptions options;
@@ -40,8 +42,8 @@ std::string DirectPath(const std::string& audio, bool soft, MotionFormat format)
   // The JSON carries the controls computed from the motion (controls/controls.h).
   const controls::Controls c = controls::ComputeControls(model, a.points, a.energy, a.frame_rate.value(), {},
                                                          static_cast<double>(a.samples) / a.sample_rate);
-  if (format == MotionFormat::kJson) WriteMotionJson(a, out, &c);
-  else WriteMotionCsv(a, out);
+  if (format == MotionFormat::kJson) exporting::WriteMotionJson(a, out, &c);
+  else exporting::WriteMotionCsv(a, out);
   return out.str();
 }
 

@@ -17,8 +17,8 @@
 #include "core/error.h"
 #include "model/voxface_model.h"
 #include "pipeline/animate_test_util.h"
-#include "pipeline/animate_video.h"
-#include "pipeline/track_overlay.h"
+#include "preview/animate_video.h"
+#include "preview/track_overlay.h"
 #include "render/mp4_audio_probe.h"
 #include "runtime/animate.h"
 #include "video/media_test_util.h"
@@ -110,7 +110,7 @@ class Mp4AudioTrack : public ::testing::Test {
     const runtime::Animation a = animator.Run(*audio::OpenAudio(wav, {}));
     ASSERT_EQ(a.frames(), 50);
     auto native = audio::OpenNativeAudio(wav);
-    WriteAnimationVideo(testing::TrainedModel(), a, *native, mp4);
+    preview::WriteAnimationVideo(testing::TrainedModel(), a, *native, mp4);
   }
   vox::testing::TempDir dir;
 };
@@ -176,7 +176,7 @@ TEST_F(Mp4AudioTrack, DifferentRecordingIsRefused) {
   longer.resize(longer.size() + 2 * 441, 0.0f);  // 10 ms more
   WriteWav(dir / "other.wav", longer, 44100, 2);
   auto native = audio::OpenNativeAudio(dir / "other.wav");
-  EXPECT_THROW(WriteAnimationVideo(testing::TrainedModel(), a, *native, dir / "o.mp4"), Error);
+  EXPECT_THROW(preview::WriteAnimationVideo(testing::TrainedModel(), a, *native, dir / "o.mp4"), Error);
   EXPECT_FALSE(std::filesystem::exists(dir / "o.mp4"));
 }
 
@@ -207,7 +207,7 @@ TEST_F(Mp4AudioTrack, TrackOverlayKeepsTheVideosSound) {
   tracks.x.setConstant(40);
   tracks.y.setConstant(30);
   tracks.conf.setOnes();
-  WriteTrackOverlay(dir / "in.mkv", tracks, dir / "overlay.mp4");
+  preview::WriteTrackOverlay(dir / "in.mkv", tracks, dir / "overlay.mp4");
   ExpectCarries(dir / "overlay.mp4", x, 44100, 2);
 }
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <random>
 
-#include "audio/feature_config_json.h"
+#include "features/feature_config_json.h"
 #include "common/shell_util.h"
 #include "core/error.h"
 #include "pipeline/train.h"
@@ -170,12 +170,12 @@ TEST(ClipData, RecentreOnFaceMovesTheMeanAndKeepsTheMotion) {
 }
 
 TEST(FeatureConfig, RoundTripsThroughJson) {
-  audio::FeaturePipelineOptions o = DefaultVocalFeatures();
-  o.features.groups = audio::ParseFeatureGroups("rasta-plp,energy,pitch");
+  features::FeaturePipelineOptions o = DefaultVocalFeatures();
+  o.features.groups = features::ParseFeatureGroups("rasta-plp,energy,pitch");
   o.features.lpc.order = 10;
   o.normalize = true;
   o.normalization.variance = false;
-  const audio::FeaturePipelineOptions back = audio::FeatureConfigFromJson(audio::FeatureConfigToJson(o));
+  const features::FeaturePipelineOptions back = features::FeatureConfigFromJson(features::FeatureConfigToJson(o));
   EXPECT_EQ(back.features.groups, o.features.groups);
   EXPECT_EQ(back.features.lpc.order, 10);
   EXPECT_TRUE(back.deltas);
@@ -185,15 +185,15 @@ TEST(FeatureConfig, RoundTripsThroughJson) {
 }
 
 TEST(FeatureConfig, BadFieldsAreErrorsNamingThem) {
-  nlohmann::json j = audio::FeatureConfigToJson(DefaultVocalFeatures());
+  nlohmann::json j = features::FeatureConfigToJson(DefaultVocalFeatures());
   j["groups"] = {"rasta-plp", "no-such-group"};
-  EXPECT_NE(ErrorOf([&] { audio::FeatureConfigFromJson(j); }).find("no-such-group"), std::string::npos);
-  j = audio::FeatureConfigToJson(DefaultVocalFeatures());
+  EXPECT_NE(ErrorOf([&] { features::FeatureConfigFromJson(j); }).find("no-such-group"), std::string::npos);
+  j = features::FeatureConfigToJson(DefaultVocalFeatures());
   j.erase("deltas");
-  EXPECT_NE(ErrorOf([&] { audio::FeatureConfigFromJson(j); }).find("'deltas'"), std::string::npos);
-  j = audio::FeatureConfigToJson(DefaultVocalFeatures());
+  EXPECT_NE(ErrorOf([&] { features::FeatureConfigFromJson(j); }).find("'deltas'"), std::string::npos);
+  j = features::FeatureConfigToJson(DefaultVocalFeatures());
   j["lpc_order"] = "twelve";
-  EXPECT_NE(ErrorOf([&] { audio::FeatureConfigFromJson(j); }).find("lpc_order"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { features::FeatureConfigFromJson(j); }).find("lpc_order"), std::string::npos);
 }
 
 TEST(Provenance, OptionsAndClipsRoundTrip) {

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "audio/audio_source.h"
-#include "video/ffmpeg_util.h"
+#include "ffmpeg/handles.h"
 
 namespace vox::testing {
 
@@ -33,7 +33,7 @@ inline Mp4Audio ProbeMp4Audio(const std::string& path) {
     ADD_FAILURE() << path << ": libavformat cannot open it";
     return out;
   }
-  video::InputFormatPtr format(raw);
+  ffmpeg::InputFormatPtr format(raw);
   if (avformat_find_stream_info(format.get(), nullptr) < 0) ADD_FAILURE() << path << ": no stream info";
   const int index = av_find_best_stream(format.get(), AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
   if (index < 0) {

@@ -1,1 +1,1 @@
-vox_test_suite(web LIBS vox::web vox::model ${OpenCV_LIBS})
+vox_test_suite(web LIBS vox::export vox::model ${OpenCV_LIBS})

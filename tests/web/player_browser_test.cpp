@@ -21,9 +21,9 @@
 
 #include "common/shell_util.h"
 #include "model/voxface_model.h"
-#include "web/player_html.h"
+#include "export/player_html.h"
 
-namespace vox::web {
+namespace vox::exporting {
 namespace {
 
 namespace fs = std::filesystem;
@@ -237,4 +237,4 @@ TEST(PlayerBrowser, MouthMovesEyesStayNoNetwork) {
 }
 
 }  // namespace
-}  // namespace vox::web
+}  // namespace vox::exporting

@@ -2,7 +2,7 @@
 // (sizes, delta-coded points, clamping), script-safe escaping, and the errors for bad input.
 // The page itself is exercised in a real browser by player_browser_test.cpp.
 #include "core/base64.h"
-#include "web/player_html.h"
+#include "export/player_html.h"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 
 #include "core/error.h"
 
-namespace vox::web {
+namespace vox::exporting {
 namespace {
 
 std::vector<std::uint8_t> Bytes(std::string_view s) { return {s.begin(), s.end()}; }
@@ -204,4 +204,4 @@ TEST(PlayerHtml, RejectsInconsistentData) {
 }
 
 }  // namespace
-}  // namespace vox::web
+}  // namespace vox::exporting

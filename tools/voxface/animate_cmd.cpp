@@ -1,11 +1,15 @@
 // `voxface animate AUDIO [--model MODEL] [--soft] [--gain G] [--view 2d|3d [--yaw DEG]]
-// -o OUT.json|.csv|.controls.json|.controls.csv|.html|.glb|.gltf|.mp4`: synthesised facial
-// motion for new audio (TR-98-20 §2.3) as point tracks, controls, a player page, a 3D head with
-// morph targets, or a video of the model's reference face (warped, or its 3D head) with the
-// audio muxed in. Written on the public API alone
-// (include/voxface/voxface.hpp; docs/animate.md, docs/api.md).
+// [--size WxH] -o OUT [-o OUT ...]`: synthesised facial motion for new audio (TR-98-20 §2.3),
+// written in every format asked for — point tracks, controls, Rhubarb cue files, a player page,
+// a 3D head with morph targets, or a video of the model's reference face (warped, or its 3D
+// head) with the audio muxed in. The motion is computed once for all outputs, and its controls
+// once for those that read them. Written on the public API alone (include/voxface/voxface.hpp;
+// docs/animate.md, docs/api.md).
+#include <charconv>
 #include <memory>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "command.h"
 #include "output_check.h"
@@ -15,33 +19,91 @@ namespace vox::cli {
 namespace {
 
 struct AnimateArgs {
-  std::string input, output, model, view = "2d";
+  std::string input, model, view = "2d", size;
+  std::vector<std::string> outputs;
   double yaw = 0;
   voxface::AnimateOptions options;
 };
 
+// A name ending in ".3d.mp4" is the 3D head whatever --view says, so one run can write both
+// previews (`-o a.mp4 -o a.3d.mp4`, as `make demo` does).
+bool IsHeadVideo(const std::string& path) {
+  const std::string lower = [&] {
+    std::string s = path;
+    for (char& c : s) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    return s;
+  }();
+  return lower.size() > 7 && lower.compare(lower.size() - 7, 7, ".3d.mp4") == 0;
+}
+
+// "WxH" -> {W, H}; CLI11 has already checked the form (SizeValidator).
+std::pair<int, int> ParseSize(const std::string& s) {
+  if (s.empty()) return {0, 0};
+  const std::size_t x = s.find_first_of("xX");
+  int w = 0, h = 0;
+  std::from_chars(s.data(), s.data() + x, w);
+  std::from_chars(s.data() + x + 1, s.data() + s.size(), h);
+  return {w, h};
+}
+
 void RunAnimate(const AnimateArgs& args) {
-  // The output format first, so a typo in it costs nothing.
-  const std::shared_ptr<const voxface::Exporter> exporter = voxface::FindExporter(args.output);
-  CheckOutputPath(args.output, {args.input});
+  // Every output's format and folder first, so a typo in the last one costs nothing.
+  std::vector<std::shared_ptr<const voxface::Exporter>> exporters;
+  std::set<std::string> seen;
+  for (const std::string& out : args.outputs) {
+    exporters.push_back(voxface::FindExporter(out));
+    CheckOutputPath(out, {args.input});
+    if (!seen.insert(out).second) throw voxface::Error(out + ": given twice as an output");
+  }
   const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
   const voxface::Animator animator(model, args.options);
   const voxface::Motion motion = animator.AnimateFile(args.input);
-  exporter->Write(motion, voxface::ExportContext{&model, args.input, args.view, args.yaw}, args.output);
+  const auto [width, height] = ParseSize(args.size);
+  for (std::size_t i = 0; i < args.outputs.size(); ++i) {
+    voxface::ExportContext context{&model, args.input, args.view, 0, width, height};
+    if (IsHeadVideo(args.outputs[i])) context.view = "3d";
+    if (context.view == "3d") context.yaw_degrees = args.yaw;
+    exporters[i]->Write(motion, context, args.outputs[i]);
+  }
 }
 
 RunFunction Setup(CLI::App* app) {
   auto args = std::make_shared<AnimateArgs>();
   app->add_option("audio", args->input, "Speech audio (WAV, FLAC, MP3, a video's sound, ...)")
       ->required();
-  app->add_option("-o,--output", args->output, "OUT.json / OUT.csv (points; the JSON with controls), OUT.controls.json / OUT.controls.csv (ARKit, Live Link Face), OUT.html (player), OUT.glb / OUT.gltf (3D head, morph targets) or OUT.mp4")
-      ->required();
-  app->add_option("--view", args->view, "The MP4's picture: 2d (the warped photo) or 3d (the textured 3D head)")
+  app->add_option("-o,--output", args->outputs,
+                  "Repeatable; by extension: OUT.json / OUT.csv (points; the JSON with controls), OUT.controls.json / "
+                  "OUT.controls.csv (ARKit, Live Link Face), OUT.tsv / .xml / .rhubarb.json / .dat (Rhubarb's mouth "
+                  "cues), OUT.html (player), OUT.glb / OUT.gltf (3D head, morph targets), OUT.mp4 (preview video; "
+                  "OUT.3d.mp4: the 3D head)")
+      ->required()
+      ->expected(1)
+      ->allow_extra_args(false)  // `-o a.json speech.wav` still reads speech.wav as the audio
+      ->take_all();
+  app->add_option("--view", args->view, "The .mp4 outputs' picture: 2d (the warped photo) or 3d (the textured 3D head)")
       ->check(CLI::IsMember({"2d", "3d"}))
       ->capture_default_str();
-  app->add_option("--yaw", args->yaw, "With --view 3d: turn the head up to DEG degrees each way in a slow 8 s sway")
+  app->add_option("--yaw", args->yaw, "With the 3D head: turn it up to DEG degrees each way in a slow 8 s sway")
       ->check(CLI::Range(-60.0, 60.0))
       ->capture_default_str();
+  app->add_option("--size", args->size,
+                  "The .mp4 outputs' size WxH in pixels, both even, 16-7680 (default: the model's reference frame, "
+                  "360x288 for the default model)")
+      ->check(CLI::Validator(
+          [](const std::string& s) -> std::string {
+            const std::size_t x = s.find_first_of("xX");
+            const auto number = [](const std::string& t, int& v) {
+              const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+              return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size();
+            };
+            int w = 0, h = 0;
+            if (x == std::string::npos || !number(s.substr(0, x), w) || !number(s.substr(x + 1), h))
+              return "'" + s + "' is not WIDTHxHEIGHT (e.g. 640x480)";
+            if (w < 16 || h < 16 || w > 7680 || h > 7680) return "'" + s + "': each side must be 16 to 7680 pixels";
+            if (w % 2 != 0 || h % 2 != 0) return "'" + s + "': both sides must be even (H.264's 4:2:0 colour)";
+            return "";
+          },
+          "WxH"));
   app->add_option("--model", args->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
   app->add_flag("--soft", args->options.soft,
                 "Posterior-weighted trajectory (Voice Puppetry) instead of the Viterbi path");
@@ -51,10 +113,12 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--gain", args->options.gain,
                   "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
       ->capture_default_str();
-  // A turn without the 3D view is a command-line mistake, reported with the others.
+  // A turn without a 3D head to turn is a command-line mistake, reported with the others.
   app->parse_complete_callback([args] {
-    if (args->yaw != 0 && args->view != "3d")
-      throw CLI::ValidationError("--yaw", "turns the 3D head, so it needs --view 3d");
+    bool head = args->view == "3d";
+    for (const std::string& out : args->outputs) head = head || IsHeadVideo(out);
+    if (args->yaw != 0 && !head)
+      throw CLI::ValidationError("--yaw", "turns the 3D head, so it needs --view 3d (or an OUT.3d.mp4 output)");
   });
   return [args] { RunAnimate(*args); };
 }

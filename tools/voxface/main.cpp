@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // A command-line mistake: one line, and the usage-error status of the shell convention (2),
-    // documented in docs/cli.md; 1 stays for failures of the work itself.
+    // as the README says ("Robustness"); 1 stays for failures of the work itself.
     std::fprintf(stderr, "voxface: usage error: %s (see voxface --help)\n", e.what());
     return 2;
   }

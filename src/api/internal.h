@@ -1,0 +1,68 @@
+// libvoxface's internal interface: what the public types hold (include/voxface/voxface.hpp) and
+// the one place internal errors become voxface::Error. libvoxface_train (src/api_train/) is
+// built against it and calls the runtime stages' vox:: functions in libvoxface, which exports
+// them under its private version node (src/api/libvoxface.map): one copy of each in a process.
+// Nothing here is installed, and it carries no compatibility promise beyond one build.
+#pragma once
+
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "controls/controls.h"
+#include "core/error.h"
+#include "model/voxface_model.h"
+#include "runtime/animate.h"
+#include "voxface/voxface.hpp"
+
+namespace voxface {
+
+struct Model::Impl {
+  std::string name;
+  vox::model::VoxfaceModel model;
+};
+
+// The motion, and its controls computed when first asked for: by an accessor (all of them) or by
+// an exporter (the groups its format reads, export/format.h Needs), once each, shared by every
+// exporter the same motion goes to. A group once computed is never written again, so references
+// to it stay valid while other groups are filled in; copies take what is computed so far.
+struct Motion::Impl {
+  vox::runtime::Animation animation;
+  std::optional<Model> model;  // the controls' calibration; none: a default-constructed Motion
+
+  Impl() = default;
+  Impl(vox::runtime::Animation a, Model m) : animation(std::move(a)), model(std::move(m)) {}
+  Impl(const Impl& other);
+  Impl& operator=(const Impl& other);
+  // The controls with at least `parts` (controls::ControlPart bits) computed. Thread-safe.
+  const vox::controls::Controls& Controls(unsigned parts) const;
+
+ private:
+  mutable std::mutex mutex_;
+  mutable vox::controls::Controls controls_;
+  mutable unsigned computed_ = 0;
+};
+
+namespace detail {
+
+// Runs body(); any internal exception leaves as a voxface::Error with the same one-line,
+// context-chained message the CLI prints.
+template <typename Body>
+auto Guard(Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(vox::DescribeException(e));
+  }
+}
+
+// The motion of `model`, its controls (controls/controls.h) computed when first asked for.
+Motion WrapMotion(vox::runtime::Animation animation, const Model& model);
+
+}  // namespace detail
+}  // namespace voxface

@@ -1,0 +1,76 @@
+// The one exporter interface every output format implements (TR-98-20 §2.4: the synthesised
+// motion handed to whatever shows it), and what a format is given. A format is one file in
+// src/export/ (the MP4 previews: src/preview/mp4_format.cpp, in libvoxface_train); the registry
+// (export/registry.h) finds it by name or by a path's extension.
+//
+// The namespace is vox::exporting, not vox::export: `export` is a C++ keyword.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "controls/controls.h"
+#include "model/voxface_model.h"
+#include "runtime/animate.h"
+
+namespace vox::exporting {
+
+// What a format reads besides the motion's points, states and times. The registry records it,
+// so a caller computes the controls only for a format that asks for them (an hour of motion:
+// the controls cost more than writing the points as CSV), fails early when the model or the
+// audio is missing, and knows which formats need libvoxface_train.
+struct Needs {
+  bool model = false;  // the model (its reference face, face space, mesh)
+  bool audio = false;  // the audio file itself (played or muxed in)
+  // The groups of controls it reads (controls::ControlPart bits; 0: none).
+  unsigned controls = 0;
+  // Made by libvoxface_train (OpenCV, the tracker's reference frames, x264), which registers it
+  // when loaded; libvoxface alone knows its name and says what is missing.
+  bool training = false;
+};
+
+// Settings of particular formats; each reads only its own.
+struct ExportSettings {
+  // The MP4 preview's picture: "2d" warps the reference photo, "3d" renders the textured head,
+  // turning it by up to yaw_degrees in a slow 8 s sway (docs/head3d.md).
+  std::string view = "2d";
+  double yaw_degrees = 0;
+  // The MP4 preview's size in pixels; 0 x 0: the model's reference frame size (GRID 360 x 288).
+  int width = 0;
+  int height = 0;
+  // Rhubarb's cue files (docs/lipsync.md): --extendedShapes, --datFrameRate,
+  // --datUsePrestonBlair, with Rhubarb's defaults.
+  std::string extended_shapes = "GHX";
+  double dat_frame_rate = 24;
+  bool dat_use_preston_blair = false;
+};
+
+// One motion to write. `controls(parts)` gives the controls with at least `parts` computed
+// (computed once, when first asked for; a caller may share them between formats).
+struct ExportRequest {
+  const runtime::Animation* animation = nullptr;
+  const model::VoxfaceModel* model = nullptr;  // null: none given
+  std::string audio_path;                       // the input as given ("" or "-": none on disk)
+  ExportSettings settings;
+  std::function<const controls::Controls&(unsigned parts)> controls;
+};
+
+class Format {
+ public:
+  virtual ~Format() = default;
+  virtual std::string name() const = 0;
+  // Lower case, with the dot: {".json"}. The longest one a path ends with picks the format.
+  virtual std::vector<std::string> extensions() const = 0;
+  virtual Needs needs() const = 0;
+  // Writes the motion to `path` whole or not at all (vox::AtomicFile); throws vox::Error naming
+  // the path and the problem.
+  virtual void Write(const ExportRequest& request, const std::filesystem::path& path) const = 0;
+  // The same bytes to a stream, for text formats a caller pipes (`voxface lipsync` without -o
+  // writes its cues to stdout, as Rhubarb does). By default: refused, naming the format.
+  virtual void Stream(const ExportRequest& request, std::ostream& out) const;
+};
+
+}  // namespace vox::exporting

@@ -1,0 +1,68 @@
+#include "features/frame_sink.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace vox::features {
+
+void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x) {
+  if (x->rows() == 0) return;
+  const double n = static_cast<double>(x->rows());
+  for (Eigen::Index c = 0; c < x->cols(); ++c) {
+    auto col = x->col(c);
+    const double mean = col.sum() / n;
+    const double var = (col.array() - mean).square().sum() / n;
+    const double sd = std::sqrt(var);
+    if (options.mean) col.array() -= mean;
+    if (options.variance && sd >= options.min_stddev) col.array() /= sd;
+  }
+}
+
+int FeatureTable::Column(const std::string& name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) Fail("features: no column named '{}'", name);
+  return static_cast<int>(it - columns.begin());
+}
+
+void FeatureTable::Begin(const std::vector<std::string>& names) {
+  columns = names;
+  times.clear();
+  data_.clear();
+}
+
+void FeatureTable::Row(std::int64_t index, double time, const double* row) {
+  VOX_ASSERT(index == static_cast<std::int64_t>(times.size()));
+  times.push_back(time);
+  data_.insert(data_.end(), row, row + columns.size());
+}
+
+void FeatureTable::End() {
+  const auto rows = static_cast<Eigen::Index>(times.size());
+  const auto cols = static_cast<Eigen::Index>(columns.size());
+  values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      data_.data(), rows, cols);
+  data_.clear();
+  data_.shrink_to_fit();
+}
+
+void NormalizingSink::Begin(const std::vector<std::string>& columns) {
+  table_.Begin(columns);
+  downstream_->Begin(columns);
+}
+
+void NormalizingSink::Row(std::int64_t index, double time, const double* values) {
+  table_.Row(index, time, values);
+}
+
+void NormalizingSink::End() {
+  table_.End();
+  NormalizeColumns(options_, &table_.values);
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = table_.values;
+  for (Eigen::Index t = 0; t < rows.rows(); ++t)
+    downstream_->Row(t, table_.times[t], rows.row(t).data());
+  downstream_->End();
+}
+
+}  // namespace vox::features

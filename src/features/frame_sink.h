@@ -1,0 +1,71 @@
+// Where feature rows go: a streaming consumer, so a pipeline over an hour of audio can write
+// each row as it is produced. FeatureTable collects rows in memory (tests, library callers);
+// NormalizingSink buffers the utterance, applies the optional per-utterance mean and variance
+// normalisation (cepstral mean/variance normalisation on every column) and forwards it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace vox::features {
+
+struct NormalizationOptions {
+  // true: zero mean per column, the usual channel compensation for cepstra.
+  bool mean = true;
+  // true: unit variance per column, so no feature dominates the HMM's Gaussians by scale.
+  bool variance = true;
+  // 1e-10: a column whose standard deviation is below this (constant, e.g. voicing in a
+  // silent file) is only mean-removed instead of being blown up.
+  double min_stddev = 1e-10;
+};
+
+// Normalises x (T x D, rows = frames) in place; population statistics over its rows.
+void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x);
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  // Called once before the first row with the value column names (not "frame"/"time").
+  virtual void Begin(const std::vector<std::string>& columns) = 0;
+  // Frame `index` (0-based, consecutive) centred at `time` seconds; values has one entry per
+  // column, all finite.
+  virtual void Row(std::int64_t index, double time, const double* values) = 0;
+  // Called once after the last row.
+  virtual void End() = 0;
+};
+
+// All rows in memory: values is T x D (one row per frame, src/core/glossary.h).
+struct FeatureTable : FrameSink {
+  std::vector<std::string> columns;
+  std::vector<double> times;
+  Eigen::MatrixXd values;
+
+  // Index of a column by name; throws vox::Error if absent.
+  int Column(const std::string& name) const;
+
+  void Begin(const std::vector<std::string>& names) override;
+  void Row(std::int64_t index, double time, const double* row) override;
+  void End() override;
+
+ private:
+  std::vector<double> data_;  // row-major staging until End()
+};
+
+class NormalizingSink : public FrameSink {
+ public:
+  NormalizingSink(const NormalizationOptions& options, FrameSink* downstream)
+      : options_(options), downstream_(downstream) {}
+  void Begin(const std::vector<std::string>& columns) override;
+  void Row(std::int64_t index, double time, const double* values) override;
+  void End() override;
+
+ private:
+  NormalizationOptions options_;
+  FrameSink* downstream_;
+  FeatureTable table_;
+};
+
+}  // namespace vox::features

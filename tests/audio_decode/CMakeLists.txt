@@ -1,1 +1,0 @@
-vox_test_suite(audio_decode LIBS vox::audio)

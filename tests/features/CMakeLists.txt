@@ -1,0 +1,1 @@
+vox_test_suite(features LIBS vox::features vox::audio)
