@@ -1,9 +1,10 @@
 # vox_stage(NAME DEPS ...): one static library per pipeline stage, built from every .cpp in
-# src/NAME/, so a new source file needs no CMake edit. Headers are included as "stage/file.h"
+# src/NAME/ and its subfolders one level down (src/track/mesh/: a tracker backend each), so a new
+# source file or backend folder needs no CMake edit. Headers are included as "stage/file.h"
 # relative to src/. DEPS lists only the stages (and packages) this stage really uses.
 function(vox_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp ${PROJECT_SOURCE_DIR}/src/${name}/*/*.cpp)
   # The objects once, for two users: the stage's static library (tests, benchmarks) and the
   # shared libraries of the public API (src/api/CMakeLists.txt), built from the stages' objects.
   # An object library's objects go only to the targets that link it directly, so the stages'
