@@ -68,6 +68,10 @@ add_subdirectory(tools/voxface)
 # `cmake --install`: the libraries, the CLI, the public headers, the CMake and pkg-config files.
 include(cmake/VoxInstall.cmake)
 
+# Fixtures the tests and the benchmarks share (tests/support/), kept out of the stages' libraries.
+if(VOX_BUILD_TESTS OR VOX_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)
+endif()
 if(VOX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -8,6 +8,10 @@ foreach(src ${benches})
   target_link_libraries(${name} PRIVATE vox::${stage} benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE VOX_SHARED_DIR="${VOX_SHARED_DIR}" VOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# The tracker bench times the trackers on the drawn face with known motion (tests/support/).
+if(TARGET bench_track)
+  target_link_libraries(bench_track PRIVATE vox_test_support)
+endif()
 # The head's render bench fits the default model's head (model stage) before timing.
 if(TARGET bench_render_head)
   target_link_libraries(bench_render_head PRIVATE vox::model)

@@ -12,7 +12,7 @@
 #include "track/face_init.h"
 #include "track/frame_source.h"
 #include "track/mesh_tracker.h"
-#include "track/synthetic_face.h"
+#include "support/synthetic_face.h"
 
 namespace vox::track {
 namespace {

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "track/frame_source.h"
-#include "track/synthetic_face.h"
+#include "support/synthetic_face.h"
 #include "track/track_test_util.h"
 
 namespace vox::track {

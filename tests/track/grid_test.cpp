@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "track/frame_source.h"
 #include "track/mesh_tracker.h"
-#include "track/synthetic_face.h"
+#include "support/synthetic_face.h"
 #include "track/track_test_util.h"
 #include "track/track_video.h"
 #include "track/tracker.h"

@@ -7,7 +7,7 @@
 
 #include "track/frame_source.h"
 #include "track/mesh_tracker.h"
-#include "track/synthetic_face.h"
+#include "support/synthetic_face.h"
 #include "track/track_test_util.h"
 
 namespace vox::track {

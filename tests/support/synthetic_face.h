@@ -1,6 +1,7 @@
 // A drawn, textured face with known landmarks, and known smooth warps of any face image, so the
-// tracker can be checked against ground truth (issue 4 acceptance: known motion). Library code,
-// not test code, because the benchmark compares trackers on the same sequence.
+// tracker can be checked against ground truth (issue 4 acceptance: known motion). A test fixture,
+// not library code: the track tests and bench/bench_track.cpp (which compares trackers on the
+// same sequence) link it from tests/support (vox_test_support); users of vox::track never need it.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Synthetic face and known warps for ground-truth tracking checks.
-#include "track/synthetic_face.h"
+#include "support/synthetic_face.h"
 
 #include <cmath>
 #include <numbers>
