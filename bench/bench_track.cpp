@@ -9,9 +9,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "track/face_init.h"
+#include "track/mesh/face_init.h"
 #include "track/frame_source.h"
-#include "track/mesh_tracker.h"
+#include "track/mesh/mesh_tracker.h"
 #include "support/synthetic_face.h"
 
 namespace vox::track {

@@ -15,7 +15,7 @@
 #include "fuzz_util.h"
 #include "hmm/train_options.h"
 #include "synth/vocal_hmm.h"
-#include "track/lip_channel.h"
+#include "track/mesh/lip_channel.h"
 #include "track/track_option_fields.h"
 #include "track/track_video.h"
 

@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "fuzz_util.h"
-#include "track/face_init.h"
+#include "track/mesh/face_init.h"
 #include "track/face_template.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "fuzz_util.h"
-#include "track/tracks_import.h"
+#include "track/import/tracks_import.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return vox::fuzz::Run([&] {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "track/lip_channel.h"
+#include "track/mesh/lip_channel.h"
 
 namespace vox::track {
 namespace {

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "track/dlib_landmarks.h"
-#include "track/face_init.h"
-#include "track/landmark_tracker.h"
-#include "track/mesh_tracker.h"
-#include "track/rts_smoother.h"
+#include "track/dlib/dlib_landmarks.h"
+#include "track/mesh/face_init.h"
+#include "track/dlib/landmark_tracker.h"
+#include "track/mesh/mesh_tracker.h"
+#include "track/dlib/rts_smoother.h"
 #include "track/tracks.h"
 
 namespace vox::track {

@@ -14,9 +14,9 @@
 
 #include "common/shell_util.h"
 #include "core/error.h"
-#include "track/face_init.h"
+#include "track/mesh/face_init.h"
 #include "track/frame_source.h"
-#include "track/mesh_tracker.h"
+#include "track/mesh/mesh_tracker.h"
 #include "support/synthetic_face.h"
 #include "track/track_video.h"
 #include "track/track_test_util.h"

@@ -12,7 +12,7 @@
 #include "audio/audio_source.h"
 #include "core/error.h"
 #include "track/frame_source.h"
-#include "track/mesh_tracker.h"
+#include "track/mesh/mesh_tracker.h"
 #include "support/synthetic_face.h"
 #include "track/track_test_util.h"
 #include "track/track_video.h"

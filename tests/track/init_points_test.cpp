@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error.h"
-#include "track/face_init.h"
+#include "track/mesh/face_init.h"
 #include "track/face_template.h"
 
 namespace vox::track {

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "track/frame_source.h"
-#include "track/mesh_tracker.h"
+#include "track/mesh/mesh_tracker.h"
 #include "support/synthetic_face.h"
 #include "track/track_test_util.h"
 

@@ -13,7 +13,7 @@
 #include "common/shell_util.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "track/dlib_landmarks.h"
+#include "track/dlib/dlib_landmarks.h"
 #include "track/frame_source.h"
 #include "track/ibug68.h"
 #include "track/track_test_util.h"

@@ -7,8 +7,8 @@
 
 #include "core/error.h"
 #include "track/frame_source.h"
-#include "track/lip_channel.h"
-#include "track/mesh_tracker.h"
+#include "track/mesh/lip_channel.h"
+#include "track/mesh/mesh_tracker.h"
 #include "support/synthetic_face.h"
 #include "track/track_test_util.h"
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-#include "track/rts_smoother.h"
+#include "track/dlib/rts_smoother.h"
 
 namespace vox::track {
 namespace {

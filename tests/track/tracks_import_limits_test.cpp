@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "track/tracks_import.h"
+#include "track/import/tracks_import.h"
 
 namespace vox::track {
 namespace {

@@ -10,7 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "track/tracks.h"
-#include "track/tracks_import.h"
+#include "track/import/tracks_import.h"
 
 namespace vox::track {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "track/tracks.h"
-#include "track/tracks_import.h"
+#include "track/import/tracks_import.h"
 
 namespace vox::track {
 namespace {

@@ -11,7 +11,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "track/ssd_patch.h"
+#include "track/mesh/ssd_patch.h"
 
 namespace vox::track {
 

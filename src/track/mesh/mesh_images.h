@@ -9,9 +9,9 @@
 #include <opencv2/core.hpp>
 
 #include "track/face_template.h"
-#include "track/lip_channel.h"
-#include "track/mesh_tracker.h"
-#include "track/ssd_patch.h"
+#include "track/mesh/lip_channel.h"
+#include "track/mesh/mesh_tracker.h"
+#include "track/mesh/ssd_patch.h"
 
 namespace vox::track {
 

@@ -1,5 +1,5 @@
 // LandmarkFollower: detection when needed, fits in the carried box.
-#include "track/landmark_follower.h"
+#include "track/dlib/landmark_follower.h"
 
 #include <chrono>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "track/ibug68.h"
-#include "track/landmark_tracks.h"
+#include "track/dlib/landmark_tracks.h"
 #include "track/tracker.h"
 
 namespace vox::track {

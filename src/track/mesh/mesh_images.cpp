@@ -1,5 +1,5 @@
 // Per-frame images of the mesh's patches: gray for all, the lip channel for the lip points.
-#include "track/mesh_images.h"
+#include "track/mesh/mesh_images.h"
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 // Constant-velocity Kalman filter + RTS smoother, ML noise levels per point group, Huber weights.
-#include "track/rts_smoother.h"
+#include "track/dlib/rts_smoother.h"
 
 #include <algorithm>
 #include <array>

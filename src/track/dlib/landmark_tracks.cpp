@@ -2,7 +2,7 @@
 // have different dynamics (a slow rigid drift against lips that accelerate by pixels per frame),
 // so they are smoothed apart: the head pose (a similarity on the skull-fixed points) as four
 // series, and every point in the head-fixed frame; the image positions are their composition.
-#include "track/landmark_tracks.h"
+#include "track/dlib/landmark_tracks.h"
 
 #include <algorithm>
 #include <chrono>

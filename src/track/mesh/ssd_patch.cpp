@@ -1,5 +1,5 @@
 // SSD patch tracker internals: pyramid, template model, one linearisation (algorithms.md §7.1).
-#include "track/ssd_patch.h"
+#include "track/mesh/ssd_patch.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Mesh of SSD trackers with springs, relaxed jointly per frame; multi-pass spring estimation.
 // TR-98-20 §2.1, algorithms.md §7.2 (coupled linear system, dense Cholesky for ~25 points).
-#include "track/mesh_tracker.h"
+#include "track/mesh/mesh_tracker.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include "core/error.h"
 #include "core/log.h"
-#include "track/mesh_images.h"
-#include "track/ssd_patch.h"
+#include "track/mesh/mesh_images.h"
+#include "track/mesh/ssd_patch.h"
 
 namespace vox::track {
 

@@ -1,5 +1,5 @@
 // Lip channels of a colour frame and their pyramid around the mouth (lip_channel.h).
-#include "track/lip_channel.h"
+#include "track/mesh/lip_channel.h"
 
 #include <algorithm>
 #include <array>

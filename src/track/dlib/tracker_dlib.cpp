@@ -1,6 +1,6 @@
 // The `dlib` backend: FitLandmarks (detect rarely, follow the box) then LandmarkTracks (RTS).
 #include "core/error.h"
-#include "track/landmark_tracks.h"
+#include "track/dlib/landmark_tracks.h"
 #include "track/tracker.h"
 
 namespace vox::track {

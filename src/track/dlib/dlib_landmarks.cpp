@@ -1,5 +1,5 @@
 // dlib detector and shape predictor: loading with clear errors, detection, sub-pixel fits.
-#include "track/dlib_landmarks.h"
+#include "track/dlib/dlib_landmarks.h"
 
 #include <dlib/image_processing.h>
 #include <dlib/image_processing/frontal_face_detector.h>
@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
-#include "track/dlib_subpixel_view.h"
+#include "track/dlib/dlib_subpixel_view.h"
 #include "track/ibug68.h"
 
 namespace vox::track {

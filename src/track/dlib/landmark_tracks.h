@@ -3,8 +3,8 @@
 // skull-fixed points (ibug68::StableIndices). Shared by the dlib and hybrid backends.
 #pragma once
 
-#include "track/landmark_tracker.h"
-#include "track/rts_smoother.h"
+#include "track/dlib/landmark_tracker.h"
+#include "track/dlib/rts_smoother.h"
 #include "track/tracks.h"
 
 namespace vox::track {

@@ -1,6 +1,6 @@
 // Per-frame landmark fits with rare detection: box carried from fit to fit, checked by cut
 // detection, shape residual and a periodic detector check around the face.
-#include "track/landmark_tracker.h"
+#include "track/dlib/landmark_tracker.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "track/ibug68.h"
-#include "track/landmark_follower.h"
+#include "track/dlib/landmark_follower.h"
 #include "track/registration.h"
 
 namespace vox::track {

@@ -1,5 +1,5 @@
 // Readers for tracks made by other tools.
-#include "track/tracks_import.h"
+#include "track/import/tracks_import.h"
 
 #include <algorithm>
 #include <charconv>

@@ -2,7 +2,7 @@
 // read for the video it belongs to; the video gives the frame rate for files without times.
 #include "core/error.h"
 #include "track/tracker.h"
-#include "track/tracks_import.h"
+#include "track/import/tracks_import.h"
 #include "video/video_reader.h"
 
 namespace vox::track {

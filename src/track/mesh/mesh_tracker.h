@@ -13,7 +13,7 @@
 
 #include "track/face_template.h"
 #include "track/frame_source.h"
-#include "track/lip_channel.h"
+#include "track/mesh/lip_channel.h"
 #include "track/tracks.h"
 
 namespace vox::track {

@@ -1,5 +1,5 @@
 // Automatic and user initialisation of the face template on frame 0.
-#include "track/face_init.h"
+#include "track/mesh/face_init.h"
 
 #include <algorithm>
 #include <cmath>

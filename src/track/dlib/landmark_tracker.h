@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "track/dlib_landmarks.h"
+#include "track/dlib/dlib_landmarks.h"
 #include "track/frame_source.h"
 
 namespace vox::track {

@@ -6,8 +6,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "track/dlib_landmarks.h"
-#include "track/landmark_tracker.h"
+#include "track/dlib/dlib_landmarks.h"
+#include "track/dlib/landmark_tracker.h"
 #include "track/registration.h"
 
 namespace vox::track {
