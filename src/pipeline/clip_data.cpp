@@ -12,13 +12,15 @@
 #include "track/face_template.h"
 #include "track/registration.h"
 #include "track/ibug68.h"
+#include "track/import/import_backend.h"
+#include "track/mesh/mesh_backend.h"
 #include "track/tracker.h"
 #include "video/video_reader.h"
 
 namespace vox::pipeline {
 
 void ClipDataOptions::Validate() const {
-  track.track.Validate();
+  track.Get<track::MeshOptions>().track.Validate();
   features.Validate();
   if (features.analysis_rate) Fail("clip data: features must be at the video frame rate");
   if (max_frame_mismatch < 0) Fail("clip data: max_frame_mismatch must be >= 0");
@@ -105,7 +107,7 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
     if (!input.tracks.empty()) {
       track::TrackVideoOptions io = options.track;
       io.tracker = "import";
-      io.import_file = input.tracks;
+      io.Get<track::ImportBackendOptions>().file = input.tracks;
       importer = track::MakeTracker(io);
     }
     track::Tracks tracks = (importer ? *importer : *tracker).Track(input.video);

@@ -1,9 +1,11 @@
-// The tracker backend seam: one interface from a video to Tracks, with the backends behind it:
+// The tracker backend seam: one interface from a video to Tracks, with the backends behind it,
+// each in its own folder and registered by name (track/tracker_registry.h, track/backends.cpp):
 //   mesh    TR-98-20 §2.1's spring-coupled mesh of SSD trackers on 26 template points
 //   dlib    dlib's 68-point shape predictor, detection only when needed, RTS-smoothed
 //   hybrid  the spring mesh on the 68 points, pulled toward the dlib fits
 //   import  a tracks file from another tool (OpenFace 2.0 CSV, points CSV) for the video
-// A backend is built once and may track many videos (training loads its models once).
+// A backend is built once and may track many videos (training loads its models once). This
+// header names no backend: callers pick one by name.
 #pragma once
 
 #include <memory>
@@ -11,10 +13,11 @@
 #include <vector>
 
 #include "track/frame_source.h"
-#include "track/track_video.h"
 #include "track/tracks.h"
 
 namespace vox::track {
+
+struct TrackVideoOptions;  // track/track_video.h
 
 class Tracker {
  public:
@@ -27,15 +30,10 @@ class Tracker {
   virtual Tracks Track(FrameSource& frames) const = 0;
 };
 
-// The backend names, in the order above.
+// The registered backends' names, in their registration order (the order above).
 const std::vector<std::string>& TrackerNames();
-// Throws vox::Error listing the names when `options.tracker` is none of them.
+// The backend registered as `options.tracker`, after options.Validate(): throws vox::Error
+// listing the names when it is none of them.
 std::unique_ptr<Tracker> MakeTracker(const TrackVideoOptions& options);
-
-// The backends (tracker_*.cpp), for MakeTracker and for tests that want one directly.
-std::unique_ptr<Tracker> MakeMeshTracker(const TrackVideoOptions& options);
-std::unique_ptr<Tracker> MakeDlibTracker(const TrackVideoOptions& options);
-std::unique_ptr<Tracker> MakeHybridTracker(const TrackVideoOptions& options);
-std::unique_ptr<Tracker> MakeImportTracker(const TrackVideoOptions& options);
 
 }  // namespace vox::track

@@ -17,6 +17,7 @@
 #include "pipeline/evaluate.h"
 #include "pipeline/train.h"
 #include "track/ibug68.h"
+#include "track/mesh/mesh_backend.h"
 
 namespace vox::pipeline {
 namespace {
@@ -42,7 +43,7 @@ TrainModelOptions SmallOptions() {
   o.hmm.max_iterations = 12;
   o.hmm.z.anneal_iterations = 4;
   o.hmm.trim_interval = 3;
-  o.clips.track.track.passes = 2;
+  o.clips.track.Get<track::MeshOptions>().track.passes = 2;
   return o;
 }
 

@@ -12,9 +12,13 @@
 #include "audio/feature_config_json.h"
 #include "common/shell_util.h"
 #include "core/error.h"
+#include "model/voxface_model.h"
 #include "pipeline/train.h"
 #include "pipeline/train_option_fields.h"
+#include "track/dlib/dlib_backend.h"
 #include "track/face_template.h"
+#include "track/hybrid/hybrid_backend.h"
+#include "track/mesh/mesh_backend.h"
 
 namespace vox::pipeline {
 namespace {
@@ -204,10 +208,10 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
   o.remap.mode = synth::RemapMode::kSoft;
   o.pca.variance_fraction = 0.9;
   o.clips.track.tracker = "hybrid";
-  o.clips.track.smooth = false;
-  o.clips.track.landmarks.subpixel = 8;
-  o.clips.track.hybrid.prior_sd_iod = 0.02;
-  o.clips.track.track.lip_channel = track::LipChannel::kRedGreen;
+  o.clips.track.Get<track::DlibOptions>().smooth = false;
+  o.clips.track.Get<track::DlibOptions>().landmarks.subpixel = 8;
+  o.clips.track.Get<track::HybridOptions>().prior_sd_iod = 0.02;
+  o.clips.track.Get<track::MeshOptions>().track.lip_channel = track::LipChannel::kRedGreen;
   TrainedModel t;
   t.report.history.push_back({});
   std::vector<ClipData> clips = {SyntheticClip(5, 1), SyntheticClip(6, 2)};
@@ -221,16 +225,17 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
   EXPECT_EQ(back.remap.mode, synth::RemapMode::kSoft);
   EXPECT_DOUBLE_EQ(back.pca.variance_fraction, 0.9);
   EXPECT_EQ(back.clips.track.tracker, "hybrid");
-  EXPECT_FALSE(back.clips.track.smooth);
-  EXPECT_EQ(back.clips.track.landmarks.subpixel, 8);
-  EXPECT_DOUBLE_EQ(back.clips.track.hybrid.prior_sd_iod, 0.02);
-  EXPECT_EQ(back.clips.track.track.lip_channel, track::LipChannel::kRedGreen);
+  EXPECT_FALSE(back.clips.track.Get<track::DlibOptions>().smooth);
+  EXPECT_EQ(back.clips.track.Get<track::DlibOptions>().landmarks.subpixel, 8);
+  EXPECT_DOUBLE_EQ(back.clips.track.Get<track::HybridOptions>().prior_sd_iod, 0.02);
+  EXPECT_EQ(back.clips.track.Get<track::MeshOptions>().track.lip_channel, track::LipChannel::kRedGreen);
   // A model from before the tracker choice was tracked by the mesh.
   nlohmann::json old = p;
   old["options"].erase("tracker");
   EXPECT_EQ(OptionsFromProvenance(old).clips.track.tracker, "mesh");
   old["options"].erase("track_lip_channel");
-  EXPECT_EQ(OptionsFromProvenance(old).clips.track.track.lip_channel, track::LipChannel::kGray);
+  EXPECT_EQ(OptionsFromProvenance(old).clips.track.Get<track::MeshOptions>().track.lip_channel,
+            track::LipChannel::kGray);
   const std::vector<ClipInput> inputs = ClipsFromProvenance(p);
   ASSERT_EQ(inputs.size(), 2u);
   EXPECT_EQ(inputs[0].video, "synthetic1");
@@ -243,6 +248,23 @@ TEST(Provenance, OptionsAndClipsRoundTrip) {
 // Every option the provenance records, set away from its default by hand: each entry of the
 // field table must see the change (a table entry pointing at the wrong member, or a field this
 // list forgets, fails here) and get it back from the provenance.
+// The shipped model's provenance reads back through the option tables (the tracking ones joined
+// from each backend's, track/track_option_fields.cpp) and gives every option it records again:
+// a reordered, renamed or dropped tracking key would fail here.
+TEST(Provenance, DefaultModelOptionsRoundTrip) {
+  const nlohmann::json p = model::LoadModel(fs::path(VOX_SOURCE_DIR) / "models/default.vxf").provenance;
+  ASSERT_TRUE(p.contains("options"));
+  const TrainModelOptions back = OptionsFromProvenance(p);
+  size_t checked = 0;
+  for (const TrainOptionField& f : TrainOptionFields()) {
+    if (!f.recorded || !p["options"].contains(f.key)) continue;
+    EXPECT_EQ(f.get(back), p["options"][f.key]) << f.key;
+    ++checked;
+  }
+  EXPECT_EQ(checked, p["options"].size()) << "a recorded key no table field reads";
+  EXPECT_EQ(p["options"]["tracker"], "dlib");
+}
+
 TEST(Provenance, EveryRecordedOptionRoundTrips) {
   TrainModelOptions o;
   o.hmm.states = 7;
@@ -262,11 +284,11 @@ TEST(Provenance, EveryRecordedOptionRoundTrips) {
   o.pca.variance_fraction = 0.9;
   o.pca.max_components = 5;
   o.clips.track.tracker = "hybrid";
-  o.clips.track.track.passes = 2;
-  o.clips.track.track.lip_channel = track::LipChannel::kRedGreen;
-  o.clips.track.smooth = false;
-  o.clips.track.landmarks.subpixel = 8;
-  o.clips.track.hybrid.prior_sd_iod = 0.02;
+  o.clips.track.Get<track::MeshOptions>().track.passes = 2;
+  o.clips.track.Get<track::MeshOptions>().track.lip_channel = track::LipChannel::kRedGreen;
+  o.clips.track.Get<track::DlibOptions>().smooth = false;
+  o.clips.track.Get<track::DlibOptions>().landmarks.subpixel = 8;
+  o.clips.track.Get<track::HybridOptions>().prior_sd_iod = 0.02;
   o.clips.max_frame_mismatch = 4;
   TrainedModel t;
   t.report.history.push_back({});

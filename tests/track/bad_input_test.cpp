@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "track/mesh/face_init.h"
 #include "track/frame_source.h"
+#include "track/mesh/mesh_backend.h"
 #include "track/mesh/mesh_tracker.h"
 #include "support/synthetic_face.h"
 #include "track/track_video.h"
@@ -66,7 +67,7 @@ TEST(TrackBadInputShared, TruncatedClipIsAnErrorOrTracksWhatDecodes) {
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   std::ofstream(p, std::ios::binary) << bytes;
   TrackVideoOptions o;
-  o.track.passes = 1;
+  o.Get<MeshOptions>().track.passes = 1;
   try {
     const Tracks tr = TrackVideo(p.string(), o);
     EXPECT_GT(tr.frames(), 5);

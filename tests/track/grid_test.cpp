@@ -12,6 +12,7 @@
 #include "audio/audio_source.h"
 #include "core/error.h"
 #include "track/frame_source.h"
+#include "track/mesh/mesh_backend.h"
 #include "track/mesh/mesh_tracker.h"
 #include "support/synthetic_face.h"
 #include "track/track_test_util.h"

@@ -13,6 +13,7 @@
 #include "common/shell_util.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "track/dlib/dlib_backend.h"
 #include "track/dlib/dlib_landmarks.h"
 #include "track/frame_source.h"
 #include "track/ibug68.h"
@@ -134,9 +135,9 @@ TEST(LandmarkShared, AnyThreadCountGivesTheSameTracks) {
   std::vector<cv::Mat> frames = GridFrames("bbaf2n", 75);
   for (const cv::Mat& f : GridFrames("lgbs8p", 75)) frames.push_back(f);
   TrackVideoOptions one, four;
-  one.follow.chunk_frames = four.follow.chunk_frames = 25;
-  one.follow.threads = 1;
-  four.follow.threads = 4;
+  one.Get<DlibOptions>().follow.chunk_frames = four.Get<DlibOptions>().follow.chunk_frames = 25;
+  one.Get<DlibOptions>().follow.threads = 1;
+  four.Get<DlibOptions>().follow.threads = 4;
   const Tracks a = TrackDlib(frames, one), b = TrackDlib(frames, four);
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.y, b.y);

@@ -21,8 +21,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/log.h"
+#include "track/dlib/dlib_backend.h"
 #include "track/frame_source.h"
 #include "support/synthetic_face.h"
+#include "track/mesh/mesh_backend.h"
 #include "track/track_test_util.h"
 #include "track/track_video.h"
 #include "track/tracker.h"
@@ -57,7 +59,7 @@ struct Scene {
 
 Scene OpenMouthScene(const std::string& clip) {
   TrackVideoOptions o;
-  o.smooth = false;
+  o.Get<DlibOptions>().smooth = false;
   const Tracks tr = MakeTracker(o)->Track(clip);
   VideoFileSource video(clip);
   Scene s;
@@ -179,7 +181,7 @@ TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
   for (const char* name : {"dlib", "mesh", "hybrid"}) {
     TrackVideoOptions o;
     o.tracker = name;
-    o.track.passes = 1;  // 30 frames: the springs' statistics would come from the test itself
+    o.Get<MeshOptions>().track.passes = 1;  // 30 frames: the springs' statistics would come from the test itself
     trackers.emplace_back(name, MakeTracker(o));
   }
   std::vector<std::pair<std::string, Scene>> scenes;

@@ -1,8 +1,10 @@
 // The `import` backend: a tracks file made by another tool (or an earlier `voxface track`),
 // read for the video it belongs to; the video gives the frame rate for files without times.
+// Its one option (ImportBackendOptions::file) has no flag: training passes each clip's file.
 #include "core/error.h"
-#include "track/tracker.h"
+#include "track/import/import_backend.h"
 #include "track/import/tracks_import.h"
+#include "track/tracker_registry.h"
 #include "video/video_reader.h"
 
 namespace vox::track {
@@ -27,9 +29,20 @@ class ImportBackend : public Tracker {
 
 }  // namespace
 
-std::unique_ptr<Tracker> MakeImportTracker(const TrackVideoOptions& options) {
-  if (options.import_file.empty()) Fail("the import tracker needs a tracks file");
-  return std::make_unique<ImportBackend>(options.import_file);
+void RegisterImportTracker(TrackerRegistry& registry) {
+  TrackerBackend b;
+  b.name = "import";
+  b.options = ImportBackendOptions{};
+  b.check_choice = [](const TrackVideoOptions& o) {
+    if (o.tracker == "import" && o.Get<ImportBackendOptions>().file.empty())
+      Fail("the import tracker needs a tracks file");
+  };
+  b.make = [](const TrackVideoOptions& o) -> std::unique_ptr<Tracker> {
+    const ImportBackendOptions& io = o.Get<ImportBackendOptions>();
+    if (io.file.empty()) Fail("the import tracker needs a tracks file");
+    return std::make_unique<ImportBackend>(io.file);
+  };
+  registry.Add(std::move(b));
 }
 
 }  // namespace vox::track
