@@ -1,12 +1,13 @@
 # vox_stage(NAME DEPS ...): one static library per pipeline stage, built from every .cpp in
-# src/NAME/, so a new source file needs no CMake edit. Headers are included as "stage/file.h"
+# src/NAME/ and its subfolders one level down (src/track/mesh/: a tracker backend each), so a new
+# source file or backend folder needs no CMake edit. Headers are included as "stage/file.h"
 # relative to src/. DEPS lists only the stages (and packages) this stage really uses.
 # RUNTIME marks the stages libvoxface holds (src/CMakeLists.txt): their vox:: functions keep
 # default visibility so that libvoxface can export them, under its private version node
 # (src/api/libvoxface.map), to libvoxface_train; every other stage stays hidden.
 function(vox_stage name)
   cmake_parse_arguments(ARG "RUNTIME" "" "DEPS" ${ARGN})
-  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp ${PROJECT_SOURCE_DIR}/src/${name}/*/*.cpp)
   # The objects once, for two users: the stage's static library (tests, benchmarks) and the
   # shared library that holds them (libvoxface or libvoxface_train, src/CMakeLists.txt).
   # An object library's objects go only to the targets that link it directly, so the stages'
