@@ -9,6 +9,8 @@
 #include "core/error.h"
 
 namespace vox::audio {
+
+long long FrameDecoder::frames() const { return -1; }
 namespace {
 
 class DecodedSource final : public AudioSource {

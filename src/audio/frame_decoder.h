@@ -19,7 +19,7 @@ class FrameDecoder {
   virtual std::size_t ReadFrames(float* interleaved, std::size_t max_frames) = 0;
   // The stream's length in frames where its header says it, else -1 (for limits checked before
   // decoding; decode_pipeline.h).
-  virtual long long frames() const { return -1; }
+  virtual long long frames() const;  // decode_pipeline.cpp: -1
 };
 
 // Streams outside these are refused before decoding (docs/limits.md): below 4 kHz no speech

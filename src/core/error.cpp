@@ -1,6 +1,8 @@
 #include "core/error.h"
 
 namespace vox {
+
+Error::~Error() = default;
 namespace {
 
 void Append(const std::exception& e, std::string* out) {

@@ -15,6 +15,10 @@ namespace vox {
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& what) : std::runtime_error(what) {}
+  Error(const Error&) = default;
+  Error& operator=(const Error&) = default;
+  // Out of line (error.cpp), so its one definition is libvoxface's, for libvoxface_train too.
+  ~Error() override;
 };
 
 // Throws vox::Error with a formatted message.

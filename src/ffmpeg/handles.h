@@ -20,11 +20,7 @@ extern "C" {
 namespace vox::ffmpeg {
 
 // av_err2str is a C99 compound-literal macro that C++ rejects; this is the same text.
-inline std::string AvErrorText(int code) {
-  char buffer[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buffer, sizeof(buffer));
-  return buffer;
-}
+std::string AvErrorText(int code);  // handles.cpp
 
 struct InputFormatDeleter {
   void operator()(AVFormatContext* c) const { avformat_close_input(&c); }

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
@@ -101,6 +102,49 @@ TEST_F(AnimateCli, ErrorsAreOneLineAndLeaveNoFile) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(dir / "x.mp4"));
   EXPECT_FALSE(fs::exists(out));
+}
+
+// `-o` repeated: the motion once, every file as its own run writes it (the controls computed
+// once and shared by the formats that read them); the .3d.mp4 is the head whatever --view says.
+// The default model: its 68 points fit the 3D head (the in-test model's three do not).
+TEST_F(AnimateCli, RepeatedOutputsEqualSeparateRuns) {
+  const std::string in = (dir / "speech.wav").string();
+  const std::vector<std::string> exts = {"json", "csv", "controls.json", "controls.csv", "visemes.csv", "tsv",
+                                         "rhubarb.json", "html", "glb", "mp4"};
+  std::string outs;
+  for (const std::string& e : exts) outs += " -o " + (dir / ("all." + e)).string();
+  ASSERT_EQ(Cli(in + outs + " -o " + (dir / "all.3d.mp4").string() + " --yaw 10"), 0);
+  for (const std::string& e : exts) {
+    ASSERT_EQ(Cli(in + " -o " + (dir / ("one." + e)).string()), 0) << e;
+    EXPECT_EQ(ReadFile(dir / ("all." + e)), ReadFile(dir / ("one." + e))) << e;
+  }
+  ASSERT_EQ(Cli(in + " --view 3d --yaw 10 -o " + (dir / "one.3d.mp4").string()), 0);
+  EXPECT_EQ(ReadFile(dir / "all.3d.mp4"), ReadFile(dir / "one.3d.mp4"));
+  std::string err;
+  EXPECT_EQ(Cli(in + " -o " + (dir / "twice.json").string() + " -o " + (dir / "twice.json").string(), &err), 1);
+  EXPECT_NE(err.find("given twice"), std::string::npos) << err;
+  // A bad format anywhere in the list: nothing is written, not even the outputs before it.
+  EXPECT_EQ(Cli(in + " -o " + (dir / "first.json").string() + " -o " + (dir / "x.txt").string(), &err), 1);
+  EXPECT_FALSE(fs::exists(dir / "first.json"));
+  EXPECT_EQ(Cli(in + " -o " + (dir / "x.csv").string() + " --yaw 5", &err), 2) << "a turn needs a head";
+}
+
+// --size: both views at the size asked for; a size H.264 cannot carry is a usage error.
+TEST_F(AnimateCli, SizeSetsThePreviewsPicture) {
+  const std::string in = (dir / "speech.wav").string();
+  ASSERT_EQ(Cli(in + " --size 320x180 -o " + (dir / "s.mp4").string() + " -o " + (dir / "s.3d.mp4").string()), 0);
+  for (const char* name : {"s.mp4", "s.3d.mp4"}) {
+    auto video = video::OpenVideo((dir / name).string());
+    EXPECT_EQ(video->info().width, 320) << name;
+    EXPECT_EQ(video->info().height, 180) << name;
+  }
+  // The default size stays the reference frame's, byte for byte as without --size.
+  ASSERT_EQ(Cli(in + " -o " + (dir / "d.mp4").string()), 0);
+  ASSERT_EQ(Cli(in + " --size 360x288 -o " + (dir / "e.mp4").string()), 0);
+  EXPECT_EQ(ReadFile(dir / "d.mp4"), ReadFile(dir / "e.mp4"));
+  for (const char* bad : {"641x480", "8x8", "640", "640x480x3", "-640x480"})
+    EXPECT_EQ(Cli(in + " --size " + bad + " -o " + (dir / "b.mp4").string()), 2) << bad;
+  EXPECT_FALSE(fs::exists(dir / "b.mp4"));
 }
 
 TEST(AnimateVideo, ModelWithoutReferenceImageIsRefused) {
