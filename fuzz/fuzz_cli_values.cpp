@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (data[0] % 9) {
       case 0: vox::Rational::Parse(text); break;
       case 1: vox::features::ParseFeatureGroups(text); break;
-      case 2: exporting::ParseRhubarbFormat(text); break;
+      case 2: vox::exporting::ParseRhubarbFormat(text); break;
       case 3: vox::controls::TargetShapeSet(text); break;
       case 4: vox::synth::ParseRemapMode(text); break;
       case 5: vox::hmm::ParseEstimator(text); break;

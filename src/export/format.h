@@ -32,19 +32,15 @@ struct Needs {
   bool training = false;
 };
 
-// Settings of particular formats; each reads only its own.
+// Settings of particular formats, each read only by its own; the public voxface::ExportContext
+// carries them (include/voxface/voxface.hpp says what each means and allows).
 struct ExportSettings {
-  // The MP4 preview's picture: "2d" warps the reference photo, "3d" renders the textured head,
-  // turning it by up to yaw_degrees in a slow 8 s sway (docs/head3d.md).
-  std::string view = "2d";
-  double yaw_degrees = 0;
-  // The MP4 preview's size in pixels; 0 x 0: the model's reference frame size (GRID 360 x 288).
-  int width = 0;
+  std::string view = "2d";  // mp4: "2d" photo warp or "3d" head
+  double yaw_degrees = 0;   // mp4, 3d: the sway's amplitude
+  int width = 0;            // mp4: picture size; 0 x 0 the reference frame's
   int height = 0;
-  // Rhubarb's cue files (docs/lipsync.md): --extendedShapes, --datFrameRate,
-  // --datUsePrestonBlair, with Rhubarb's defaults.
-  std::string extended_shapes = "GHX";
-  double dat_frame_rate = 24;
+  std::string extended_shapes = "GHX";  // rhubarb-*: --extendedShapes, --datFrameRate,
+  double dat_frame_rate = 24;           // --datUsePrestonBlair with Rhubarb's defaults
   bool dat_use_preston_blair = false;
 };
 
