@@ -1,6 +1,5 @@
 #include "export/controls_files.h"
 
-#include <cmath>
 #include <iterator>
 
 #include <fmt/format.h>

@@ -1,16 +1,17 @@
 // Rhubarb's Moho/OpenToonz DAT switch file (export/rhubarb_files.h).
-#include <string>
 #include <ostream>
+#include <string>
 
-#include "export/rhubarb_files.h"
 #include "core/error.h"
+#include "export/rhubarb_files.h"
 
 namespace vox::exporting {
 
 // DatExporter.cpp (Moho switch data): frame = 1 + int(fps * seconds); a cue starting on the frame
 // already written is skipped; the closing shape goes on the end frame, one later if that frame
 // is taken.
-void WriteRhubarbDat(const std::vector<controls::MouthCue>& cues, const RhubarbExportOptions& o, std::ostream& out) {
+void WriteRhubarbDat(const std::vector<controls::MouthCue>& cues, const RhubarbExportOptions& o,
+                     std::ostream& out) {
   // Rhubarb: "Downsampling to much less than 25 fps may result in dropped frames. Upsampling to
   // more than 100 fps doesn't make sense."
   if (!(o.dat_frame_rate >= 24.0 && o.dat_frame_rate <= 100.0))
@@ -34,7 +35,6 @@ void WriteRhubarbDat(const std::vector<controls::MouthCue>& cues, const RhubarbE
   if (end == last) ++end;
   out << end << ' ' << name(rhubarb::ClosedShape(o)) << '\n';
 }
-
 
 std::shared_ptr<const Format> MakeRhubarbDatFormat() {
   return std::make_shared<RhubarbCueFormat>(RhubarbFormat::kDat, "rhubarb-dat", ".dat");

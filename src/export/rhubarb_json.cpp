@@ -8,7 +8,7 @@ namespace vox::exporting {
 // JsonExporter.cpp writes its JSON by hand "to control the formatting": two-space indents, one
 // cue per line as { "start": S, "end": E, "value": "V" }, commas only between cues.
 void WriteRhubarbJson(const std::vector<controls::MouthCue>& cues, std::string_view sound_file,
-               const RhubarbExportOptions& o, std::ostream& out) {
+                      const RhubarbExportOptions& o, std::ostream& out) {
   const rhubarb::Span range = rhubarb::RangeOf(cues);
   out << "{\n  \"metadata\": {\n    \"soundFile\": \"" << EscapeJsonLikeRhubarb(sound_file)
       << "\",\n"
@@ -23,7 +23,6 @@ void WriteRhubarbJson(const std::vector<controls::MouthCue>& cues, std::string_v
   }
   out << "\n  ]\n}\n";
 }
-
 
 std::shared_ptr<const Format> MakeRhubarbJsonFormat() {
   return std::make_shared<RhubarbCueFormat>(RhubarbFormat::kJson, "rhubarb-json", ".rhubarb.json");

@@ -1,6 +1,6 @@
 // Rhubarb's XML cue file (export/rhubarb_files.h).
-#include <string>
 #include <ostream>
+#include <string>
 
 #include "export/rhubarb_files.h"
 
@@ -32,7 +32,7 @@ std::string EscapeXml(std::string_view s) {
 // declaration, two spaces per level, each element on its own line, a text-only element on one
 // line, attributes in insertion order (start, then end), and an empty element as <name/>.
 void WriteRhubarbXml(const std::vector<controls::MouthCue>& cues, std::string_view sound_file,
-              const RhubarbExportOptions& o, std::ostream& out) {
+                     const RhubarbExportOptions& o, std::ostream& out) {
   const rhubarb::Span range = rhubarb::RangeOf(cues);
   out << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<rhubarbResult>\n  <metadata>\n";
   if (sound_file.empty()) out << "    <soundFile/>\n";
@@ -44,7 +44,6 @@ void WriteRhubarbXml(const std::vector<controls::MouthCue>& cues, std::string_vi
         << rhubarb::Time(rhubarb::Centiseconds(c.end)) << "\">" << controls::MouthShapeLetter(c.shape) << "</mouthCue>\n";
   out << "  </mouthCues>\n</rhubarbResult>\n";
 }
-
 
 std::shared_ptr<const Format> MakeRhubarbXmlFormat() {
   return std::make_shared<RhubarbCueFormat>(RhubarbFormat::kXml, "rhubarb-xml", ".xml");
