@@ -73,9 +73,9 @@ RunFunction Setup(CLI::App* app) {
       ->required();
   app->add_option("-o,--output", args->outputs,
                   "Repeatable; by extension: OUT.json / OUT.csv (points; the JSON with controls), OUT.controls.json / "
-                  "OUT.controls.csv (ARKit, Live Link Face), OUT.tsv / .xml / .rhubarb.json / .dat (Rhubarb's mouth "
-                  "cues), OUT.html (player), OUT.glb / OUT.gltf (3D head, morph targets), OUT.mp4 (preview video; "
-                  "OUT.3d.mp4: the 3D head)")
+                  "OUT.controls.csv (ARKit, Live Link Face), OUT.visemes.csv (OVRLipSync visemes), OUT.tsv / .xml / "
+                  ".rhubarb.json / .dat (Rhubarb's mouth cues), OUT.html (player), OUT.glb / OUT.gltf (3D head, "
+                  "morph targets), OUT.mp4 (preview video; OUT.3d.mp4: the 3D head)")
       ->required()
       ->expected(1)
       ->allow_extra_args(false)  // `-o a.json speech.wav` still reads speech.wav as the audio
