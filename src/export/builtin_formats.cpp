@@ -10,9 +10,12 @@
 #include "export/player_html.h"
 #include "export/registry.h"
 #include "export/rhubarb_files.h"
-#include "export/visemes_csv.h"
 
 namespace vox::exporting {
+
+// Formats that are one file and nothing else (no writer other code calls): declared here only.
+std::shared_ptr<const Format> MakeVisemesCsvFormat();  // visemes_csv.cpp
+
 namespace {
 
 // The MP4 previews (2D warp or 3D head) need OpenCV and x264, so libvoxface_train makes them

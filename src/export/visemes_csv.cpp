@@ -8,6 +8,7 @@
 // "Adding an output format".
 #include <iterator>
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include <fmt/format.h>
@@ -16,10 +17,12 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "export/format.h"
-#include "export/visemes_csv.h"
+#include "runtime/animate.h"
 
 namespace vox::exporting {
+namespace {
 
+// Throws vox::Error when the weights are not frames x 15 or hold NaN or Inf.
 void WriteVisemesCsv(const controls::Controls& c, const runtime::Animation& a, std::ostream& out) {
   const std::vector<std::string>& names = controls::VisemeNames();
   if (c.visemes.rows() != a.frames() || c.visemes.cols() != static_cast<Eigen::Index>(names.size()))
@@ -41,8 +44,6 @@ void WriteVisemesCsv(const controls::Controls& c, const runtime::Animation& a, s
   }
   out << buf;
 }
-
-namespace {
 
 class VisemesCsvFormat final : public Format {
  public:

@@ -16,7 +16,6 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "export/registry.h"
-#include "export/visemes_csv.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 
@@ -197,9 +196,12 @@ TEST(VisemesCsv, OneRowPerFrameSummingToOne) {
     ++rows;
   }
   EXPECT_EQ(rows, ShortAnimation().frames());
-  controls::Controls wrong;
+  // Weights that are not frames x 15 are refused, naming the mismatch.
+  CountingRequest empty;
+  controls::Controls none;
+  empty.request.controls = [&none](unsigned) -> const controls::Controls& { return none; };
   std::ostringstream ignored;
-  EXPECT_THROW(WriteVisemesCsv(wrong, ShortAnimation(), ignored), Error);
+  EXPECT_THROW(FindFormat("visemes-csv")->Stream(empty.request, ignored), Error);
 }
 
 }  // namespace
