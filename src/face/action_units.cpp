@@ -11,6 +11,21 @@
 #include "face/face_vectors.h"
 
 namespace vox::face {
+
+ActionUnitBasis::ActionUnitBasis() = default;
+ActionUnitBasis::ActionUnitBasis(const ActionUnitBasis&) = default;
+ActionUnitBasis::ActionUnitBasis(ActionUnitBasis&&) noexcept = default;
+ActionUnitBasis& ActionUnitBasis::operator=(const ActionUnitBasis&) = default;
+ActionUnitBasis& ActionUnitBasis::operator=(ActionUnitBasis&&) noexcept = default;
+ActionUnitBasis::~ActionUnitBasis() = default;
+
+ActionUnitOptions::ActionUnitOptions() = default;
+ActionUnitOptions::ActionUnitOptions(const ActionUnitOptions&) = default;
+ActionUnitOptions::ActionUnitOptions(ActionUnitOptions&&) noexcept = default;
+ActionUnitOptions& ActionUnitOptions::operator=(const ActionUnitOptions&) = default;
+ActionUnitOptions& ActionUnitOptions::operator=(ActionUnitOptions&&) noexcept = default;
+ActionUnitOptions::~ActionUnitOptions() = default;
+
 namespace {
 
 // One point's motion per unit activation, in IOD units. `out` is away from the face's midline

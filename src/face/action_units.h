@@ -25,6 +25,14 @@ struct ActionUnitOptions {
   std::string right_eye = "eye_r_outer";
 
   void Validate() const;  // throws vox::Error on an unknown or repeated unit
+  // Declared here and defined in action_units.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  ActionUnitOptions();
+  ActionUnitOptions(const ActionUnitOptions&);
+  ActionUnitOptions(ActionUnitOptions&&) noexcept;
+  ActionUnitOptions& operator=(const ActionUnitOptions&);
+  ActionUnitOptions& operator=(ActionUnitOptions&&) noexcept;
+  ~ActionUnitOptions();
 };
 
 class ActionUnitBasis {
@@ -55,6 +63,15 @@ class ActionUnitBasis {
   int rank() const { return rank_; }
   double iod_px() const { return iod_px_; }
 
+
+  // Declared here and defined in action_units.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  ActionUnitBasis();
+  ActionUnitBasis(const ActionUnitBasis&);
+  ActionUnitBasis(ActionUnitBasis&&) noexcept;
+  ActionUnitBasis& operator=(const ActionUnitBasis&);
+  ActionUnitBasis& operator=(ActionUnitBasis&&) noexcept;
+  ~ActionUnitBasis();
  private:
   std::vector<std::string> units_;
   Eigen::RowVectorXd neutral_;

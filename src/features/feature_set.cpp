@@ -9,6 +9,14 @@
 #include "core/error.h"
 
 namespace vox::features {
+
+FeatureSetOptions::FeatureSetOptions() = default;
+FeatureSetOptions::FeatureSetOptions(const FeatureSetOptions&) = default;
+FeatureSetOptions::FeatureSetOptions(FeatureSetOptions&&) noexcept = default;
+FeatureSetOptions& FeatureSetOptions::operator=(const FeatureSetOptions&) = default;
+FeatureSetOptions& FeatureSetOptions::operator=(FeatureSetOptions&&) noexcept = default;
+FeatureSetOptions::~FeatureSetOptions() = default;
+
 namespace {
 
 constexpr std::pair<FeatureGroup, const char*> kGroupNames[] = {

@@ -47,6 +47,14 @@ struct FeatureSetOptions {
   BandEnergyOptions bands;          // 80-1000-3000-8000 Hz
   PitchOptions pitch;               // 60-500 Hz, 40 ms
   void Validate() const;
+  // Declared here and defined in feature_set.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  FeatureSetOptions();
+  FeatureSetOptions(const FeatureSetOptions&);
+  FeatureSetOptions(FeatureSetOptions&&) noexcept;
+  FeatureSetOptions& operator=(const FeatureSetOptions&);
+  FeatureSetOptions& operator=(FeatureSetOptions&&) noexcept;
+  ~FeatureSetOptions();
 };
 
 class FeatureSet {

@@ -7,6 +7,13 @@
 
 namespace vox::features {
 
+FeatureTable::FeatureTable() = default;
+FeatureTable::FeatureTable(const FeatureTable&) = default;
+FeatureTable::FeatureTable(FeatureTable&&) noexcept = default;
+FeatureTable& FeatureTable::operator=(const FeatureTable&) = default;
+FeatureTable& FeatureTable::operator=(FeatureTable&&) noexcept = default;
+FeatureTable::~FeatureTable() = default;
+
 void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x) {
   if (x->rows() == 0) return;
   const double n = static_cast<double>(x->rows());

@@ -50,6 +50,15 @@ struct FeatureTable : FrameSink {
   void Row(std::int64_t index, double time, const double* row) override;
   void End() override;
 
+
+  // Declared here and defined in frame_sink.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  FeatureTable();
+  FeatureTable(const FeatureTable&);
+  FeatureTable(FeatureTable&&) noexcept;
+  FeatureTable& operator=(const FeatureTable&);
+  FeatureTable& operator=(FeatureTable&&) noexcept;
+  ~FeatureTable();
  private:
   std::vector<double> data_;  // row-major staging until End()
 };

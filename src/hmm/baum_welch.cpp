@@ -8,6 +8,14 @@
 #include "hmm/state_trimming.h"
 
 namespace vox::hmm {
+
+TrainResult::TrainResult() = default;
+TrainResult::TrainResult(const TrainResult&) = default;
+TrainResult::TrainResult(TrainResult&&) noexcept = default;
+TrainResult& TrainResult::operator=(const TrainResult&) = default;
+TrainResult& TrainResult::operator=(TrainResult&&) noexcept = default;
+TrainResult::~TrainResult() = default;
+
 namespace {
 
 struct LoopState {

@@ -21,6 +21,14 @@ namespace vox::hmm {
 struct TrainResult {
   GaussianHmm model;       // the last evaluated model (its scores are history.back())
   TrainingReport report;
+  // Declared here and defined in baum_welch.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  TrainResult();
+  TrainResult(const TrainResult&);
+  TrainResult(TrainResult&&) noexcept;
+  TrainResult& operator=(const TrainResult&);
+  TrainResult& operator=(TrainResult&&) noexcept;
+  ~TrainResult();
 };
 
 // Trains from the seeded initial model InitialHmm (k-means++ by default, or the random start of

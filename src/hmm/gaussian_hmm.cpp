@@ -9,6 +9,14 @@
 #include "core/numeric.h"
 
 namespace vox::hmm {
+
+GaussianHmm::GaussianHmm() = default;
+GaussianHmm::GaussianHmm(const GaussianHmm&) = default;
+GaussianHmm::GaussianHmm(GaussianHmm&&) noexcept = default;
+GaussianHmm& GaussianHmm::operator=(const GaussianHmm&) = default;
+GaussianHmm& GaussianHmm::operator=(GaussianHmm&&) noexcept = default;
+GaussianHmm::~GaussianHmm() = default;
+
 namespace {
 
 constexpr double kStochasticTolerance = 1e-8;  // rows written as text with ~12 digits still pass

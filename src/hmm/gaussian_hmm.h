@@ -22,6 +22,14 @@ struct GaussianHmm {
   // Throws vox::Error naming the first inconsistency (sizes, non-finite values, rows not
   // summing to 1 within 1e-8, covariances not positive definite).
   void Validate() const;
+  // Declared here and defined in gaussian_hmm.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  GaussianHmm();
+  GaussianHmm(const GaussianHmm&);
+  GaussianHmm(GaussianHmm&&) noexcept;
+  GaussianHmm& operator=(const GaussianHmm&);
+  GaussianHmm& operator=(GaussianHmm&&) noexcept;
+  ~GaussianHmm();
 };
 
 // Checks a set of training/evaluation sequences: at least one, none empty, all with `dims`

@@ -24,6 +24,14 @@
 #include "model/model_writer.h"
 
 namespace vox::model {
+
+VoxfaceModel::VoxfaceModel() = default;
+VoxfaceModel::VoxfaceModel(const VoxfaceModel&) = default;
+VoxfaceModel::VoxfaceModel(VoxfaceModel&&) noexcept = default;
+VoxfaceModel& VoxfaceModel::operator=(const VoxfaceModel&) = default;
+VoxfaceModel& VoxfaceModel::operator=(VoxfaceModel&&) noexcept = default;
+VoxfaceModel::~VoxfaceModel() = default;
+
 namespace {
 
 // Bumped when the set or meaning of the sections above changes (the container version in

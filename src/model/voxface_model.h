@@ -49,6 +49,14 @@ struct VoxfaceModel {
   double fps() const { return frame_rate.value(); }
   // Throws vox::Error naming the first inconsistency (sizes, state counts, names).
   void Validate() const;
+  // Declared here and defined in voxface_model.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  VoxfaceModel();
+  VoxfaceModel(const VoxfaceModel&);
+  VoxfaceModel(VoxfaceModel&&) noexcept;
+  VoxfaceModel& operator=(const VoxfaceModel&);
+  VoxfaceModel& operator=(VoxfaceModel&&) noexcept;
+  ~VoxfaceModel();
 };
 
 // Atomic write; throws vox::Error naming the path.

@@ -9,6 +9,19 @@
 #include "features/feature_config_json.h"
 
 namespace vox::runtime {
+
+AnimateScratch::AnimateScratch() = default;
+AnimateScratch::AnimateScratch(AnimateScratch&&) noexcept = default;
+AnimateScratch& AnimateScratch::operator=(AnimateScratch&&) noexcept = default;
+AnimateScratch::~AnimateScratch() = default;
+
+Animation::Animation() = default;
+Animation::Animation(const Animation&) = default;
+Animation::Animation(Animation&&) noexcept = default;
+Animation& Animation::operator=(const Animation&) = default;
+Animation& Animation::operator=(Animation&&) noexcept = default;
+Animation::~Animation() = default;
+
 namespace {
 
 const model::VoxfaceModel& Validated(const model::VoxfaceModel& m) {

@@ -58,6 +58,14 @@ struct Animation {
   double time(int64_t frame) const {
     return static_cast<double>(frame) * static_cast<double>(frame_rate.den) / static_cast<double>(frame_rate.num);
   }
+  // Declared here and defined in animate.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  Animation();
+  Animation(const Animation&);
+  Animation(Animation&&) noexcept;
+  Animation& operator=(const Animation&);
+  Animation& operator=(Animation&&) noexcept;
+  ~Animation();
 };
 
 // Caller-owned buffers, so that animating many files allocates each only once (all T-sized).
@@ -70,6 +78,14 @@ struct AnimateScratch {
   hmm::Posteriors posteriors;                 // T x N gamma
   synth::TrajectoryScratch trajectory;
   Eigen::MatrixXd positions;                  // T x K PCA trajectory
+  // Declared here and defined in animate.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  AnimateScratch();
+  AnimateScratch(const AnimateScratch&) = delete;  // a member is not copyable
+  AnimateScratch(AnimateScratch&&) noexcept;
+  AnimateScratch& operator=(const AnimateScratch&) = delete;
+  AnimateScratch& operator=(AnimateScratch&&) noexcept;
+  ~AnimateScratch();
 };
 
 class Animator {

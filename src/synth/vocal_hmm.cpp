@@ -12,6 +12,13 @@
 
 namespace vox::synth {
 
+VocalRemapResult::VocalRemapResult() = default;
+VocalRemapResult::VocalRemapResult(const VocalRemapResult&) = default;
+VocalRemapResult::VocalRemapResult(VocalRemapResult&&) noexcept = default;
+VocalRemapResult& VocalRemapResult::operator=(const VocalRemapResult&) = default;
+VocalRemapResult& VocalRemapResult::operator=(VocalRemapResult&&) noexcept = default;
+VocalRemapResult::~VocalRemapResult() = default;
+
 RemapMode ParseRemapMode(const std::string& name) {
   if (name == "hard") return RemapMode::kHard;
   if (name == "soft") return RemapMode::kSoft;

@@ -43,6 +43,14 @@ struct VocalRemapResult {
   hmm::GaussianHmm vocal;          // facial initial/transition, audio outputs
   Eigen::VectorXd occupancy;       // N: frames (hard) or summed posteriors (soft) per state
   std::vector<int> global_states;  // states that received the global audio Gaussian
+  // Declared here and defined in vocal_hmm.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  VocalRemapResult();
+  VocalRemapResult(const VocalRemapResult&);
+  VocalRemapResult(VocalRemapResult&&) noexcept;
+  VocalRemapResult& operator=(const VocalRemapResult&);
+  VocalRemapResult& operator=(VocalRemapResult&&) noexcept;
+  ~VocalRemapResult();
 };
 
 // face[c] is clip c's facial observation matrix (T_c x facial.Dims()), audio[c] its audio

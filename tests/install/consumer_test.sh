@@ -32,10 +32,11 @@ grep -q ' voxface::Model::Load(.*@@VOXFACE_0$' "$tmp/rt.syms" || fail "libvoxfac
 grep -q ' vf_model_load@@VOXFACE_0$' "$tmp/rt.syms" || fail "libvoxface's C API is not under VOXFACE_0"
 leaked=$(nm -D --defined-only "$tr" | c++filt | grep ' vox::' || true)
 [ -z "$leaked" ] || fail "libvoxface_train exports internal symbols: $(echo "$leaked" | head -3)"
-# Strong definitions (T: not an inline copy or a template instantiation, which C++ emits
-# wherever they are used) of vox:: functions in both libraries.
-strong() { nm -C --defined-only "$1" | sed -n 's/^[0-9a-f]* T \(vox::.*\)$/\1/p' | sort -u; }
-both=$(strong "$rt" >"$tmp/rt.t"; strong "$tr" >"$tmp/tr.t"; comm -12 "$tmp/rt.t" "$tmp/tr.t")
+# Functions of vox:: defined in both libraries, of any kind (T, and the t / W copies C++ makes of
+# inline functions and implicit special members wherever they are used): none, one copy each
+# (docs/DEVELOPING.md "Symbol visibility": declare special members and define them in a .cpp).
+defined() { nm -C --defined-only "$1" | sed -n 's/^[0-9a-f]* [TtWw] \(vox::.*\)$/\1/p' | sort -u; }
+both=$(defined "$rt" >"$tmp/rt.t"; defined "$tr" >"$tmp/tr.t"; comm -12 "$tmp/rt.t" "$tmp/tr.t")
 [ -z "$both" ] || fail "vox:: functions defined in both libraries: $(echo "$both" | head -3)"
 objdump -p "$tmp/p/lib/libvoxface.so.0.1.0" | grep -q 'SONAME *libvoxface.so.0$' || fail "libvoxface's SONAME is not libvoxface.so.0"
 # Nothing installed points back at the build tree (the build RPATH is stripped on install).
