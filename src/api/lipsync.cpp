@@ -27,13 +27,18 @@ ExportContext Context(const std::string& sound_file, const LipsyncOptions& o) {
   return c;
 }
 
-// The registry's format for options.format ("rhubarb-tsv", ...), its options checked.
-std::shared_ptr<const Exporter> CueExporter(const LipsyncOptions& o) {
+// The options checked (Rhubarb's wording) and as the cue writers take them.
+vox::exporting::RhubarbExportOptions Checked(const LipsyncOptions& o) {
   vox::exporting::ExportSettings settings;
   settings.extended_shapes = o.extended_shapes;
   settings.dat_frame_rate = o.dat_frame_rate;
   settings.dat_use_preston_blair = o.dat_use_preston_blair;
-  vox::exporting::RhubarbOptions(Parse(o), settings);
+  return vox::exporting::RhubarbOptions(Parse(o), settings);
+}
+
+// The registry's format for options.format ("rhubarb-tsv", ...), its options checked.
+std::shared_ptr<const Exporter> CueExporter(const LipsyncOptions& o) {
+  Checked(o);
   return FindExporter("rhubarb-" + vox::ToLower(o.format));
 }
 
@@ -45,16 +50,9 @@ void CheckLipsyncOptions(const LipsyncOptions& options) {
 
 std::vector<Motion::MouthCue> LipsyncCues(const Motion& motion, const LipsyncOptions& options) {
   return detail::Guard([&] {
-    vox::exporting::ExportSettings settings;
-    settings.extended_shapes = options.extended_shapes;
-    const vox::exporting::RhubarbExportOptions o = vox::exporting::RhubarbOptions(Parse(options), settings);
-    const vox::runtime::Animation& a = motion.impl().animation;
-    vox::controls::MouthCueOptions cues;
-    cues.target = o.target_shapes;
-    const double duration = a.sample_rate > 0 ? static_cast<double>(a.samples) / a.sample_rate : 0.0;
     std::vector<Motion::MouthCue> out;
-    for (const vox::controls::MouthCue& c : vox::controls::TimedCues(
-             motion.impl().Controls(vox::controls::kMouth).shapes, a.frame_rate.value(), cues, duration))
+    for (const vox::controls::MouthCue& c : vox::exporting::RhubarbCues(
+             motion.impl().animation, motion.impl().Controls(vox::controls::kMouth).shapes, Checked(options)))
       out.push_back({c.start, c.end, vox::controls::MouthShapeLetter(c.shape)});
     return out;
   });

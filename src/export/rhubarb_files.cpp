@@ -125,14 +125,18 @@ void RhubarbCueFormat::Write(const ExportRequest& request, const std::filesystem
   file.Commit();
 }
 
-void RhubarbCueFormat::Stream(const ExportRequest& request, std::ostream& out) const {
-  const RhubarbExportOptions options = RhubarbOptions(format_, request.settings);
-  const runtime::Animation& a = *request.animation;
+std::vector<controls::MouthCue> RhubarbCues(const runtime::Animation& a, const std::vector<controls::MouthShape>& shapes,
+                                            const RhubarbExportOptions& options) {
   controls::MouthCueOptions cue_options;
   cue_options.target = options.target_shapes;
   const double duration = a.sample_rate > 0 ? static_cast<double>(a.samples) / a.sample_rate : 0.0;
+  return controls::TimedCues(shapes, a.frame_rate.value(), cue_options, duration);
+}
+
+void RhubarbCueFormat::Stream(const ExportRequest& request, std::ostream& out) const {
+  const RhubarbExportOptions options = RhubarbOptions(format_, request.settings);
   const std::vector<controls::MouthCue> cues =
-      controls::TimedCues(request.controls(controls::kMouth).shapes, a.frame_rate.value(), cue_options, duration);
+      RhubarbCues(*request.animation, request.controls(controls::kMouth).shapes, options);
   // No audio file given (a motion from samples in memory): the metadata's soundFile is empty, as
   // Rhubarb's XML writes <soundFile/> for an empty name.
   WriteRhubarb(cues, request.audio_path.empty() ? std::string() : RhubarbSoundFile(request.audio_path), options, out);

@@ -20,6 +20,7 @@
 
 #include "controls/mouth_cues.h"
 #include "export/format.h"
+#include "runtime/animate.h"
 
 namespace vox::exporting {
 
@@ -58,6 +59,12 @@ void WriteRhubarbDat(const std::vector<controls::MouthCue>& cues, const RhubarbE
 // The writer's options from a request's settings (--extendedShapes, the DAT settings). Throws
 // vox::Error with Rhubarb's wording for a letter that names no shape or a DAT rate outside 24-100.
 RhubarbExportOptions RhubarbOptions(RhubarbFormat format, const ExportSettings& settings);
+
+// The animation's per-frame mouth shapes (controls::Controls::shapes) as Rhubarb's timed cues,
+// restricted to options.target_shapes, ending with the audio: what the cue files write.
+std::vector<controls::MouthCue> RhubarbCues(const runtime::Animation& animation,
+                                            const std::vector<controls::MouthShape>& shapes,
+                                            const RhubarbExportOptions& options);
 
 // A Rhubarb cue file as a registry format: the motion's per-frame mouth shapes (the controls'
 // mouth group alone is computed) through Rhubarb's timing rules restricted to --extendedShapes

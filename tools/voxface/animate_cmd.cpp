@@ -5,6 +5,7 @@
 // head) with the audio muxed in. The motion is computed once for all outputs, and its controls
 // once for those that read them. Written on the public API alone (include/voxface/voxface.hpp;
 // docs/animate.md, docs/api.md).
+#include <cctype>
 #include <charconv>
 #include <memory>
 #include <set>
@@ -28,12 +29,9 @@ struct AnimateArgs {
 // A name ending in ".3d.mp4" is the 3D head whatever --view says, so one run can write both
 // previews (`-o a.mp4 -o a.3d.mp4`, as `make demo` does).
 bool IsHeadVideo(const std::string& path) {
-  const std::string lower = [&] {
-    std::string s = path;
-    for (char& c : s) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    return s;
-  }();
-  return lower.size() > 7 && lower.compare(lower.size() - 7, 7, ".3d.mp4") == 0;
+  std::string lower = path;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower.size() > 7 && lower.ends_with(".3d.mp4");
 }
 
 // "WxH" -> {W, H}; CLI11 has already checked the form (SizeValidator).
