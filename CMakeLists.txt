@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Release by default: the EM and trajectory benchmarks are meaningless unoptimised.
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# A unity build (CMake compiles each target's files in batches of 8, one translation unit a
+# batch): a clean build takes about a third of the time (bench/RESULTS.md "CI"), because most of
+# it was parsing the Eigen, OpenCV and dlib headers again for every small file. The code and
+# what it computes are the same either way (the CLI's outputs and the trained default model are
+# byte-identical). -DCMAKE_UNITY_BUILD=OFF for a tree where one file is edited and rebuilt often.
+set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches (faster clean builds)")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Every stage's objects also go into the shared libraries of the public API.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -39,7 +45,7 @@ if(VOX_FUZZ)
   # libstdc++'s and Eigen's own bounds checks stay on (no NDEBUG: `make fuzz` builds
   # RelWithDebInfo at -O2 without it), to catch an index past a size but inside an allocation.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g -D_GLIBCXX_ASSERTIONS)
+                      -fno-omit-frame-pointer -D_GLIBCXX_ASSERTIONS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -20,9 +20,10 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
 
 # The suite under sanitizers, each in its own build folder (tests/sanitizers/run.sh; docs/DEVELOPING.md
-# "Sanitizers"): ASan + UBSan (GCC) over the whole suite less the tests listed with their reasons
-# in tests/sanitizers/asan_trimmed.txt; TSan over the tests that run threads (tsan_tests.txt).
-# Any sanitizer report fails the run, also one from a child process whose failure a test expects.
+# "Sanitizers"): ASan + UBSan (clang, the build the fuzz targets come from too) over the whole
+# suite less the tests listed with their reasons in tests/sanitizers/asan_trimmed.txt; TSan (GCC)
+# over the tests that run threads (tsan_tests.txt). Any sanitizer report fails the run, also one
+# from a child process whose failure a test expects.
 ASAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
 test-sanitize: deps
@@ -60,16 +61,14 @@ default-model: build
 docs-options: build
 	$(BUILD)/bin/voxface options --markdown > docs/options.md.tmp && mv docs/options.md.tmp docs/options.md
 
-# libFuzzer targets for every parser (fuzz/README.md), with ASan + UBSan, in their own build
-# folder with clang: the normal build is untouched. `make fuzz-run SECONDS=N` runs each target
-# for N seconds on a scratch copy of its seed corpus and fails on any crash, leak or timeout.
-FUZZ_BUILD ?= build-fuzz
+# libFuzzer targets for every parser (fuzz/README.md), with ASan + UBSan, built with clang in the
+# same folder and with the same flags as `make test-sanitize` (after it, nothing is compiled
+# again): the normal build is untouched. `make fuzz-run SECONDS=N` runs each target for N seconds
+# on a scratch copy of its seed corpus and fails on any crash, leak or timeout.
+FUZZ_BUILD ?= $(ASAN_BUILD)
 SECONDS ?= 60
 fuzz: deps
-	cmake -S . -B $(FUZZ_BUILD) -DVOX_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
-	  -DVOX_BUILD_TESTS=OFF -DVOX_BUILD_BENCHMARKS=OFF -DVOX_BUILD_PYTHON=OFF
-	cmake --build $(FUZZ_BUILD) --target fuzz_all -j $(JOBS)
+	tests/sanitizers/run.sh asan $(FUZZ_BUILD) $(JOBS) --build fuzz_all
 
 fuzz-run: fuzz
 	fuzz/run.sh $(FUZZ_BUILD) $(SECONDS)

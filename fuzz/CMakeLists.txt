@@ -1,6 +1,7 @@
 # libFuzzer targets, one per parser (fuzz/README.md). Configured only with -DVOX_FUZZ=ON and clang
-# (the top-level CMakeLists instruments every stage object for them); `make fuzz` builds them all
-# through the fuzz_all target, so the rest of the suite is never compiled with the sanitizers.
+# (the top-level CMakeLists instruments every stage object for them), which is how
+# `make test-sanitize` configures build-asan/: the suite's ASan + UBSan tests and these targets
+# share its objects. `make fuzz` builds them all through the fuzz_all target.
 add_custom_target(fuzz_all)
 
 # vox_fuzz_target(NAME LIBS ...): fuzz/NAME.cpp linked with libFuzzer's main and only the stage

@@ -5,10 +5,10 @@
 # ffmpeg CLI, as the decode and video tests make theirs. Every seed is tiny (0.1 s of audio, two 32x24 frames):
 # a small input runs thousands of times a second and its mutations reach the same code.
 #
-# Usage: fuzz/make-seeds.sh [BUILD]   (default build-fuzz)
+# Usage: fuzz/make-seeds.sh [BUILD]   (default build-asan, where `make fuzz` builds)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build-fuzz}
+build=${1:-$root/build-asan}
 corpus="$root/fuzz/corpus"
 cmake --build "$build" --target fuzz_make_seeds -j "$(nproc)" >/dev/null
 "$build/fuzz/fuzz_make_seeds" "$corpus" "$root/models/default.vxf"

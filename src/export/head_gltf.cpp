@@ -135,7 +135,8 @@ void WriteHeadGltf(const head::Head& head, const std::vector<std::uint8_t>& png,
     mesh["weights"] = std::vector<float>(morph.names.size(), 0.0f);
     mesh["extras"] = {{"targetNames", morph.names}};
   }
-  j["meshes"] = {mesh};
+  // Spelled out: from a braced list of one json, GCC builds an array and clang copies the object.
+  j["meshes"] = nlohmann::json::array({mesh});
   j["images"] = {{{"bufferView", g.AddView(png, Target::kNone)}, {"mimeType", "image/png"}, {"name", "reference"}}};
   j["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9729}, {"wrapS", 33071}, {"wrapT", 33071}}};
   j["textures"] = {{{"sampler", 0}, {"source", 0}}};

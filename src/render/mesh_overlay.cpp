@@ -6,18 +6,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "render/subpixel.h"
 
 namespace vox::render {
 namespace {
-
-// OpenCV draws at sub-pixel positions when given fixed-point coordinates with this many
-// fractional bits; tracked points move by fractions of a pixel and would jitter when rounded.
-constexpr int kShift = 4;
-constexpr double kScale = 1 << kShift;
-
-cv::Point Fixed(const cv::Point2f& p) {
-  return {static_cast<int>(std::lround(p.x * kScale)), static_cast<int>(std::lround(p.y * kScale))};
-}
 
 bool Finite(const cv::Point2f& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
@@ -55,13 +47,14 @@ void DrawMeshOverlay(const MeshView& mesh, const MeshOverlayOptions& options, cv
   for (const auto& [a, b] : mesh.edges) {
     const cv::Point2f &pa = mesh.points[static_cast<size_t>(a)], &pb = mesh.points[static_cast<size_t>(b)];
     if (Finite(pa) && Finite(pb))
-      cv::line(*bgr, Fixed(pa), Fixed(pb), options.edge_color, options.edge_thickness, cv::LINE_AA, kShift);
+      cv::line(*bgr, ToSubpixel(pa), ToSubpixel(pb), options.edge_color, options.edge_thickness, cv::LINE_AA,
+               kSubpixelShift);
   }
-  const int radius = options.point_radius * static_cast<int>(kScale);
+  const int radius = options.point_radius * (1 << kSubpixelShift);
   for (size_t i = 0; i < n; ++i) {
     if (!Finite(mesh.points[i])) continue;
     cv::Scalar color = ConfidenceColor(mesh.confidence.empty() ? 1.0f : mesh.confidence[i]);
-    cv::circle(*bgr, Fixed(mesh.points[i]), radius, color, cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(*bgr, ToSubpixel(mesh.points[i]), radius, color, cv::FILLED, cv::LINE_AA, kSubpixelShift);
   }
   if (!options.draw_labels || mesh.labels.empty()) return;
   for (size_t i = 0; i < n; ++i) {

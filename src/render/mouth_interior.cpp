@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "render/subpixel.h"
 
 namespace vox::render {
 
@@ -26,13 +27,10 @@ double PolygonArea(std::span<const cv::Point2f> ring) {
 
 namespace {
 
-// Sub-pixel polygon vertices for cv::fillPoly (4 fractional bits).
-constexpr int kShift = 4;
+// Sub-pixel polygon vertices for cv::fillPoly.
 std::vector<cv::Point> Fixed(std::span<const cv::Point2f> ring) {
   std::vector<cv::Point> out;
-  for (const cv::Point2f& p : ring)
-    out.emplace_back(static_cast<int>(std::lround(p.x * (1 << kShift))),
-                     static_cast<int>(std::lround(p.y * (1 << kShift))));
+  for (const cv::Point2f& p : ring) out.push_back(ToSubpixel(p));
   return out;
 }
 
@@ -51,7 +49,7 @@ MouthInterior::MouthInterior(const cv::Mat& reference, std::span<const cv::Point
   if (reference_area_ < o.min_sample_area) return;
   cv::Mat mask = cv::Mat::zeros(reference.size(), CV_8UC1);
   const std::vector<cv::Point> poly = Fixed(ring);
-  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255), cv::LINE_8, kShift);
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255), cv::LINE_8, kSubpixelShift);
   std::vector<std::pair<int, cv::Vec3b>> inside;
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x)
@@ -83,13 +81,14 @@ void MouthInterior::Draw(std::span<const cv::Point2f> ring, cv::Mat& frame, cv::
   const double alpha = opacity_ * std::min(1.0, extra / 8.0);
   const std::vector<cv::Point> poly = Fixed(ring);
   const cv::Rect box = cv::boundingRect(poly);
-  const cv::Rect px(box.x >> kShift, box.y >> kShift, (box.width >> kShift) + 3, (box.height >> kShift) + 3);
+  constexpr int k = kSubpixelShift;
+  const cv::Rect px(box.x >> k, box.y >> k, (box.width >> k) + 3, (box.height >> k) + 3);
   const cv::Rect roi = px & cv::Rect(0, 0, frame.cols, frame.rows);
   if (roi.empty()) return;
   frame(roi).copyTo(scratch);
   std::vector<cv::Point> local;
-  for (const cv::Point& p : poly) local.emplace_back(p.x - (roi.x << kShift), p.y - (roi.y << kShift));
-  cv::fillPoly(scratch, std::vector<std::vector<cv::Point>>{local}, colour_, cv::LINE_AA, kShift);
+  for (const cv::Point& p : poly) local.emplace_back(p.x - (roi.x << k), p.y - (roi.y << k));
+  cv::fillPoly(scratch, std::vector<std::vector<cv::Point>>{local}, colour_, cv::LINE_AA, kSubpixelShift);
   cv::addWeighted(scratch, alpha, frame(roi), 1 - alpha, 0, frame(roi));
 }
 

@@ -9,21 +9,9 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/subpixel.h"
 
 namespace vox::render {
-namespace {
-
-// OpenCV draws with sub-pixel precision when coordinates carry `shift` fractional bits; 4 bits
-// (1/16 px) makes antialiased curves smooth without overflowing int coordinates.
-constexpr int kShift = 4;
-constexpr double kOne = 1 << kShift;
-
-cv::Point Fixed(const cv::Point2d& p) {
-  return {static_cast<int>(std::lround(p.x * kOne)), static_cast<int>(std::lround(p.y * kOne))};
-}
-
-}  // namespace
-
 void DataBounds::Include(double x, double y) {
   if (!std::isfinite(x) || !std::isfinite(y)) return;
   if (empty) {
@@ -75,16 +63,16 @@ void Panel::Path(const std::vector<cv::Point2d>& points, bool closed, const cv::
                  int thickness) {
   std::vector<cv::Point> fixed;
   fixed.reserve(points.size());
-  for (const auto& p : points) fixed.push_back(Fixed(p - cv::Point2d(area_.x, area_.y)));
-  if (fixed.size() >= 2) cv::polylines(image_, fixed, closed, color, thickness, cv::LINE_AA, kShift);
+  for (const auto& p : points) fixed.push_back(ToSubpixel(p - cv::Point2d(area_.x, area_.y)));
+  if (fixed.size() >= 2) cv::polylines(image_, fixed, closed, color, thickness, cv::LINE_AA, kSubpixelShift);
 }
 
 void Panel::Scatter(const Eigen::MatrixXd& xy, const cv::Scalar& color, double radius_px) {
   VOX_ASSERT(xy.cols() >= 2);
   for (Eigen::Index r = 0; r < xy.rows(); ++r) {
     const cv::Point2d p = ToPixel(xy(r, 0), xy(r, 1)) - cv::Point2d(area_.x, area_.y);
-    cv::circle(image_, Fixed(p), static_cast<int>(std::lround(radius_px * kOne)), color,
-               cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(image_, ToSubpixel(p), static_cast<int>(std::lround(radius_px * (1 << kSubpixelShift))), color,
+               cv::FILLED, cv::LINE_AA, kSubpixelShift);
   }
 }
 
@@ -118,7 +106,7 @@ void Panel::Arrow(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::
   const double len = cv::norm(pb - pa);
   if (len <= 0) return;
   // An 8 px head whatever the arrow's length.
-  cv::arrowedLine(image_, Fixed(pa), Fixed(pb), color, thickness, cv::LINE_AA, kShift,
+  cv::arrowedLine(image_, ToSubpixel(pa), ToSubpixel(pb), color, thickness, cv::LINE_AA, kSubpixelShift,
                   std::min(0.5, 8.0 / len));
 }
 

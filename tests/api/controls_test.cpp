@@ -11,14 +11,10 @@
 
 #include "api/api_test_util.h"
 #include "voxface/lipsync.hpp"
+#include "common/shell_util.h"
 
 namespace voxface {
 namespace {
-
-std::string Slurp(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
 
 // 0.6 s of quiet, 1.2 s of voiced tone, 0.6 s of quiet: speech between two silences.
 std::vector<float> Utterance(int rate, int channels) {
@@ -70,7 +66,7 @@ TEST(ApiControls, FilesByExtension) {
   EXPECT_EQ(FindExporter("a.CONTROLS.JSON")->name(), "controls-json");
   EXPECT_EQ(FindExporter("a.csv")->name(), "csv");
   Export(m, (dir / "c.controls.csv").string());
-  std::istringstream csv(Slurp(dir / "c.controls.csv"));
+  std::istringstream csv(vox::testutil::ReadFile(dir / "c.controls.csv"));
   std::string header, row;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,", 0), 0u);
@@ -78,7 +74,7 @@ TEST(ApiControls, FilesByExtension) {
   while (std::getline(csv, row)) ++rows;
   EXPECT_EQ(rows, m.frames());
   Export(m, (dir / "c.json").string());
-  const std::string json = Slurp(dir / "c.json");
+  const std::string json = vox::testutil::ReadFile(dir / "c.json");
   EXPECT_NE(json.find("\"mouth_cues\": ["), std::string::npos);
   EXPECT_NE(json.find("\"controls\": {\"mouth_shape\": "), std::string::npos);
 }
@@ -91,7 +87,7 @@ TEST(ApiControls, PlayerPageCarriesTheInputsOwnAudio) {
   const Motion m = Animator(model).AnimateFile(wav.string());
   const std::filesystem::path page = dir / "p.html";
   Export(m, page.string(), ExportContext{&model, wav.string()});
-  const std::string html = Slurp(page);
+  const std::string html = vox::testutil::ReadFile(page);
   // A WAV goes in as it is: its base64 is the file's, so rate and channels are the input's.
   const std::size_t bytes = std::filesystem::file_size(wav);
   const std::size_t at = html.find("\"audio\":{\"mime\":\"audio/wav\",\"base64\":\"");

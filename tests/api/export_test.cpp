@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "api/api_test_util.h"
+#include "common/shell_util.h"
 
 namespace voxface {
 namespace {
@@ -16,11 +17,6 @@ namespace {
 Motion ShortMotion() {
   const std::vector<float> audio = testing::Tone(16000, 1, 0.4);
   return Animator(Model::Default()).Animate(audio.data(), audio.size(), 16000);
-}
-
-std::string Slurp(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
 TEST(ApiExport, FindByNameOrExtensionIgnoringCase) {
@@ -52,7 +48,7 @@ TEST(ApiExport, WritesJsonAndCsvByExtension) {
   const auto csv = testing::Scratch() / "motion.csv";
   Export(m, json.string());
   Export(m, csv.string());
-  const std::string j = Slurp(json), c = Slurp(csv);
+  const std::string j = vox::testutil::ReadFile(json), c = vox::testutil::ReadFile(csv);
   ASSERT_FALSE(j.empty());
   EXPECT_EQ(j.front(), '{');
   EXPECT_NE(j.find(m.point_names().front()), std::string::npos);
@@ -61,7 +57,7 @@ TEST(ApiExport, WritesJsonAndCsvByExtension) {
   // An explicit format wins over the extension.
   const auto forced = testing::Scratch() / "motion.txt";
   Export(m, forced.string(), {}, "json");
-  EXPECT_EQ(Slurp(forced), j);
+  EXPECT_EQ(vox::testutil::ReadFile(forced), j);
   EXPECT_THROW(Export(m, (testing::Scratch() / "motion.xyz").string()), Error);
 }
 
@@ -80,7 +76,7 @@ TEST(ApiExport, RegisteredFormatIsFoundByExtension) {
   const Motion m = ShortMotion();
   const auto path = testing::Scratch() / "motion.FRAMES";
   Export(m, path.string());
-  EXPECT_EQ(Slurp(path), std::to_string(m.frames()) + "\n");
+  EXPECT_EQ(vox::testutil::ReadFile(path), std::to_string(m.frames()) + "\n");
   EXPECT_EQ(FindExporter("json")->name(), "json");
   EXPECT_THROW(RegisterExporter(nullptr), Error);
 }

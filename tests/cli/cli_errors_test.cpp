@@ -16,12 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::pair<int, std::string> Voxface(const std::string& args) {
-  return testutil::Shell(std::string(VOX_CLI_PATH) + " " + args);
-}
-
-int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
 // A small 16-bit WAV of a vowel-like buzz.
 fs::path Wav(const std::string& name) {
   const fs::path path = testutil::ScratchDir("voxface_cli_errors") / name;
@@ -42,22 +36,22 @@ TEST(CliErrors, UsageMistakesAreOneLineAndExitTwo) {
                                   std::string("animate ") + wav.string() + " -o x.json --gain abc",
                                   std::string("train a.mpg -o m.vxf --states many"),
                                   std::string("frobnicate")}) {
-    const auto [rc, out] = Voxface(args);
+    const auto [rc, out] = testutil::Cli(args);
     EXPECT_EQ(rc, 2) << args << ": " << out;
-    EXPECT_EQ(Lines(out), 1) << args << ": " << out;
+    EXPECT_EQ(testutil::CountLines(out), 1) << args << ": " << out;
     EXPECT_EQ(out.rfind("voxface: usage error: ", 0), 0u) << out;
   }
-  EXPECT_EQ(Voxface("--help").first, 0);
-  EXPECT_EQ(Voxface("--version").first, 0);
+  EXPECT_EQ(testutil::Cli("--help").first, 0);
+  EXPECT_EQ(testutil::Cli("--version").first, 0);
 }
 
 TEST(CliErrors, OutputIntoAMissingFolderFailsFirst) {
   const fs::path wav = Wav("folder.wav");
   const fs::path out = wav.parent_path() / "no-such-dir" / "m.json";
-  const auto [rc, text] = Voxface("-q animate " + wav.string() + " -o " + out.string());
+  const auto [rc, text] = testutil::Cli("-q animate " + wav.string() + " -o " + out.string());
   EXPECT_EQ(rc, 1);
   EXPECT_NE(text.find(out.string() + ": cannot write here"), std::string::npos) << text;
-  EXPECT_EQ(Lines(text), 1) << text;
+  EXPECT_EQ(testutil::CountLines(text), 1) << text;
   EXPECT_FALSE(fs::exists(out.parent_path()));
 }
 
@@ -68,11 +62,11 @@ TEST(CliErrors, OutputOntoTheInputIsRefusedAndTheInputKept) {
   const fs::path alias = wav.parent_path() / "onto.json";
   fs::remove(alias);
   fs::create_hard_link(wav, alias);
-  const auto [rc, text] = Voxface("-q animate " + wav.string() + " -o " + alias.string());
+  const auto [rc, text] = testutil::Cli("-q animate " + wav.string() + " -o " + alias.string());
   EXPECT_EQ(rc, 1);
   EXPECT_NE(text.find("would overwrite the input"), std::string::npos) << text;
   EXPECT_EQ(fs::file_size(wav), size);
-  const auto [rc2, text2] = Voxface("-q lipsync " + wav.string() + " -o " + wav.string());
+  const auto [rc2, text2] = testutil::Cli("-q lipsync " + wav.string() + " -o " + wav.string());
   EXPECT_EQ(rc2, 1);
   EXPECT_EQ(fs::file_size(wav), size);
 }
@@ -82,7 +76,8 @@ TEST(CliErrors, TrackChecksTheOverlayBeforeWritingTheTracks) {
   const fs::path tracks = dir / "t.csv";
   fs::remove(tracks);
   for (const std::string& overlay : {(dir / "nodir" / "o.mp4").string(), (dir / "o.avi").string()}) {
-    const auto [rc, text] = Voxface("-q track /no/video/needed.mpg -o " + tracks.string() + " --overlay " + overlay);
+    const auto [rc, text] =
+        testutil::Cli("-q track /no/video/needed.mpg -o " + tracks.string() + " --overlay " + overlay);
     EXPECT_EQ(rc, 1) << text;
     EXPECT_NE(text.find(overlay), std::string::npos) << text;
     EXPECT_FALSE(fs::exists(tracks));

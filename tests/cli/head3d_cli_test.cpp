@@ -16,10 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::pair<int, std::string> Voxface(const std::string& args) {
-  return testutil::Shell(std::string(VOX_CLI_PATH) + " -q " + args);
-}
-int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+// Quiet: only errors reach the output the tests read.
+std::pair<int, std::string> QuietCli(const std::string& args) { return testutil::Cli("-q " + args); }
 fs::path Dir() { return testutil::ScratchDir("voxface_head3d_cli"); }
 
 // 1.2 s of a vowel-like buzz with a pause, 16-bit mono.
@@ -60,7 +58,7 @@ TEST(Head3dCli, WritesGlbGltfAndA3dVideo) {
   for (const std::string ext : {".glb", ".gltf"}) {
     const fs::path out = Dir() / ("head" + ext);
     fs::remove(out);
-    const auto [rc, text] = Voxface("animate " + wav.string() + " -o " + out.string());
+    const auto [rc, text] = QuietCli("animate " + wav.string() + " -o " + out.string());
     ASSERT_EQ(rc, 0) << text;
     std::ifstream f(out, std::ios::binary);
     std::string head(4, '\0');
@@ -70,7 +68,7 @@ TEST(Head3dCli, WritesGlbGltfAndA3dVideo) {
   if (!testutil::HaveFfmpeg()) GTEST_SKIP() << "ffmpeg not installed: the MP4's frames are not counted";
   const fs::path mp4 = Dir() / "head3d.mp4";
   fs::remove(mp4);
-  const auto [rc, text] = Voxface("animate " + wav.string() + " --view 3d --yaw 20 -o " + mp4.string());
+  const auto [rc, text] = QuietCli("animate " + wav.string() + " --view 3d --yaw 20 -o " + mp4.string());
   ASSERT_EQ(rc, 0) << text;
   const auto [prc, frames] = testutil::Shell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                                              "stream=nb_read_frames -of csv=p=0 " + mp4.string());
@@ -86,9 +84,9 @@ TEST(Head3dCli, AModelWithoutAReferenceImageFailsNamingTheOutput) {
   for (const std::string& out_args : {std::string("-o ") + (Dir() / "a.glb").string(),
                                       std::string("--view 3d -o ") + (Dir() / "a.mp4").string()}) {
     const fs::path out = out_args.substr(out_args.rfind(' ') + 1);
-    const auto [rc, text] = Voxface("animate " + wav.string() + " --model " + model.string() + " " + out_args);
+    const auto [rc, text] = QuietCli("animate " + wav.string() + " --model " + model.string() + " " + out_args);
     EXPECT_EQ(rc, 1) << text;
-    EXPECT_EQ(Lines(text), 1) << text;
+    EXPECT_EQ(testutil::CountLines(text), 1) << text;
     EXPECT_NE(text.find(out.string() + ": "), std::string::npos) << text;
     EXPECT_NE(text.find("no reference face image"), std::string::npos) << text;
     EXPECT_TRUE(NothingLeft(out)) << out;
@@ -104,9 +102,9 @@ TEST(Head3dCli, CollinearPointsAreADegenerateFit) {
   for (const std::string& out_args : {std::string("-o ") + (Dir() / "d.glb").string(),
                                       std::string("--view 3d -o ") + (Dir() / "d.mp4").string()}) {
     const fs::path out = out_args.substr(out_args.rfind(' ') + 1);
-    const auto [rc, text] = Voxface("animate " + wav.string() + " --model " + model.string() + " " + out_args);
+    const auto [rc, text] = QuietCli("animate " + wav.string() + " --model " + model.string() + " " + out_args);
     EXPECT_EQ(rc, 1) << text;
-    EXPECT_EQ(Lines(text), 1) << text;
+    EXPECT_EQ(testutil::CountLines(text), 1) << text;
     EXPECT_NE(text.find(out.string()), std::string::npos) << text;
     EXPECT_NE(text.find("degenerate"), std::string::npos) << text;
     EXPECT_TRUE(NothingLeft(out)) << out;
@@ -116,15 +114,15 @@ TEST(Head3dCli, CollinearPointsAreADegenerateFit) {
 TEST(Head3dCli, UnwritableOutputsAndTurnsWithoutTheView) {
   const fs::path wav = Wav();
   // /sys takes no new files, even from root.
-  const auto [rc, text] = Voxface("animate " + wav.string() + " -o /sys/voxface-head.glb");
+  const auto [rc, text] = QuietCli("animate " + wav.string() + " -o /sys/voxface-head.glb");
   EXPECT_EQ(rc, 1) << text;
-  EXPECT_EQ(Lines(text), 1) << text;
+  EXPECT_EQ(testutil::CountLines(text), 1) << text;
   EXPECT_NE(text.find("/sys/voxface-head.glb: cannot open for writing"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists("/sys/voxface-head.glb"));
   for (const std::string& bad : {std::string("--yaw 10"), std::string("--view 3d --yaw 90"), std::string("--view 4d")}) {
-    const auto [urc, utext] = Voxface("animate " + wav.string() + " " + bad + " -o " + (Dir() / "u.mp4").string());
+    const auto [urc, utext] = QuietCli("animate " + wav.string() + " " + bad + " -o " + (Dir() / "u.mp4").string());
     EXPECT_EQ(urc, 2) << bad << ": " << utext;
-    EXPECT_EQ(Lines(utext), 1) << utext;
+    EXPECT_EQ(testutil::CountLines(utext), 1) << utext;
     EXPECT_TRUE(NothingLeft(Dir() / "u.mp4"));
   }
 }

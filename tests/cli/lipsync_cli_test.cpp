@@ -39,11 +39,6 @@ fs::path SpeechWav() {
   return path;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 std::pair<int, std::string> Lipsync(const std::string& args) {
   return testutil::Shell(std::string(VOX_CLI_PATH) + " lipsync " + args);
 }
@@ -67,17 +62,17 @@ TEST(LipsyncCli, EveryFormatHasRhubarbsLayout) {
   }
   EXPECT_EQ(last, "2.50\tX");
   ASSERT_EQ(Lipsync("-q -f json -o " + (dir / "o.json").string() + " " + wav.string()).first, 0);
-  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "o.json"));
+  const nlohmann::json j = nlohmann::json::parse(testutil::ReadFile(dir / "o.json"));
   EXPECT_EQ(j["metadata"]["soundFile"], fs::absolute(wav).string());
   EXPECT_EQ(j["mouthCues"].front()["value"], "X");
   EXPECT_EQ(j["mouthCues"].front()["start"], 0.0);
   ASSERT_EQ(Lipsync("-q -f xml --extendedShapes '' -o " + (dir / "o.xml").string() + " " + wav.string()).first, 0);
-  const std::string xml = Slurp(dir / "o.xml");
+  const std::string xml = testutil::ReadFile(dir / "o.xml");
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<rhubarbResult>\n  <metadata>", 0), 0u);
   EXPECT_EQ(xml.find(">X</mouthCue>"), std::string::npos) << "no X among the basic six";
   ASSERT_EQ(Lipsync("-q -f dat --datFrameRate 30 --datUsePrestonBlair -o " + (dir / "o.dat").string() + " " +
                     wav.string()).first, 0);
-  const std::string dat = Slurp(dir / "o.dat");
+  const std::string dat = testutil::ReadFile(dir / "o.dat");
   EXPECT_EQ(dat.rfind("MohoSwitch1\n1 rest\n", 0), 0u);
 }
 
@@ -102,7 +97,7 @@ TEST(LipsyncCli, MachineReadableLinesAreAllJson) {
     // In a subshell: Shell() adds its own 2>&1 after the command.
     const int rc = testutil::Shell(std::string("(") + VOX_CLI_PATH + " lipsync --machineReadable " + input +
                                    " >/dev/null 2>" + err.string() + ")").first;
-    const std::string text = Slurp(err);
+    const std::string text = testutil::ReadFile(err);
     std::istringstream lines(text);
     std::string line;
     std::vector<std::string> types;

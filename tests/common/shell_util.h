@@ -1,11 +1,15 @@
-// Helpers shared by the test suites that build inputs with the ffmpeg CLI in a scratch folder.
+// Helpers shared by the test suites that run commands (the voxface CLI, the ffmpeg CLI) and read
+// the files they write in a scratch folder.
 #pragma once
 
 #include <sys/wait.h>
 
 #include <array>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 
@@ -27,6 +31,21 @@ inline std::filesystem::path ScratchDir(const std::string& suite) {
   std::filesystem::create_directories(d);
   return d;
 }
+
+#ifdef VOX_CLI_PATH
+// The voxface CLI of this build (VOX_CLI_PATH, set for every test suite) run with ARGS.
+inline std::pair<int, std::string> Cli(const std::string& args) {
+  return Shell(std::string(VOX_CLI_PATH) + " " + args);
+}
+#endif
+
+// A file's bytes as they are; "" when it cannot be read.
+inline std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+inline int CountLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 inline bool HaveFfmpeg() { return Shell("ffmpeg -version").first == 0; }
 

@@ -8,19 +8,10 @@
 
 #include "features/feature_pipeline.h"
 #include "core/error.h"
+#include "features/feature_test_util.h"
 
 namespace vox::features {
 namespace {
-
-FeatureTable Extract(const std::vector<float>& x, const FeaturePipelineOptions& options,
-                 std::size_t block = 1000) {
-  FeaturePipeline pipeline(options, 16000, "test");
-  FeatureTable table;
-  for (std::size_t i = 0; i < x.size(); i += block)
-    pipeline.Push(&x[i], std::min(block, x.size() - i), &table);
-  pipeline.Finish(&table);
-  return table;
-}
 
 TEST(NumVideoFrames, CountsFramesCentredInsideTheAudio) {
   EXPECT_EQ(NumVideoFrames(48000, 16000, {25, 1}), 75);      // a 3 s clip
@@ -72,7 +63,7 @@ void ExpectBurstsAligned(Rational fps, bool check_symmetry) {
   FeaturePipelineOptions options;
   options.features.groups = {FeatureGroup::kEnergy};
   options.fps = fps;
-  const FeatureTable table = Extract(x, options);
+  const FeatureTable table = testing::ExtractInBlocks(x, options);
   ASSERT_EQ(table.values.rows(), NumVideoFrames(static_cast<std::int64_t>(x.size()), rate, fps));
   for (int t : targets) {
     EXPECT_NEAR(table.times[t], t / fps.value(), 1e-12);
@@ -127,9 +118,9 @@ TEST(VideoFrameAligner, GivenFrameCountIsExact) {
   std::vector<float> x(48000, 0.0f);
   FeaturePipelineOptions options;
   options.num_video_frames = 80;  // e.g. the video has 80 frames
-  EXPECT_EQ(Extract(x, options).values.rows(), 80);
+  EXPECT_EQ(testing::ExtractInBlocks(x, options).values.rows(), 80);
   options.num_video_frames = 70;
-  EXPECT_EQ(Extract(x, options).values.rows(), 70);
+  EXPECT_EQ(testing::ExtractInBlocks(x, options).values.rows(), 70);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "features/feature_test_util.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,16 @@ std::vector<float> SynthVowel(double f0, const std::vector<double>& formants,
   std::vector<float> x(n);
   for (int i = 0; i < n; ++i) x[i] = static_cast<float>(0.5 * y[i] / peak);
   return x;
+}
+
+FeatureTable ExtractInBlocks(const std::vector<float>& x, const FeaturePipelineOptions& options,
+                             std::size_t block, int rate) {
+  FeaturePipeline pipeline(options, rate, "test");
+  FeatureTable table;
+  for (std::size_t i = 0; i < x.size(); i += block)
+    pipeline.Push(&x[i], std::min(block, x.size() - i), &table);
+  pipeline.Finish(&table);
+  return table;
 }
 
 }  // namespace vox::features::testing

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "features/feature_pipeline.h"
+
 namespace vox::features::testing {
 
 // Path under ${VOX_SHARED_DIR}, or "" when ../shared is absent.
@@ -26,5 +28,9 @@ std::vector<float> HarmonicSignal(double f0, int sample_rate, double seconds, do
 std::vector<float> SynthVowel(double f0, const std::vector<double>& formants,
                               const std::vector<double>& bandwidths, int sample_rate,
                               double seconds);
+
+// The pipeline's table for X at RATE, pushed BLOCK samples at a time (as a stream arrives).
+FeatureTable ExtractInBlocks(const std::vector<float>& x, const FeaturePipelineOptions& options,
+                             std::size_t block = 1000, int rate = 16000);
 
 }  // namespace vox::features::testing

@@ -17,16 +17,6 @@ const std::vector<FeatureGroup> kAllGroups = {
     FeatureGroup::kRastaPlp, FeatureGroup::kPlp,    FeatureGroup::kLpc,  FeatureGroup::kLpcc,
     FeatureGroup::kFormants, FeatureGroup::kEnergy, FeatureGroup::kBands, FeatureGroup::kPitch};
 
-FeatureTable Extract(const std::vector<float>& x, const FeaturePipelineOptions& options,
-                 std::size_t block, int rate = 16000) {
-  FeaturePipeline pipeline(options, rate, "test");
-  FeatureTable table;
-  for (std::size_t i = 0; i < x.size(); i += block)
-    pipeline.Push(&x[i], std::min(block, x.size() - i), &table);
-  pipeline.Finish(&table);
-  return table;
-}
-
 std::vector<float> Speechlike(int rate) {
   auto x = testing::SynthVowel(120.0, {700, 1200, 2500}, {80, 100, 150}, rate, 1.2);
   std::mt19937_64 rng(11);
@@ -40,8 +30,8 @@ TEST(FeaturePipeline, BlockSizeDoesNotMatter) {
   FeaturePipelineOptions options;
   options.features.groups = kAllGroups;
   options.deltas = true;
-  const FeatureTable whole = Extract(x, options, x.size());
-  const FeatureTable tiny = Extract(x, options, 37);
+  const FeatureTable whole = testing::ExtractInBlocks(x, options, x.size());
+  const FeatureTable tiny = testing::ExtractInBlocks(x, options, 37);
   ASSERT_EQ(whole.values.rows(), 30);  // 1.2 s at 25 fps
   ASSERT_EQ(whole.values.rows(), tiny.values.rows());
   EXPECT_EQ((whole.values - tiny.values).cwiseAbs().maxCoeff(), 0.0);
@@ -51,7 +41,7 @@ TEST(FeaturePipeline, AnalysisRateUsesRastamatFraming) {
   const auto x = Speechlike(16000);
   FeaturePipelineOptions options;
   options.analysis_rate = true;
-  const FeatureTable t = Extract(x, options, 4096);
+  const FeatureTable t = testing::ExtractInBlocks(x, options, 4096);
   EXPECT_EQ(t.values.rows(), (19200 - 400) / 160 + 1);
   EXPECT_NEAR(t.times[0], 0.0125, 1e-12);
   EXPECT_NEAR(t.times[10], 0.1125, 1e-12);
@@ -85,9 +75,9 @@ TEST(FeaturePipeline, StreamingDeltasMatchDeltasM) {
   const auto x = Speechlike(16000);
   FeaturePipelineOptions options;
   options.analysis_rate = true;
-  const FeatureTable base = Extract(x, options, 1000);
+  const FeatureTable base = testing::ExtractInBlocks(x, options, 1000);
   options.deltas = true;
-  const FeatureTable with = Extract(x, options, 1000);
+  const FeatureTable with = testing::ExtractInBlocks(x, options, 1000);
   const Eigen::Index d = base.values.cols();
   ASSERT_EQ(with.values.cols(), 2 * d);
   EXPECT_EQ((with.values.leftCols(d) - base.values).cwiseAbs().maxCoeff(), 0.0);
@@ -122,7 +112,7 @@ TEST(FeaturePipeline, DigitalSilenceIsFiniteAndUnvoiced) {
     FeaturePipelineOptions options;
     options.features.groups = kAllGroups;
     options.deltas = true;
-    const FeatureTable t = Extract(x, options, 3000, rate);
+    const FeatureTable t = testing::ExtractInBlocks(x, options, 3000, rate);
     EXPECT_TRUE(t.values.allFinite());
     const int voicing = t.Column("voicing");
     const int f0 = t.Column("f0_hz");
@@ -140,7 +130,7 @@ TEST(FeaturePipeline, LoudClippedNoiseIsFinite) {
   FeaturePipelineOptions options;
   options.features.groups = kAllGroups;
   options.deltas = true;
-  EXPECT_TRUE(Extract(x, options, 999).values.allFinite());
+  EXPECT_TRUE(testing::ExtractInBlocks(x, options, 999).values.allFinite());
 }
 
 TEST(FeaturePipeline, TooShortInputNamesTheFile) {

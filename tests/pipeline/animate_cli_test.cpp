@@ -30,7 +30,7 @@ class AnimateCli : public ::testing::Test {
   void SetUp() override {
     dir = fs::temp_directory_path() / ("voxface_animate_cli_" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    model::SaveModel(testing::TrainedModel(), dir / "m.vxf");
+    model::SaveModel(testing::TestModel(), dir / "m.vxf");
     WriteWav(dir / "speech.wav", testing::Recording({0.5, 1.0, 0.5}, 180));  // 2 s, 50 frames
     WriteWav(dir / "short.wav", std::vector<float>(400, 0.1f));              // 25 ms
   }
@@ -148,7 +148,7 @@ TEST_F(AnimateCli, SizeSetsThePreviewsPicture) {
 }
 
 TEST(AnimateVideo, ModelWithoutReferenceImageIsRefused) {
-  model::VoxfaceModel m = testing::TrainedModel();
+  model::VoxfaceModel m = testing::TestModel();
   m.reference_png.clear();
   m.reference_points.resize(0, 0);
   const runtime::Animator animator(m, {});

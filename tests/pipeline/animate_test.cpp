@@ -21,18 +21,18 @@ namespace {
 using testing::LipGap;
 using testing::MemorySource;
 using testing::Recording;
-using testing::TrainedModel;
+using testing::TestModel;
 
 runtime::Animation Animate(const std::vector<float>& samples, bool soft = false) {
   runtime::AnimateOptions options;
   options.soft = soft;
-  const runtime::Animator animator(TrainedModel(), options);
+  const runtime::Animator animator(TestModel(), options);
   auto source = MemorySource(samples);
   return animator.Run(*source);
 }
 
 TEST(Animate, DigitalSilenceGivesAStillClosedMouth) {
-  const model::VoxfaceModel& m = TrainedModel();
+  const model::VoxfaceModel& m = TestModel();
   const runtime::Animation a = Animate(std::vector<float>(2 * testing::kRate, 0.0f));
   ASSERT_EQ(a.frames(), 50);
   ASSERT_EQ(a.points.cols(), 6);
@@ -71,7 +71,7 @@ TEST(Animate, ATonePassageOpensTheMouth) {
 }
 
 TEST(Animate, GainScalesTheMotionAboutTheRestFace) {
-  const model::VoxfaceModel& m = TrainedModel();
+  const model::VoxfaceModel& m = TestModel();
   const std::vector<float> audio = Recording({0.8, 1.2, 0.8}, 190);
   runtime::AnimateOptions twice;
   twice.gain = 2.0;
@@ -108,10 +108,10 @@ TEST(Animate, AudioShorterThanOneFrameIsAnError) {
 
 TEST(Animate, ModelFileRoundTripAnimatesIdentically) {
   const auto path = std::filesystem::temp_directory_path() / "voxface_animate_roundtrip.vxf";
-  model::SaveModel(TrainedModel(), path);
+  model::SaveModel(TestModel(), path);
   const model::VoxfaceModel loaded = model::LoadModel(path);
   const std::vector<float> audio = Recording({0.4, 0.6}, 170);
-  const runtime::Animator a(TrainedModel(), {}), b(loaded, {});
+  const runtime::Animator a(TestModel(), {}), b(loaded, {});
   auto s1 = MemorySource(audio), s2 = MemorySource(audio);
   const runtime::Animation x = a.Run(*s1), y = b.Run(*s2);
   EXPECT_EQ(x.states, y.states);

@@ -120,7 +120,7 @@ std::unique_ptr<audio::AudioSource> MemorySource(std::vector<float> samples, std
   return std::make_unique<VectorSource>(std::move(samples), std::move(name));
 }
 
-const model::VoxfaceModel& TrainedModel() {
+const model::VoxfaceModel& TestModel() {
   static const model::VoxfaceModel model = Train();
   return model;
 }

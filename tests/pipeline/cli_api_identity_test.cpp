@@ -16,16 +16,12 @@
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 #include "export/motion_files.h"
+#include "common/shell_util.h"
 
 namespace vox::runtime {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // What `voxface animate` wrote before the rewrite: the runtime Animator and the motion writer
 // (with the controls the JSON has carried since).
@@ -51,7 +47,7 @@ std::string Cli(const std::string& audio, bool soft, const fs::path& out) {
   const std::string cmd = std::string(VOX_CLI_PATH) + " -q animate '" + audio + "' -o '" + out.string() + "'" +
                           (soft ? " --soft" : "");
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << cmd;
-  return Slurp(out);
+  return testutil::ReadFile(out);
 }
 
 void ExpectIdentical(const std::string& audio, const fs::path& dir) {

@@ -24,7 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() { return testutil::ScratchDir("vox_pipeline_evaluate_test"); }
+fs::path EvalDir() { return testutil::ScratchDir("vox_pipeline_evaluate_test"); }
 
 using testutil::Shell;
 
@@ -111,7 +111,7 @@ TEST(PipelineShared, TrainSaveLoadEvaluate) {
   EXPECT_TRUE(m.provenance.contains("data_credit"));
   EXPECT_NE(m.provenance["data_credit"][0].get<std::string>().find("Cooke"), std::string::npos);
 
-  const fs::path file = Dir() / "small.vxf";
+  const fs::path file = EvalDir() / "small.vxf";
   model::SaveModel(m, file);
   ASSERT_TRUE(fs::exists(file));
   const model::VoxfaceModel loaded = model::LoadModel(file);
@@ -201,7 +201,7 @@ TEST(PipelineShared, FewerFramesThanStatesNamesTheCounts) {
 
 TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
   if (Grid(kTest).empty()) GTEST_SKIP() << "../shared not present";
-  const fs::path model = Dir() / "cli.vxf", report = Dir() / "report.json";
+  const fs::path model = EvalDir() / "cli.vxf", report = EvalDir() / "report.json";
   fs::remove(model);
   fs::remove(report);
   const std::string cli = VOX_CLI_PATH;
@@ -232,7 +232,7 @@ TEST(PipelineShared, CliTrainThenEvalWritesModelAndReport) {
 
   // --soft scores the vocal rows with the posterior-weighted trajectory: same table, and the
   // model-free rows (state sequence, action units) unchanged.
-  const fs::path soft_report = Dir() / "report_soft.json";
+  const fs::path soft_report = EvalDir() / "report_soft.json";
   const auto [rc3, out3] = Shell(cli + " eval --soft --no-baselines --model " + model.string() + " " +
                                  Grid(kTest) + " --report " + soft_report.string());
   ASSERT_EQ(rc3, 0) << out3;

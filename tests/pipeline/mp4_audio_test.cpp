@@ -106,11 +106,11 @@ class Mp4AudioTrack : public ::testing::Test {
   // Animates `wav` as `voxface animate` does: the analysis copy for the motion, the native
   // decoder for the preview's sound.
   void Animate(const std::string& wav, const std::string& mp4) {
-    const runtime::Animator animator(testing::TrainedModel(), {});
+    const runtime::Animator animator(testing::TestModel(), {});
     const runtime::Animation a = animator.Run(*audio::OpenAudio(wav, {}));
     ASSERT_EQ(a.frames(), 50);
     auto native = audio::OpenNativeAudio(wav);
-    preview::WriteAnimationVideo(testing::TrainedModel(), a, *native, mp4);
+    preview::WriteAnimationVideo(testing::TestModel(), a, *native, mp4);
   }
   vox::testing::TempDir dir;
 };
@@ -118,7 +118,7 @@ class Mp4AudioTrack : public ::testing::Test {
 TEST_F(Mp4AudioTrack, CliKeeps44kStereo) {
   const std::vector<float> x = Input(44100, 2);
   WriteWav(dir / "in.wav", x, 44100, 2);
-  model::SaveModel(testing::TrainedModel(), dir / "m.vxf");
+  model::SaveModel(testing::TestModel(), dir / "m.vxf");
   const std::string cmd = std::string(VOX_CLI_PATH) + " animate " + (dir / "in.wav") + " --model " +
                           (dir / "m.vxf") + " -o " + (dir / "o.mp4");
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -158,7 +158,7 @@ TEST_F(Mp4AudioTrack, MoreChannelsThanAacTakesAreMixedToMono) {
     mean.push_back(0.5f * (stereo[j] + stereo[j + 1]));
   }
   WriteWav(dir / "in.wav", ten, 16000, 10);
-  model::SaveModel(testing::TrainedModel(), dir / "m.vxf");
+  model::SaveModel(testing::TestModel(), dir / "m.vxf");
   const std::string cmd = std::string(VOX_CLI_PATH) + " animate " + (dir / "in.wav") + " --model " +
                           (dir / "m.vxf") + " -o " + (dir / "o.mp4");
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -170,13 +170,13 @@ TEST_F(Mp4AudioTrack, MoreChannelsThanAacTakesAreMixedToMono) {
 
 TEST_F(Mp4AudioTrack, DifferentRecordingIsRefused) {
   WriteWav(dir / "in.wav", Input(44100, 2), 44100, 2);
-  const runtime::Animator animator(testing::TrainedModel(), {});
+  const runtime::Animator animator(testing::TestModel(), {});
   const runtime::Animation a = animator.Run(*audio::OpenAudio(dir / "in.wav", {}));
   std::vector<float> longer = Input(44100, 2);
   longer.resize(longer.size() + 2 * 441, 0.0f);  // 10 ms more
   WriteWav(dir / "other.wav", longer, 44100, 2);
   auto native = audio::OpenNativeAudio(dir / "other.wav");
-  EXPECT_THROW(preview::WriteAnimationVideo(testing::TrainedModel(), a, *native, dir / "o.mp4"), Error);
+  EXPECT_THROW(preview::WriteAnimationVideo(testing::TestModel(), a, *native, dir / "o.mp4"), Error);
   EXPECT_FALSE(std::filesystem::exists(dir / "o.mp4"));
 }
 

@@ -25,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() { return testutil::ScratchDir("vox_pipeline_train_test"); }
+fs::path TrainDir() { return testutil::ScratchDir("vox_pipeline_train_test"); }
 
 using testutil::Shell;
 
@@ -33,7 +33,7 @@ using testutil::HaveFfmpeg;
 
 // A 2 s synthetic test pattern: no audio track, and no face either.
 fs::path SilentTestPattern() {
-  const fs::path p = Dir() / "testsrc_no_audio.mp4";
+  const fs::path p = TrainDir() / "testsrc_no_audio.mp4";
   if (!fs::exists(p))
     Shell("ffmpeg -y -loglevel error -f lavfi -i testsrc=duration=2:size=320x240:rate=25 -pix_fmt yuv420p " +
           p.string());
@@ -42,7 +42,7 @@ fs::path SilentTestPattern() {
 
 // The same pattern with a tone: audio is fine, there is no face to track.
 fs::path ToneTestPattern() {
-  const fs::path p = Dir() / "testsrc_tone.mp4";
+  const fs::path p = TrainDir() / "testsrc_tone.mp4";
   if (!fs::exists(p))
     Shell("ffmpeg -y -loglevel error -f lavfi -i testsrc=duration=2:size=320x240:rate=25 -f lavfi -i "
           "sine=frequency=220:duration=2 -pix_fmt yuv420p -c:a aac -shortest " + p.string());
@@ -81,7 +81,7 @@ TEST(ClipData, VideoWithoutAFaceIsAnErrorNamingTheClip) {
 TEST(TrainCli, ClipWithoutAudioFailsWithOneLineNamingIt) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
   const fs::path video = SilentTestPattern();
-  const fs::path model = Dir() / "never.vxf";
+  const fs::path model = TrainDir() / "never.vxf";
   const auto [rc, out] = Shell(std::string(VOX_CLI_PATH) + " train " + video.string() + " -o " + model.string());
   EXPECT_EQ(rc, 1) << out;
   EXPECT_NE(out.find("voxface: error: clip " + video.string()), std::string::npos) << out;
@@ -91,7 +91,7 @@ TEST(TrainCli, ClipWithoutAudioFailsWithOneLineNamingIt) {
 
 TEST(TrainCli, TracksCountMustMatchVideos) {
   const auto [rc, out] = Shell(std::string(VOX_CLI_PATH) + " train a.mpg b.mpg --tracks a.csv -o " +
-                               (Dir() / "x.vxf").string());
+                               (TrainDir() / "x.vxf").string());
   EXPECT_EQ(rc, 1) << out;
   EXPECT_NE(out.find("--tracks: 1 files for 2 videos"), std::string::npos) << out;
 }

@@ -4,9 +4,11 @@
 # runtimes write their reports to files, not to stderr, so that a report is caught even in a
 # child process whose failure a test expects (the CLI's error tests): any report fails the run.
 # Usage: run.sh asan|tsan BUILD_DIR JOBS
+#        run.sh asan BUILD_DIR JOBS --build TARGET   only configure and build TARGET (`make fuzz`)
 set -eu
-[ $# -eq 3 ] || { echo "usage: run.sh asan|tsan BUILD_DIR JOBS" >&2; exit 2; }
-mode=$1 build=$2 jobs=$3
+usage="usage: run.sh asan|tsan BUILD_DIR JOBS [--build TARGET]"
+[ $# -eq 3 ] || { [ $# -eq 5 ] && [ "$4" = --build ]; } || { echo "$usage" >&2; exit 2; }
+mode=$1 build=$2 jobs=$3 only=${5:-}
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
 
@@ -15,14 +17,20 @@ entries() { sed -e 's/#.*//' -e 's/[[:space:]]*$//' -e '/^$/d' "$1"; }
 
 case $mode in
   asan)
+    # One clang build serves the suite and the fuzz targets (fuzz/): VOX_FUZZ instruments every
+    # object with ASan + UBSan (no recovery) and libFuzzer's coverage counters, which cost the
+    # tests little and spare CI a fifth build. Without NDEBUG and with _GLIBCXX_ASSERTIONS, so
+    # Eigen's and libstdc++'s bounds checks catch an index past a size but inside an allocation.
     list=$here/asan_trimmed.txt
-    sanitize=address,undefined
+    config="-DVOX_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14"
+    ndebug=""
     targets="all"
     select="-E"
     ;;
   tsan)
     list=$here/tsan_tests.txt
-    sanitize=thread
+    config="-DVOX_SANITIZE=thread"
+    ndebug=" -DNDEBUG"
     # The first word of each entry is the target its tests are in; only those are built.
     targets="voxface $(entries "$list" | awk '{print $1}' | sort -u | tr '\n' ' ')"
     select="-R"
@@ -34,10 +42,15 @@ regex=$(entries "$list" | awk '{print $NF}' | paste -sd'|' -)
 # Not what the suite tests (benchmarks), or not loadable under a sanitizer (the Python extension
 # in a python3 that is not built with it): not built at all. -O1 -g1: what the sanitizers'
 # authors recommend (fast enough to run; every report's stack has file:line), and less compile
-# time than -O2 -g on CI's two cores. NDEBUG as in Release: the code under test is what users run.
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOX_SANITIZE=$sanitize \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+# time than -O2 -g on CI's two cores. TSan keeps NDEBUG as in Release (the code users run).
+# shellcheck disable=SC2086 # several words
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo $config \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1$ndebug" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1$ndebug" \
   -DVOX_BUILD_BENCHMARKS=OFF -DVOX_BUILD_PYTHON=OFF
+if [ -n "$only" ]; then
+  cmake --build "$build" -j "$jobs" --target "$only"
+  exit 0
+fi
 # shellcheck disable=SC2086 # several targets
 cmake --build "$build" -j "$jobs" --target $targets
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "common/shell_util.h"
 #include "core/error.h"
 #include "track/tracks.h"
 #include "track/import/tracks_import.h"
@@ -16,12 +17,6 @@ namespace vox::track {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path TempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "vox_track_io_test";
-  fs::create_directories(dir);
-  return dir / name;
-}
 
 void Write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 
@@ -45,7 +40,7 @@ Tracks Small() {
 
 TEST(TracksIo, CsvHasTheIssueColumnsAndReadsBack) {
   const Tracks tr = Small();
-  const fs::path p = TempPath("small.csv");
+  const fs::path p = testutil::ScratchDir("vox_track_io_test") / "small.csv";
   WriteTracks(tr, p);
   const std::string text = ReadFile(p);
   EXPECT_EQ(text.substr(0, text.find('\n')),
@@ -61,7 +56,7 @@ TEST(TracksIo, CsvHasTheIssueColumnsAndReadsBack) {
 }
 
 TEST(TracksIo, JsonCarriesFpsNamesEdgesAndFrames) {
-  const fs::path p = TempPath("small.json");
+  const fs::path p = testutil::ScratchDir("vox_track_io_test") / "small.json";
   WriteTracks(Small(), p);
   const auto j = nlohmann::json::parse(ReadFile(p));
   EXPECT_EQ(j["fps"], 25.0);
@@ -74,10 +69,10 @@ TEST(TracksIo, JsonCarriesFpsNamesEdgesAndFrames) {
 }
 
 TEST(TracksIo, UnknownExtensionAndNanAreRefusedWithoutAFile) {
-  EXPECT_THROW(WriteTracks(Small(), TempPath("t.txt")), Error);
+  EXPECT_THROW(WriteTracks(Small(), testutil::ScratchDir("vox_track_io_test") / "t.txt"), Error);
   Tracks bad = Small();
   bad.x(0, 0) = std::nan("");
-  const fs::path p = TempPath("nan.csv");
+  const fs::path p = testutil::ScratchDir("vox_track_io_test") / "nan.csv";
   fs::remove(p);
   EXPECT_THROW(WriteTracks(bad, p), Error);
   EXPECT_FALSE(fs::exists(p));
@@ -95,7 +90,7 @@ TEST(TracksImport, OpenFaceCsvWithLeadingSpaces) {
     for (int k = 0; k < 68; ++k) body += ", " + std::to_string(50 + 0.5 * k);
     body += ", 0.3\n";
   }
-  const fs::path p = TempPath("openface.csv");
+  const fs::path p = testutil::ScratchDir("vox_track_io_test") / "openface.csv";
   Write(p, header + body);
   const Tracks tr = ReadOpenFaceCsv(p);
   ASSERT_EQ(tr.points(), 68);
@@ -111,7 +106,7 @@ TEST(TracksImport, OpenFaceCsvWithLeadingSpaces) {
 }
 
 TEST(TracksImport, OpenFaceMissingColumnIsAClearError) {
-  const fs::path p = TempPath("not_openface.csv");
+  const fs::path p = testutil::ScratchDir("vox_track_io_test") / "not_openface.csv";
   Write(p, "frame, timestamp, confidence, success, x_0, y_0\n1, 0, 1, 1, 3, 4\n");
   try {
     ReadOpenFaceCsv(p);
@@ -122,7 +117,7 @@ TEST(TracksImport, OpenFaceMissingColumnIsAClearError) {
 }
 
 TEST(TracksImport, PlainCsvWithoutHeader) {
-  const fs::path p = TempPath("plain.csv");
+  const fs::path p = testutil::ScratchDir("vox_track_io_test") / "plain.csv";
   Write(p, "0,10,20,30,40\n1,11,21,31,41\n2,12,22,32,42\n");
   const Tracks tr = ReadPointsCsv(p, {.fps = 50});
   ASSERT_EQ(tr.names, (std::vector<std::string>{"p0", "p1"}));
@@ -134,7 +129,7 @@ TEST(TracksImport, PlainCsvWithoutHeader) {
 }
 
 TEST(TracksImport, PlainCsvErrorsNameTheLine) {
-  const fs::path p = TempPath("bad_plain.csv");
+  const fs::path p = testutil::ScratchDir("vox_track_io_test") / "bad_plain.csv";
   Write(p, "0,10,20\n1,11,abc\n");
   try {
     ReadPointsCsv(p);
@@ -147,14 +142,14 @@ TEST(TracksImport, PlainCsvErrorsNameTheLine) {
 }
 
 TEST(TracksImport, ReadTracksFileTellsOpenFaceFromPlainCsv) {
-  const fs::path plain = TempPath("plain.csv");
+  const fs::path plain = testutil::ScratchDir("vox_track_io_test") / "plain.csv";
   std::ofstream(plain) << "frame,time,a_x,a_y,b_x,b_y\n0,0,1,2,3,4\n1,0.04,1.5,2,3,4.5\n";
   const Tracks p = ReadTracksFile(plain, 25);
   EXPECT_EQ(p.names, (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(p.frames(), 2);
   EXPECT_DOUBLE_EQ(p.x(1, 0), 1.5);
 
-  const fs::path of = TempPath("openface.csv");
+  const fs::path of = testutil::ScratchDir("vox_track_io_test") / "openface.csv";
   {
     std::ofstream f(of);
     f << "frame, face_id, timestamp, confidence, success";
@@ -176,7 +171,7 @@ TEST(TracksImport, ReadTracksFileTellsOpenFaceFromPlainCsv) {
   EXPECT_NEAR(o.fps, 25, 1e-9);
   EXPECT_DOUBLE_EQ(o.x(2, 5), 107);
 
-  EXPECT_THROW(ReadTracksFile(TempPath("missing.csv"), 25), Error);
+  EXPECT_THROW(ReadTracksFile(testutil::ScratchDir("vox_track_io_test") / "missing.csv", 25), Error);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/shell_util.h"
 #include "core/error.h"
 #include "track/tracks.h"
 #include "track/import/tracks_import.h"
@@ -15,12 +16,6 @@ namespace vox::track {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path TempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "vox_tracks_json_test";
-  fs::create_directories(dir);
-  return dir / name;
-}
 
 Tracks Sample() {
   Tracks tr;
@@ -40,7 +35,7 @@ Tracks Sample() {
   return tr;
 }
 
-std::string ErrorOf(const std::string& text) {
+std::string JsonErrorOf(const std::string& text) {
   try {
     ParseTracksJson(text, "t.json");
   } catch (const Error& e) {
@@ -51,7 +46,7 @@ std::string ErrorOf(const std::string& text) {
 
 TEST(TracksJson, ReadsBackWhatTheWriterWrote) {
   const Tracks tr = Sample();
-  const fs::path p = TempPath("sample.json");
+  const fs::path p = testutil::ScratchDir("vox_tracks_json_test") / "sample.json";
   WriteTracksJson(tr, p);
   for (const Tracks& back : {ReadTracksJson(p), ReadTracksFile(p, 25)}) {
     ASSERT_EQ(back.names, tr.names);
@@ -79,21 +74,21 @@ TEST(TracksJson, MissingTimesAndConfidencesDefaultLikeThePlainCsv) {
 }
 
 TEST(TracksJson, MalformedFilesNameTheFileAndTheProblem) {
-  EXPECT_EQ(ErrorOf("{\"points\": [\"a\"]"),
+  EXPECT_EQ(JsonErrorOf("{\"points\": [\"a\"]"),
             "t.json: not valid JSON (parse error at line 1, column 17: syntax error while parsing "
             "object - unexpected end of input; expected '}')");
-  EXPECT_EQ(ErrorOf(R"({"points": ["a"], "frames": [{"x": [1e999], "y": [2]}]})"),
+  EXPECT_EQ(JsonErrorOf(R"({"points": ["a"], "frames": [{"x": [1e999], "y": [2]}]})"),
             "t.json: not valid JSON (number overflow parsing '1e999')");
-  EXPECT_EQ(ErrorOf("[1, 2]"), "t.json: not a tracks JSON (an object with \"points\" and \"frames\")");
-  EXPECT_EQ(ErrorOf(R"({"points": "a", "frames": []})"), "t.json: \"points\" must be an array of point names");
-  EXPECT_EQ(ErrorOf(R"({"points": ["a"], "frames": []})"), "t.json: no points or no frames");
-  EXPECT_EQ(ErrorOf(R"({"points": ["a", "b"], "frames": [{"x": [1], "y": [2, 3]}]})"),
+  EXPECT_EQ(JsonErrorOf("[1, 2]"), "t.json: not a tracks JSON (an object with \"points\" and \"frames\")");
+  EXPECT_EQ(JsonErrorOf(R"({"points": "a", "frames": []})"), "t.json: \"points\" must be an array of point names");
+  EXPECT_EQ(JsonErrorOf(R"({"points": ["a"], "frames": []})"), "t.json: no points or no frames");
+  EXPECT_EQ(JsonErrorOf(R"({"points": ["a", "b"], "frames": [{"x": [1], "y": [2, 3]}]})"),
             "t.json: frame 0 \"x\" must hold 2 numbers");
-  EXPECT_EQ(ErrorOf(R"({"points": ["a"], "frames": [{"x": ["1"], "y": [2]}]})"),
+  EXPECT_EQ(JsonErrorOf(R"({"points": ["a"], "frames": [{"x": ["1"], "y": [2]}]})"),
             "t.json: frame 0 \"x\" holds a value that is not a finite number");
-  EXPECT_EQ(ErrorOf(R"({"points": ["a", "b"], "edges": [[0, 2]], "frames": [{"x": [1, 2], "y": [2, 3]}]})"),
+  EXPECT_EQ(JsonErrorOf(R"({"points": ["a", "b"], "edges": [[0, 2]], "frames": [{"x": [1, 2], "y": [2, 3]}]})"),
             "t.json: edge [0, 2] is not two distinct points among 2");
-  EXPECT_EQ(ErrorOf(R"({"fps": -1, "points": ["a"], "frames": [{"x": [1], "y": [2]}]})"),
+  EXPECT_EQ(JsonErrorOf(R"({"fps": -1, "points": ["a"], "frames": [{"x": [1], "y": [2]}]})"),
             "t.json: \"fps\" must be a positive number");
 }
 

@@ -9,10 +9,21 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "video/video_reader.h"
+
 namespace vox::testing {
+
+// Every frame left in READER, each one's pixels copied (the reader reuses its buffers).
+inline std::vector<video::VideoFrame> ReadAllFrames(video::VideoReader& reader) {
+  std::vector<video::VideoFrame> frames;
+  video::VideoFrame f;
+  while (reader.Next(&f)) frames.push_back({f.index, f.time_s, f.bgr.clone(), f.gray.clone()});
+  return frames;
+}
 
 inline bool HaveTool(const std::string& tool) {
   return std::system((tool + " -version >/dev/null 2>&1").c_str()) == 0;

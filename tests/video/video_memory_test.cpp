@@ -21,17 +21,10 @@ using vox::testing::TempDir;
 
 const std::string kRegressions = std::string(VOX_SOURCE_DIR) + "/tests/data/fuzz-regressions/";
 
-std::vector<VideoFrame> ReadAll(VideoReader& reader) {
-  std::vector<VideoFrame> frames;
-  VideoFrame f;
-  while (reader.Next(&f)) frames.push_back({f.index, f.time_s, f.bgr.clone(), f.gray.clone()});
-  return frames;
-}
-
 std::string ErrorOf(const std::string& path, const VideoReaderOptions& options = {}) {
   try {
     auto reader = OpenVideo(path, options);
-    ReadAll(*reader);
+    testing::ReadAllFrames(*reader);
   } catch (const Error& e) {
     return DescribeException(e);
   }
@@ -48,7 +41,7 @@ TEST(VideoMemory, FramesFromMemoryEqualTheFile) {
   EXPECT_EQ(memory->name(), "clip.mp4");
   EXPECT_EQ(memory->info().width, 64);
   EXPECT_EQ(memory->info().fps.num, 25);
-  const auto a = ReadAll(*file), b = ReadAll(*memory);
+  const auto a = testing::ReadAllFrames(*file), b = testing::ReadAllFrames(*memory);
   ASSERT_EQ(a.size(), 6u);
   ASSERT_EQ(b.size(), a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -66,7 +59,7 @@ TEST(VideoMemory, NestedOpensAreRefused) {
   auto script = std::make_shared<const std::string>("ffconcat version 1.0\nfile '" + path + "'\n");
   try {
     auto reader = OpenVideoBytes(script, "list.ffconcat");
-    ReadAll(*reader);
+    testing::ReadAllFrames(*reader);
     FAIL() << "the concat script was followed";
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("list.ffconcat: ", 0), 0u) << e.what();
@@ -98,7 +91,7 @@ TEST(VideoMemory, FrameSizeChangingMidStreamIsRefused) {
 // frame 0 the time -12.288 s.
 TEST(VideoMemory, NoFrameTimeIsNegative) {
   auto reader = OpenVideo(kRegressions + "video-start-after-first-frame.webm");
-  const auto frames = ReadAll(*reader);
+  const auto frames = testing::ReadAllFrames(*reader);
   ASSERT_FALSE(frames.empty());
   EXPECT_EQ(frames[0].time_s, 0.0);
   for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_GT(frames[i].time_s, frames[i - 1].time_s);
@@ -114,7 +107,7 @@ TEST(VideoMemory, TheStreamProbeHonoursThePixelLimit) {
   getrusage(RUSAGE_SELF, &before);
   auto reader = OpenVideo(path);
   EXPECT_EQ(reader->info().width, 32);
-  EXPECT_EQ(ReadAll(*reader).size(), 2u);
+  EXPECT_EQ(testing::ReadAllFrames(*reader).size(), 2u);
   EXPECT_EQ(reader->errors(), 1);
   rusage after{};
   getrusage(RUSAGE_SELF, &after);

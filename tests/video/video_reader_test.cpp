@@ -24,13 +24,6 @@ std::string Pattern(int frames, const std::string& rate = "25") {
   return "-f lavfi -i testsrc=size=160x120:rate=" + rate + " -frames:v " + std::to_string(frames);
 }
 
-std::vector<VideoFrame> ReadAll(VideoReader& reader) {
-  std::vector<VideoFrame> frames;
-  VideoFrame f;
-  while (reader.Next(&f)) frames.push_back({f.index, f.time_s, f.bgr.clone(), f.gray.clone()});
-  return frames;
-}
-
 // Expects `body` to throw vox::Error whose message names `path`.
 template <typename Body>
 void ExpectErrorNaming(const std::string& path, Body&& body) {
@@ -58,7 +51,7 @@ TEST(VideoReader, DecodesH264Mp4WithExactTimestamps) {
   EXPECT_EQ(info.frame_count, 12);
   EXPECT_NEAR(info.duration_s, 12 / 25.0, 1e-6);
   EXPECT_FALSE(info.has_audio);
-  auto frames = ReadAll(*reader);
+  auto frames = testing::ReadAllFrames(*reader);
   ASSERT_EQ(frames.size(), 12u);
   for (size_t i = 0; i < frames.size(); ++i) {
     EXPECT_EQ(frames[i].index, static_cast<int64_t>(i));
@@ -80,7 +73,7 @@ TEST(VideoReader, ReportsNtscRateExactly) {
   auto reader = OpenVideo(path);
   EXPECT_EQ(reader->info().fps.num, 30000);
   EXPECT_EQ(reader->info().fps.den, 1001);
-  auto frames = ReadAll(*reader);
+  auto frames = testing::ReadAllFrames(*reader);
   ASSERT_EQ(frames.size(), 10u);
   for (size_t i = 0; i < frames.size(); ++i) EXPECT_NEAR(frames[i].time_s, i * 1001.0 / 30000.0, 1e-6);
 }
@@ -122,7 +115,7 @@ TEST_P(VideoReaderContainers, GivesEveryFrameInOrder) {
   auto reader = OpenVideo(path);
   EXPECT_EQ(reader->info().width, 160);
   EXPECT_NEAR(reader->info().fps.value(), 25.0, 1e-9);
-  auto frames = ReadAll(*reader);
+  auto frames = testing::ReadAllFrames(*reader);
   ASSERT_EQ(frames.size(), 8u);
   for (size_t i = 0; i < frames.size(); ++i) EXPECT_NEAR(frames[i].time_s, i / 25.0, 1e-6);
 }
@@ -239,7 +232,7 @@ TEST(VideoReaderErrors, TruncatedFaststartMp4GivesTheFramesBeforeTheCut) {
   vox::testing::WriteBytes(cut, bytes.substr(0, bytes.size() * 6 / 10));
   auto reader = OpenVideo(cut);
   EXPECT_EQ(reader->info().frame_count, 50);  // what the index promised
-  auto frames = ReadAll(*reader);
+  auto frames = testing::ReadAllFrames(*reader);
   EXPECT_GT(frames.size(), 5u);
   EXPECT_LT(frames.size(), 50u);
   for (size_t i = 1; i < frames.size(); ++i) EXPECT_GT(frames[i].time_s, frames[i - 1].time_s);

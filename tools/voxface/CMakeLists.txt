@@ -7,3 +7,6 @@ add_executable(voxface ${srcs})
 target_link_libraries(voxface PRIVATE voxface_train voxface_runtime CLI11::CLI11 fmt::fmt)
 # Found next to the binary after installation ($ORIGIN/../lib) and in the build tree.
 set_target_properties(voxface PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+# Each subcommand's file registers it through a Setup and a kRegistrar of its own (file-local):
+# compiled one file at a time even when the rest of the build is a unity build.
+set_target_properties(voxface PROPERTIES UNITY_BUILD OFF)
