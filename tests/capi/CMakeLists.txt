@@ -5,6 +5,11 @@ enable_language(C)
 add_executable(vox_capi_test capi_test.c)
 set_target_properties(vox_capi_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(vox_capi_test PRIVATE voxface_runtime m)
+if(VOX_FUZZ)
+  # clang's UBSan runtime for C links lacks the C++ half (the vptr and function-type checks
+  # compiled into libvoxface) and libstdc++ under it: the C program is linked as C++ there.
+  set_target_properties(vox_capi_test PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 add_test(NAME CApi COMMAND vox_capi_test ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(CApi PROPERTIES LABELS capi TIMEOUT 120)
 
