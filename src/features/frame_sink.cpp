@@ -72,4 +72,20 @@ void NormalizingSink::End() {
   downstream_->End();
 }
 
+void ColumnTap::Begin(const std::vector<std::string>& columns) {
+  const auto it = std::find(columns.begin(), columns.end(), column_);
+  index_ = it == columns.end() ? -1 : it - columns.begin();
+  values_.clear();
+  downstream_->Begin(columns);
+}
+
+void ColumnTap::Row(std::int64_t index, double time, const double* values) {
+  if (index_ >= 0) values_.push_back(values[index_]);
+  downstream_->Row(index, time, values);
+}
+
+Eigen::VectorXd ColumnTap::values() const {
+  return Eigen::Map<const Eigen::VectorXd>(values_.data(), static_cast<Eigen::Index>(values_.size()));
+}
+
 }  // namespace vox::features

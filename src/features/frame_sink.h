@@ -4,8 +4,10 @@
 // normalisation (cepstral mean/variance normalisation on every column) and forwards it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -75,6 +77,24 @@ class NormalizingSink : public FrameSink {
   NormalizationOptions options_;
   FrameSink* downstream_;
   FeatureTable table_;
+};
+
+// Forwards every row unchanged and keeps one column's values as they pass: the raw log energy
+// in front of a NormalizingSink, which the controls read in its own units (silence vs speech).
+class ColumnTap : public FrameSink {
+ public:
+  ColumnTap(std::string column, FrameSink* downstream) : column_(std::move(column)), downstream_(downstream) {}
+  void Begin(const std::vector<std::string>& columns) override;
+  void Row(std::int64_t index, double time, const double* values) override;
+  void End() override { downstream_->End(); }
+  // One value per row seen; empty when the rows have no such column.
+  Eigen::VectorXd values() const;
+
+ private:
+  std::string column_;
+  FrameSink* downstream_;
+  std::ptrdiff_t index_ = -1;
+  std::vector<double> values_;
 };
 
 }  // namespace vox::features

@@ -29,6 +29,14 @@ void ClipDataOptions::Validate() const {
 features::FeaturePipelineOptions DefaultVocalFeatures() {
   features::FeaturePipelineOptions o;
   o.deltas = true;
+  // Per-utterance mean normalisation (issue 22): on the 80/20 GRID split it costs the training
+  // speaker nothing (mouth_r 0.841 -> 0.840, err 0.204 -> 0.195) and keeps the mouth following
+  // pitch and vocal-tract changes, the telephone band, codecs, noise and reverberation that
+  // absolute features lose (docs/train-eval.md "Other voices and microphones"). Not the variance:
+  // it did no better, and a steady sound (a held tone) has near-constant columns that dividing by
+  // their s.d. would turn into noise.
+  o.normalize = true;
+  o.normalization.variance = false;
   return o;
 }
 

@@ -44,7 +44,8 @@ struct ClipDataOptions {
 
 // The feature configuration a model is trained with: the audio stage's default set
 // (RASTA-PLP + LPC cepstra + log energy, TR-98-20 §2.1 "a mix of LPC and RASTA-PLP features")
-// with deltas, because TR-98-20 §3 drives its vocal HMM with "PLP bands, and velocities thereof".
+// with deltas, because TR-98-20 §3 drives its vocal HMM with "PLP bands, and velocities thereof",
+// their means removed per utterance so other voices and microphones sound like the training ones.
 features::FeaturePipelineOptions DefaultVocalFeatures();
 
 // What to read for one clip: the video (sound and, unless `tracks` is given, the face) and an

@@ -76,6 +76,14 @@ std::vector<TrainOptionField> MakeFields() {
                           "Most PCA components (0: no cap); bounds each state's covariance on short data",
                           VOX_FIELD(pca.max_components)),
   };
+  TrainOptionField normalize = Negated(PlainField<Options>(
+      "normalize_features", "--no-normalize-features",
+      "Per-utterance mean normalisation of every audio feature, in training and in animate (the model "
+      "records it): the level and a microphone's or room's fixed colouring drop out, and other voices, "
+      "phones and noise keep the mouth moving with the speech (off: TR-98-20's absolute features)",
+      VOX_FIELD(clips.features.normalize)));
+  normalize.legacy = false;  // models trained before the option existed used absolute features
+  fields.push_back(std::move(normalize));
   for (const OptionField<track::TrackVideoOptions>& f : track::TrackOptionFields())
     if (f.key != "init_points")  // the mesh's frame-0 placement belongs to one video, not to training
       fields.push_back(LiftField<Options>(f, VOX_FIELD(clips.track)));

@@ -59,10 +59,14 @@ Animation Animator::Run(audio::AudioSource& source) const {
          open_options().target_rate);
   features::FeatureTable table;
   std::unique_ptr<features::NormalizingSink> normalizing;
+  std::unique_ptr<features::ColumnTap> raw_energy;
   features::FrameSink* sink = &table;
   if (features_.normalize) {
+    // The controls tell silence from speech by the log energy in its own units: taken before
+    // the per-utterance normalisation the model's features go through.
     normalizing = std::make_unique<features::NormalizingSink>(features_.normalization, &table);
-    sink = normalizing.get();
+    raw_energy = std::make_unique<features::ColumnTap>("energy", normalizing.get());
+    sink = raw_energy.get();
   }
   features::FeaturePipeline pipeline(features_, rate, source.name());
   std::vector<float> block(1 << 14);
@@ -85,7 +89,8 @@ Animation Animator::Run(audio::AudioSource& source) const {
   AnimateScratch scratch;
   Eigen::VectorXd energy;
   Animation a = WithContext(source.name(), [&] {
-    energy = EnergyColumn(table.values);  // the columns are the model's (checked above)
+    // The columns are the model's (checked above).
+    energy = raw_energy ? raw_energy->values() : EnergyColumn(table.values);
     Emissions(table.values, scratch);
     table.values.resize(0, 0);  // the features are spent: decode from log_b alone
     return Decode(scratch);

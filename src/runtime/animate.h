@@ -48,8 +48,9 @@ struct Animation {
   Eigen::VectorXd confidence;            // T: P(s_t = states[t] | audio), forward-backward
   Eigen::MatrixXd points;                // T x 2P: [x_0, y_0, x_1, y_1, ...] per frame, pixels
   Eigen::MatrixXd coefficients;          // T x K: the face-space trajectory (gain applied)
-  // T: the audio's log energy per frame (dB, the features' "energy" column) for telling speech
-  // from silence in the controls; empty when the model's features have no energy column.
+  // T: the audio's log energy per frame (dB, the features' "energy" column, before any
+  // per-utterance normalisation) for telling speech from silence in the controls; empty when the
+  // model's features have no energy column.
   Eigen::VectorXd energy;
   int64_t samples = 0;                   // audio samples analysed
   int sample_rate = 0;                   // their rate

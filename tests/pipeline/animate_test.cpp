@@ -70,6 +70,30 @@ TEST(Animate, ATonePassageOpensTheMouth) {
   EXPECT_NEAR(LipGap(soft.points.row(35)), LipGap(a.points.row(35)), 0.5);
 }
 
+// Issue 22: with per-utterance normalisation the recording's level drops out of what the model
+// hears (the log energy and c0 move by a constant), while the controls still get the raw energy.
+TEST(Animate, NormalisedFeaturesIgnoreTheLevelAndKeepTheRawEnergy) {
+  const runtime::Animator animator(testing::NormalizedTestModel(), {});
+  const std::vector<float> loud = Recording({0.8, 1.2, 0.8}, 190);
+  std::vector<float> quiet = loud;
+  for (float& v : quiet) v *= 0.1f;
+  auto s1 = MemorySource(loud), s2 = MemorySource(quiet);
+  const runtime::Animation a = animator.Run(*s1), b = animator.Run(*s2);
+  ASSERT_EQ(a.frames(), 70);
+  EXPECT_NEAR(LipGap(a.points.row(10)), testing::kClosed, 1.0);
+  EXPECT_NEAR(LipGap(a.points.row(35)), testing::kOpen, 1.5);
+  // The same mouth, frame by frame, away from the tone's edges (frames 20 and 50): the dither
+  // floor is 20 dB nearer the quiet tone, so its onset reads a frame or three later.
+  for (int t = 0; t < a.frames(); ++t)
+    if (std::abs(t - 20) > 3 && std::abs(t - 50) > 3)
+      EXPECT_NEAR(LipGap(a.points.row(t)), LipGap(b.points.row(t)), 1.0) << "frame " << t;
+  // The raw log energy (natural log, 16-bit units): 20 dB quieter is ln(100) lower in the tone.
+  ASSERT_EQ(a.energy.size(), a.frames());
+  ASSERT_EQ(b.energy.size(), b.frames());
+  EXPECT_NEAR(a.energy(35) - b.energy(35), std::log(100.0), 0.05);
+  EXPECT_GT(a.energy(35), a.energy(10) + 5);  // speech stands above the silence
+}
+
 TEST(Animate, GainScalesTheMotionAboutTheRestFace) {
   const model::VoxfaceModel& m = TestModel();
   const std::vector<float> audio = Recording({0.8, 1.2, 0.8}, 190);

@@ -45,7 +45,7 @@ bool InTone(const std::vector<double>& segments, double t) {
   return false;
 }
 
-model::VoxfaceModel Train() {
+model::VoxfaceModel Train(bool normalize) {
   const std::vector<double> segments(16, 0.8);
   const std::vector<float> samples = Recording(segments, 140);
   // Features with a small configuration (RASTA-PLP + energy, no deltas) at 25 fps.
@@ -53,6 +53,7 @@ model::VoxfaceModel Train() {
   features.features.groups = {features::FeatureGroup::kRastaPlp, features::FeatureGroup::kEnergy};
   features.deltas = false;
   features.fps = {25, 1};
+  features.normalize = normalize;
   features::FeatureTable table;
   auto source = MemorySource(samples);
   features::ExtractFeatures(*source, features, &table);
@@ -121,7 +122,12 @@ std::unique_ptr<audio::AudioSource> MemorySource(std::vector<float> samples, std
 }
 
 const model::VoxfaceModel& TestModel() {
-  static const model::VoxfaceModel model = Train();
+  static const model::VoxfaceModel model = Train(false);
+  return model;
+}
+
+const model::VoxfaceModel& NormalizedTestModel() {
+  static const model::VoxfaceModel model = Train(true);
   return model;
 }
 

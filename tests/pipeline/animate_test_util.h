@@ -27,6 +27,8 @@ std::unique_ptr<audio::AudioSource> MemorySource(std::vector<float> samples,
 // The model trained on Recording({0.8 x 16}) (cached: trained once per test binary), with a
 // synthetic reference image of the face.
 const model::VoxfaceModel& TestModel();
+// The same, its features normalised per utterance (train --normalize-features).
+const model::VoxfaceModel& NormalizedTestModel();
 
 // Gap between lip_bottom and lip_top in one row of points [x0 y0 x1 y1 ...].
 double LipGap(const Eigen::RowVectorXd& points);

@@ -290,6 +290,7 @@ TEST(Provenance, EveryRecordedOptionRoundTrips) {
   o.clips.track.Get<track::DlibOptions>().landmarks.subpixel = 8;
   o.clips.track.Get<track::HybridOptions>().prior_sd_iod = 0.02;
   o.clips.max_frame_mismatch = 4;
+  o.clips.features.normalize = false;
   TrainedModel t;
   t.report.history.push_back({});
   const std::vector<ClipData> clips = {SyntheticClip(5, 1)};
