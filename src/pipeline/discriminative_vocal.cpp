@@ -13,8 +13,13 @@ namespace vox::pipeline {
 namespace {
 
 // A regression output is a probability estimate only roughly (it can be negative or above 1):
-// outputs are floored at this before renormalising, so that a state the audio argues against
-// keeps a likelihood ratio of ~1/100 and the state machine can still pass through it.
+// outputs are floored before renormalising, so that a state the audio argues against keeps a
+// likelihood ratio of ~1/100 and the state machine can still pass through it. The floor is this
+// fraction of the state's prior, not of 1: divided by the prior (the scaled likelihood), a
+// floored state then scores the same ratio whatever its frequency. A floor of 0.01 for every
+// state gave the rarest states (prior ~1e-4) a ratio of ~100 wherever the regression said
+// nothing, so on audio unlike the training clips (other speakers) Viterbi ran through them:
+// err 1.035 and mouth_r -0.21 on grid-other (issue 22, point 7).
 constexpr double kPosteriorFloor = 0.01;
 
 }  // namespace
@@ -43,10 +48,14 @@ DiscriminativeVocal DiscriminativeVocal::Fit(const model::VoxfaceModel& m, const
 }
 
 Eigen::MatrixXd DiscriminativeVocal::LogLikelihoods(const Eigen::MatrixXd& features) const {
-  Eigen::MatrixXd p = ridge_.Predict(features).cwiseMax(kPosteriorFloor);
+  Eigen::MatrixXd p = ridge_.Predict(features);
   if (p.cols() != log_prior_.size())
     Fail("discriminative vocal: {} outputs for {} states", p.cols(), log_prior_.size());
-  for (Eigen::Index t = 0; t < p.rows(); ++t) p.row(t) /= p.row(t).sum();
+  const Eigen::RowVectorXd floor = kPosteriorFloor * log_prior_.array().exp().matrix();
+  for (Eigen::Index t = 0; t < p.rows(); ++t) {
+    p.row(t) = p.row(t).cwiseMax(floor);
+    p.row(t) /= p.row(t).sum();
+  }
   return p.array().log().matrix().rowwise() - log_prior_;
 }
 
