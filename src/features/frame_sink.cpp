@@ -66,9 +66,14 @@ void NormalizingSink::Row(std::int64_t index, double time, const double* values)
 void NormalizingSink::End() {
   table_.End();
   NormalizeColumns(options_, &table_.values);
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = table_.values;
-  for (Eigen::Index t = 0; t < rows.rows(); ++t)
-    downstream_->Row(t, table_.times[t], rows.row(t).data());
+  // Row by row through one buffer (not a row-major copy of the whole utterance: on an hour that
+  // is tens of MB at the peak), and the table released before the downstream finishes.
+  std::vector<double> row(static_cast<std::size_t>(table_.values.cols()));
+  for (Eigen::Index t = 0; t < table_.values.rows(); ++t) {
+    for (Eigen::Index d = 0; d < table_.values.cols(); ++d) row[static_cast<std::size_t>(d)] = table_.values(t, d);
+    downstream_->Row(t, table_.times[t], row.data());
+  }
+  table_ = FeatureTable();
   downstream_->End();
 }
 
