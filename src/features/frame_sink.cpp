@@ -68,9 +68,9 @@ void NormalizingSink::End() {
   NormalizeColumns(options_, &table_.values);
   // Row by row through one buffer (not a row-major copy of the whole utterance: on an hour that
   // is tens of MB at the peak), and the table released before the downstream finishes.
-  std::vector<double> row(static_cast<std::size_t>(table_.values.cols()));
+  Eigen::RowVectorXd row(table_.values.cols());
   for (Eigen::Index t = 0; t < table_.values.rows(); ++t) {
-    for (Eigen::Index d = 0; d < table_.values.cols(); ++d) row[static_cast<std::size_t>(d)] = table_.values(t, d);
+    row = table_.values.row(t);
     downstream_->Row(t, table_.times[t], row.data());
   }
   table_ = FeatureTable();

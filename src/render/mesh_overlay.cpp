@@ -50,7 +50,7 @@ void DrawMeshOverlay(const MeshView& mesh, const MeshOverlayOptions& options, cv
       cv::line(*bgr, ToSubpixel(pa), ToSubpixel(pb), options.edge_color, options.edge_thickness, cv::LINE_AA,
                kSubpixelShift);
   }
-  const int radius = options.point_radius * (1 << kSubpixelShift);
+  const int radius = options.point_radius * kSubpixelScale;
   for (size_t i = 0; i < n; ++i) {
     if (!Finite(mesh.points[i])) continue;
     cv::Scalar color = ConfidenceColor(mesh.confidence.empty() ? 1.0f : mesh.confidence[i]);

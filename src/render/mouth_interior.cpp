@@ -81,13 +81,13 @@ void MouthInterior::Draw(std::span<const cv::Point2f> ring, cv::Mat& frame, cv::
   const double alpha = opacity_ * std::min(1.0, extra / 8.0);
   const std::vector<cv::Point> poly = Fixed(ring);
   const cv::Rect box = cv::boundingRect(poly);
-  constexpr int k = kSubpixelShift;
-  const cv::Rect px(box.x >> k, box.y >> k, (box.width >> k) + 3, (box.height >> k) + 3);
+  const cv::Rect px(box.x >> kSubpixelShift, box.y >> kSubpixelShift, (box.width >> kSubpixelShift) + 3,
+                    (box.height >> kSubpixelShift) + 3);  // >>: floors off-frame (negative) corners
   const cv::Rect roi = px & cv::Rect(0, 0, frame.cols, frame.rows);
   if (roi.empty()) return;
   frame(roi).copyTo(scratch);
   std::vector<cv::Point> local;
-  for (const cv::Point& p : poly) local.emplace_back(p.x - (roi.x << k), p.y - (roi.y << k));
+  for (const cv::Point& p : poly) local.emplace_back(p.x - roi.x * kSubpixelScale, p.y - roi.y * kSubpixelScale);
   cv::fillPoly(scratch, std::vector<std::vector<cv::Point>>{local}, colour_, cv::LINE_AA, kSubpixelShift);
   cv::addWeighted(scratch, alpha, frame(roi), 1 - alpha, 0, frame(roi));
 }

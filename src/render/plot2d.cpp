@@ -71,7 +71,7 @@ void Panel::Scatter(const Eigen::MatrixXd& xy, const cv::Scalar& color, double r
   VOX_ASSERT(xy.cols() >= 2);
   for (Eigen::Index r = 0; r < xy.rows(); ++r) {
     const cv::Point2d p = ToPixel(xy(r, 0), xy(r, 1)) - cv::Point2d(area_.x, area_.y);
-    cv::circle(image_, ToSubpixel(p), static_cast<int>(std::lround(radius_px * (1 << kSubpixelShift))), color,
+    cv::circle(image_, ToSubpixel(p), static_cast<int>(std::lround(radius_px * kSubpixelScale)), color,
                cv::FILLED, cv::LINE_AA, kSubpixelShift);
   }
 }

@@ -11,14 +11,14 @@
 namespace vox::render {
 
 inline constexpr int kSubpixelShift = 4;
+inline constexpr int kSubpixelScale = 1 << kSubpixelShift;  // one pixel in fixed point
 
 // A point in fixed point with kSubpixelShift fractional bits, to the nearest 1/16 px. Scaling by
 // a power of two is exact in float and double alike, so every point type rounds the same way.
 template <typename T>
 cv::Point ToSubpixel(const cv::Point_<T>& p) {
-  constexpr double one = 1 << kSubpixelShift;
-  return {static_cast<int>(std::lround(static_cast<double>(p.x) * one)),
-          static_cast<int>(std::lround(static_cast<double>(p.y) * one))};
+  return {static_cast<int>(std::lround(static_cast<double>(p.x) * kSubpixelScale)),
+          static_cast<int>(std::lround(static_cast<double>(p.y) * kSubpixelScale))};
 }
 
 }  // namespace vox::render
