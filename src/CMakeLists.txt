@@ -44,8 +44,12 @@ vox_stage(track DEPS vox::core vox::video vox::face ${OpenCV_LIBS} dlib::dlib)
 vox_stage(render DEPS vox::core vox::ffmpeg vox::video vox::head ${OpenCV_LIBS} PkgConfig::FFMPEG)
 # The metrics and the figure-eight experiment's numbers: no OpenCV (its plot is a preview).
 vox_stage(eval DEPS vox::core vox::hmm vox::synth)
+# Training audio perturbations (issue 22): copies of a clip's sound as other voices, channels,
+# codecs and rooms give it, through FFmpeg's filters and codecs; the face track is kept.
+vox_stage(augment DEPS vox::core vox::ffmpeg PkgConfig::FFMPEG PkgConfig::AVFILTER PkgConfig::FFTW3)
+target_compile_definitions(vox_augment_objects PRIVATE EIGEN_FFTW_DEFAULT)
 # Clips, training and evaluation (TR-98-20 §2.2).
-vox_stage(pipeline DEPS vox::core vox::audio vox::features vox::video vox::track vox::hmm vox::face vox::synth
+vox_stage(pipeline DEPS vox::core vox::audio vox::features vox::augment vox::video vox::track vox::hmm vox::face vox::synth
   vox::model vox::controls vox::runtime vox::eval)
 # Pictures for people: the MP4 previews (2D photo warp or 3D head) with their frames, the track
 # overlay and the figure-eight plot (TR-98-20 Figure 4).
@@ -104,7 +108,7 @@ target_include_directories(voxface_train
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(voxface_train PRIVATE VOXFACE_BUILDING)
 target_link_libraries(voxface_train PUBLIC voxface_runtime
-  PRIVATE vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_pipeline_objects
+  PRIVATE vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_augment_objects vox_pipeline_objects
           vox_preview_objects)
 add_library(voxface::train ALIAS voxface_train)
 # Every symbol either library uses is defined in it or in a library it links: a runtime

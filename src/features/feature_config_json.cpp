@@ -1,5 +1,7 @@
 #include "features/feature_config_json.h"
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace vox::features {
@@ -7,12 +9,15 @@ namespace vox::features {
 nlohmann::json FeatureConfigToJson(const FeaturePipelineOptions& o) {
   nlohmann::json groups = nlohmann::json::array();
   for (FeatureGroup g : o.features.groups) groups.push_back(FeatureGroupName(g));
-  return {{"groups", groups},
-          {"lpc_order", o.features.lpc.order},
-          {"deltas", o.deltas},
-          {"normalize", o.normalize},
-          {"normalize_mean", o.normalization.mean},
-          {"normalize_variance", o.normalization.variance}};
+  nlohmann::json j = {{"groups", groups},
+                      {"lpc_order", o.features.lpc.order},
+                      {"deltas", o.deltas},
+                      {"normalize", o.normalize},
+                      {"normalize_mean", o.normalization.mean},
+                      {"normalize_variance", o.normalization.variance}};
+  // Only when set, so models without it keep their bytes.
+  if (!o.normalization.stddev_floor.empty()) j["normalize_stddev_floor"] = o.normalization.stddev_floor;
+  return j;
 }
 
 FeaturePipelineOptions FeatureConfigFromJson(const nlohmann::json& j) {
@@ -38,6 +43,15 @@ FeaturePipelineOptions FeatureConfigFromJson(const nlohmann::json& j) {
     o.normalize = j.at("normalize").get<bool>();
     o.normalization.mean = j.at("normalize_mean").get<bool>();
     o.normalization.variance = j.at("normalize_variance").get<bool>();
+    if (j.contains("normalize_stddev_floor")) {
+      const nlohmann::json& f = j.at("normalize_stddev_floor");
+      if (!f.is_array()) Fail("'normalize_stddev_floor' must be a list of numbers");
+      for (const nlohmann::json& v : f) {
+        if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0)
+          Fail("'normalize_stddev_floor' must hold finite numbers >= 0");
+        o.normalization.stddev_floor.push_back(v.get<double>());
+      }
+    }
     o.Validate();
     return o;
   });

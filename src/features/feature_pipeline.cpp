@@ -6,6 +6,13 @@
 
 namespace vox::features {
 
+FeaturePipelineOptions::FeaturePipelineOptions() = default;
+FeaturePipelineOptions::FeaturePipelineOptions(const FeaturePipelineOptions&) = default;
+FeaturePipelineOptions::FeaturePipelineOptions(FeaturePipelineOptions&&) noexcept = default;
+FeaturePipelineOptions& FeaturePipelineOptions::operator=(const FeaturePipelineOptions&) = default;
+FeaturePipelineOptions& FeaturePipelineOptions::operator=(FeaturePipelineOptions&&) noexcept = default;
+FeaturePipelineOptions::~FeaturePipelineOptions() = default;
+
 void FeaturePipelineOptions::Validate() const {
   features.Validate();
   if (!analysis_rate && !fps.IsFrameRate())

@@ -39,6 +39,13 @@ struct FeaturePipelineOptions {
   bool normalize = false;
   NormalizationOptions normalization;
   void Validate() const;
+  // Out of line (as FeatureSetOptions'), so the one definition is libvoxface's.
+  FeaturePipelineOptions();
+  FeaturePipelineOptions(const FeaturePipelineOptions&);
+  FeaturePipelineOptions(FeaturePipelineOptions&&) noexcept;
+  FeaturePipelineOptions& operator=(const FeaturePipelineOptions&);
+  FeaturePipelineOptions& operator=(FeaturePipelineOptions&&) noexcept;
+  ~FeaturePipelineOptions();
 };
 
 class FeaturePipeline {

@@ -7,6 +7,13 @@
 
 namespace vox::features {
 
+NormalizationOptions::NormalizationOptions() = default;
+NormalizationOptions::NormalizationOptions(const NormalizationOptions&) = default;
+NormalizationOptions::NormalizationOptions(NormalizationOptions&&) noexcept = default;
+NormalizationOptions& NormalizationOptions::operator=(const NormalizationOptions&) = default;
+NormalizationOptions& NormalizationOptions::operator=(NormalizationOptions&&) noexcept = default;
+NormalizationOptions::~NormalizationOptions() = default;
+
 FeatureTable::FeatureTable() = default;
 FeatureTable::FeatureTable(const FeatureTable&) = default;
 FeatureTable::FeatureTable(FeatureTable&&) noexcept = default;
@@ -16,6 +23,9 @@ FeatureTable::~FeatureTable() = default;
 
 void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x) {
   if (x->rows() == 0) return;
+  const bool floored = options.variance && !options.stddev_floor.empty();
+  if (floored && static_cast<Eigen::Index>(options.stddev_floor.size()) != x->cols())
+    Fail("features: {} s.d. floors for {} columns", options.stddev_floor.size(), x->cols());
   const double n = static_cast<double>(x->rows());
   for (Eigen::Index c = 0; c < x->cols(); ++c) {
     auto col = x->col(c);
@@ -23,7 +33,12 @@ void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x) {
     const double var = (col.array() - mean).square().sum() / n;
     const double sd = std::sqrt(var);
     if (options.mean) col.array() -= mean;
-    if (options.variance && sd >= options.min_stddev) col.array() /= sd;
+    if (floored) {
+      const double by = std::max(sd, options.stddev_floor[static_cast<std::size_t>(c)]);
+      if (by >= options.min_stddev) col.array() /= by;
+    } else if (options.variance && sd >= options.min_stddev) {
+      col.array() /= sd;
+    }
   }
 }
 

@@ -22,6 +22,19 @@ struct NormalizationOptions {
   // 1e-10: a column whose standard deviation is below this (constant, e.g. voicing in a
   // silent file) is only mean-removed instead of being blown up.
   double min_stddev = 1e-10;
+  // Per column, the smallest s.d. a column is divided by (empty: min_stddev's rule alone). A
+  // model trained with variance normalisation records half its training utterances'
+  // median s.d. (pipeline/clip_data.h, kStddevFloorFraction): a steady sound (a held tone, a hum)
+  // has columns far flatter than speech, and dividing them by their own s.d. would blow their
+  // residue up to speech-sized swings of the mouth.
+  std::vector<double> stddev_floor;
+  // Out of line (as FeatureSetOptions'), so the one definition is libvoxface's.
+  NormalizationOptions();
+  NormalizationOptions(const NormalizationOptions&);
+  NormalizationOptions(NormalizationOptions&&) noexcept;
+  NormalizationOptions& operator=(const NormalizationOptions&);
+  NormalizationOptions& operator=(NormalizationOptions&&) noexcept;
+  ~NormalizationOptions();
 };
 
 // Normalises x (T x D, rows = frames) in place; population statistics over its rows.

@@ -8,6 +8,8 @@
 
 #include "audio/audio_source.h"
 #include "features/frame_sink.h"
+#include "augment/perturbation.h"
+#include "pipeline/clip_audio.h"
 #include "core/error.h"
 #include "track/face_template.h"
 #include "track/registration.h"
@@ -24,21 +26,25 @@ void ClipDataOptions::Validate() const {
   features.Validate();
   if (features.analysis_rate) Fail("clip data: features must be at the video frame rate");
   if (max_frame_mismatch < 0) Fail("clip data: max_frame_mismatch must be >= 0");
+  WithContext("clip data: augment", [&] { augment::ParseRecipe(augment); });
 }
 
 features::FeaturePipelineOptions DefaultVocalFeatures() {
   features::FeaturePipelineOptions o;
   o.deltas = true;
-  // Per-utterance mean normalisation (issue 22): on the 80/20 GRID split it costs the training
-  // speaker nothing (mouth_r 0.841 -> 0.840, err 0.204 -> 0.195) and keeps the mouth following
-  // pitch and vocal-tract changes, the telephone band, codecs, noise and reverberation that
-  // absolute features lose (docs/train-eval.md "Other voices and microphones"). Not the variance:
-  // it did no better, and a steady sound (a held tone) has near-constant columns that dividing by
-  // their s.d. would turn into noise.
+  // Per-utterance mean and variance normalisation (issue 22). The mean: the level and a
+  // microphone's or room's fixed colouring drop out. The variance, with the training clips'
+  // perturbed copies (DefaultAugmentation): a telephone band or noise that flattens the cepstra
+  // reads like the training speech again. On the 80/20 GRID split the training speaker keeps
+  // mouth_r 0.833 (0.838 with absolute features) and the telephone band goes 0.645 -> 0.798
+  // (docs/train-eval.md "Other voices and microphones"). The s.d. is floored (LoadClips,
+  // kStddevFloorFraction), so a steady sound is not blown up.
   o.normalize = true;
-  o.normalization.variance = false;
+  o.normalization.variance = true;
   return o;
 }
+
+std::string DefaultAugmentation() { return "speed=0.9,speed=1.1,noise=15,rate=8000"; }
 
 Eigen::MatrixXd RegisteredPoints(const track::Tracks& tr) {
   Eigen::MatrixXd out(tr.frames(), 2 * tr.points());
@@ -78,6 +84,7 @@ features::FeatureTable ExtractClipFeatures(const std::string& video, const featu
   return table;
 }
 
+
 }  // namespace
 
 long CountClipFrames(const std::vector<ClipInput>& inputs) {
@@ -98,7 +105,21 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options) {
   return LoadClip(input, options, tracker.get());
 }
 
+namespace {
+
+ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker);
+
+}  // namespace
+
 ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker) {
+  std::vector<ClipData> one{LoadOne(input, options, tracker)};
+  if (FloorsPending(options.features)) ScaleClips(&one);
+  return std::move(one.front());
+}
+
+namespace {
+
+ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker) {
   options.Validate();
   if (input.tracks.empty() && !tracker) Fail("clip {}: no tracker and no tracks file", input.video);
   return WithContext("clip " + input.video, [&] {
@@ -128,6 +149,7 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
     if (!clip.points.allFinite()) Fail("tracked points are not finite");
 
     features::FeaturePipelineOptions fo = options.features;
+    if (FloorsPending(fo)) fo.normalization.variance = false;  // divided by ScaleClips
     fo.fps = info.fps;
     fo.num_video_frames = 0;  // the audio's own count, so a mismatch can be seen
     features::FeatureTable table = ExtractClipFeatures(input.video, fo);
@@ -139,13 +161,13 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const 
       Fail("{}: {} frames, but the audio gives {} at {} fps (more than {} apart)",
            input.tracks.empty() ? "the video's tracks" : input.tracks, t, clip.audio_frames, fo.fps.ToString(),
            options.max_frame_mismatch);
-    clip.features.resize(t, table.values.cols());
-    const int common = std::min(t, clip.audio_frames);
-    clip.features.topRows(common) = table.values.topRows(common);
-    for (int r = common; r < t; ++r) clip.features.row(r) = table.values.row(common - 1);
+    clip.features = ToFrames(table.values, t);
+    AddAudioCopies(input.video, options, fo, &clip);
     return clip;
   });
 }
+
+}  // namespace
 
 Eigen::RowVectorXd MeanFace(const ClipData& clip) { return clip.points.colwise().mean(); }
 
@@ -200,7 +222,7 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
   std::vector<ClipData> clips;
   clips.reserve(inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
-    clips.push_back(LoadClip(inputs[i], options, tracker.get()));
+    clips.push_back(LoadOne(inputs[i], options, tracker.get()));
     const ClipData& c = clips.back();
     const ClipData& first = clips.front();
     if (c.point_names != first.point_names)
@@ -213,6 +235,7 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
       Fail("clip {}: audio feature columns differ from {}'s", c.name, first.name);
     if (progress) progress(i, inputs.size(), c);
   }
+  if (FloorsPending(options.features)) ScaleClips(&clips);
   const Eigen::RowVectorXd reference = MeanFace(clips.front());
   for (size_t i = 1; i < clips.size(); ++i) {
     AlignToFace(reference, &clips[i]);

@@ -39,14 +39,33 @@ struct ClipDataOptions {
   // frame is the rounding slack of an audio track that ends a few ms before or after the video
   // (GRID: 2.978 s audio against 3.000 s video); more means the streams are not one recording.
   int max_frame_mismatch = 1;
+  // Perturbed copies of each clip's sound for training (augment/perturbation.h's recipe; "none":
+  // only the clip itself). Their features go to ClipData::audio_copies; the face is the clip's.
+  // Evaluation's test clips never use it. The default is TrainModelOptions'.
+  std::string augment = "none";
   void Validate() const;  // throws vox::Error
 };
 
 // The feature configuration a model is trained with: the audio stage's default set
 // (RASTA-PLP + LPC cepstra + log energy, TR-98-20 §2.1 "a mix of LPC and RASTA-PLP features")
 // with deltas, because TR-98-20 §3 drives its vocal HMM with "PLP bands, and velocities thereof",
-// their means removed per utterance so other voices and microphones sound like the training ones.
+// their means removed and their spread scaled per utterance, so other voices and microphones
+// sound like the training ones.
 features::FeaturePipelineOptions DefaultVocalFeatures();
+
+// The perturbed copies a model is trained with (ClipDataOptions::augment): speed perturbation
+// by 0.9 and 1.1 with the tempo kept (Ko et al. 2015's factors), which moves pitch and formants
+// together as another, shorter- or longer-throated voice would; pink noise at 15 dB SNR; an
+// 8 kHz recording (nothing above 4 kHz). One lever per copy, each a condition users bring.
+std::string DefaultAugmentation();
+
+// Variance normalisation's floor, as a fraction of the training utterances' median s.d. of each
+// column (features::NormalizationOptions::stddev_floor): a half, so an utterance is never scaled
+// up more than 2x against typical speech. Noisy speech still is (on the 80/20 GRID split, pink
+// noise at 10 dB: mouth_r 0.728 with a half, 0.730 with a quarter, 0.633 with the median itself),
+// while a steady tone's near-constant columns stay near zero: a 220 Hz tone at 16 and 44.1 kHz
+// gave the same motion with a half, and points 3.9 px apart with a quarter.
+inline constexpr double kStddevFloorFraction = 0.5;
 
 // What to read for one clip: the video (sound and, unless `tracks` is given, the face) and an
 // optional tracks file made earlier or by another tool (track::ReadTracksFile's formats).
@@ -66,13 +85,22 @@ struct ClipData {
   Eigen::VectorXd confidence;    // T: mean point confidence per frame
   Eigen::MatrixXd features;      // T x F, same T as points
   std::vector<std::string> feature_columns;
+  // One T x F matrix per copy of ClipDataOptions::augment, in recipe order: the features of the
+  // perturbed sound, row t still frame t of the video.
+  std::vector<Eigen::MatrixXd> audio_copies;
+  std::vector<std::string> audio_copy_names;  // the copies' recipes ("speed=0.9")
+  // The per-column s.d. floors LoadClips found for variance normalisation (empty when the
+  // options gave them or do not normalise the variance); TrainModel records them in the model.
+  std::vector<double> stddev_floor;
   int audio_frames = 0;          // rows the audio gave before trimming/padding to T
 
   int frames() const { return static_cast<int>(points.rows()); }
   double fps() const { return frame_rate.value(); }
 };
 
-// Tracks (or imports), extracts features, aligns the two. Every error names the clip: a video
+// Tracks (or imports), extracts features, aligns the two. With variance normalisation and no
+// floors given, the floors come from this clip alone (LoadClips finds them from all its clips).
+// Every error names the clip: a video
 // without an audio track, audio too short to analyse, no face found, a tracks file of another
 // length, audio and video more than max_frame_mismatch frames apart.
 ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options);
@@ -96,6 +124,11 @@ using ClipProgress = std::function<void(size_t index, size_t count, const ClipDa
 // no head pose explains.
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
                                 const ClipProgress& progress = {});
+
+// Each clip followed by one clip per audio copy (the same face, the copy's features, named
+// "clip [recipe]"): what the audio side of training learns from (the vocal remap, eval's ridge
+// and discriminative rows); the face side learns from the clips alone.
+std::vector<ClipData> WithAudioCopies(const std::vector<ClipData>& clips);
 
 // The clip's mean registered face (1 x 2P).
 Eigen::RowVectorXd MeanFace(const ClipData& clip);

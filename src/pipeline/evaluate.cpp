@@ -73,7 +73,10 @@ model::VoxfaceModel ConventionalModel(const model::VoxfaceModel& m, const std::v
           hmm::InitialisationName(init), o.hmm.states, train.size());
   model::VoxfaceModel c = m;
   c.facial = TrainFacialHmm(obs, o.hmm).model;
-  c.vocal = synth::RemapVocalHmm(c.facial, obs, ClipFeatures(train), o.remap, ClipNames(train)).vocal;
+  const std::vector<ClipData> heard = WithAudioCopies(train);  // as TrainModel remaps
+  c.vocal = synth::RemapVocalHmm(c.facial, FacialObservations(m.face_space, heard), ClipFeatures(heard), o.remap,
+                                 ClipNames(heard))
+                .vocal;
   return c;
 }
 
@@ -155,10 +158,13 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
     r.perplexity_conventional_random = hmm::DiagnoseMarkovChain(random.facial.transition).perplexity;
     r.states_conventional_random = random.facial.States();
 
-    LogInfo("eval: fitting the ridge baseline on {} clips", train.size());
+    // The regressions learn from what the model's audio side learnt from: the clips and their
+    // perturbed copies.
+    const std::vector<ClipData> heard = WithAudioCopies(train);
+    LogInfo("eval: fitting the ridge baseline on {} clips ({} with the audio copies)", train.size(), heard.size());
     std::vector<Eigen::MatrixXd> targets;
-    for (const ClipData& c : train) targets.push_back(m.face_space.Positions(c.points));
-    const eval::RidgeModel ridge = eval::RidgeModel::Fit(ClipFeatures(train), targets, options.ridge);
+    for (const ClipData& c : heard) targets.push_back(m.face_space.Positions(c.points));
+    const eval::RidgeModel ridge = eval::RidgeModel::Fit(ClipFeatures(heard), targets, options.ridge);
     r.ridge_context = ridge.context();
     r.ridge_lambda = ridge.lambda();
     predicted.clear();
@@ -168,7 +174,7 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<C
     // The voice-driven path with the ridge's audio context in its emissions (what the HMM would
     // need to beat the ridge: discriminative_vocal.h), decoded and synthesised like `vocal`.
     LogInfo("eval: fitting the discriminative emissions on {} clips", train.size());
-    const DiscriminativeVocal disc = DiscriminativeVocal::Fit(m, train, options.ridge);
+    const DiscriminativeVocal disc = DiscriminativeVocal::Fit(m, heard, options.ridge);
     r.discriminative_context = disc.regression().context();
     r.discriminative_lambda = disc.regression().lambda();
     const runtime::Animator animator(m, options.animate);
@@ -196,7 +202,9 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
       LogInfo("eval: {} clip {}/{} {}: {} frames", what, i + 1, n, c.name, c.frames());
     };
   };
-  const std::vector<ClipData> test_clips = LoadClips(test, clip_options, progress("test"));
+  ClipDataOptions test_options = clip_options;
+  test_options.augment = "none";  // the test clips are scored as they are
+  const std::vector<ClipData> test_clips = LoadClips(test, test_options, progress("test"));
   std::vector<ClipData> train_clips;
   if (options.baselines)
     train_clips = LoadClips(ClipsFromProvenance(m.provenance), clip_options, progress("training"));

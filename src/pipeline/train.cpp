@@ -121,11 +121,17 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
   out.diagnostics = hmm::DiagnoseHmm(m.facial, observations, options.hmm.ZAt(options.hmm.max_iterations),
                                      options.hmm.covariance_prior);
 
-  const synth::VocalRemapResult vocal =
-      synth::RemapVocalHmm(m.facial, observations, ClipFeatures(clips), options.remap, ClipNames(clips));
+  // The audio side hears each clip and its perturbed copies, all with the clip's face: the vocal
+  // HMM's densities then cover the voices and channels the copies stand for.
+  const std::vector<ClipData> heard = WithAudioCopies(clips);
+  const synth::VocalRemapResult vocal = synth::RemapVocalHmm(
+      m.facial, FacialObservations(m.face_space, heard), ClipFeatures(heard), options.remap, ClipNames(heard));
   m.vocal = vocal.vocal;
   m.remap = synth::RemapModeName(options.remap.mode);
-  m.feature_config = features::FeatureConfigToJson(options.clips.features);
+  features::FeaturePipelineOptions used = options.clips.features;
+  if (used.normalize && used.normalization.variance && used.normalization.stddev_floor.empty())
+    used.normalization.stddev_floor = first.stddev_floor;  // what LoadClips found
+  m.feature_config = features::FeatureConfigToJson(used);
   m.feature_columns = first.feature_columns;
 
   const int ref = ReferenceFrame(first);

@@ -31,6 +31,7 @@ struct TrainModelOptions {
   ClipDataOptions clips = [] {
     ClipDataOptions o;
     o.features = DefaultVocalFeatures();
+    o.augment = DefaultAugmentation();
     return o;
   }();
   // 98 % of the variance, TR-98-20 §3 (the face stage's default).

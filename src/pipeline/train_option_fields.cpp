@@ -78,12 +78,32 @@ std::vector<TrainOptionField> MakeFields() {
   };
   TrainOptionField normalize = Negated(PlainField<Options>(
       "normalize_features", "--no-normalize-features",
-      "Per-utterance mean normalisation of every audio feature, in training and in animate (the model "
-      "records it): the level and a microphone's or room's fixed colouring drop out, and other voices, "
-      "phones and noise keep the mouth moving with the speech (off: TR-98-20's absolute features)",
+      "Per-utterance normalisation of every audio feature (the mean, and the s.d. unless "
+      "--no-normalize-variance), in training and in animate (the model records it): the level and a "
+      "microphone's or room's fixed colouring drop out, and other voices, phones and noise keep the "
+      "mouth moving with the speech (off: TR-98-20's absolute features)",
       VOX_FIELD(clips.features.normalize)));
   normalize.legacy = false;  // models trained before the option existed used absolute features
   fields.push_back(std::move(normalize));
+  TrainOptionField variance = Negated(PlainField<Options>(
+      "normalize_variance", "--no-normalize-variance",
+      "With the mean, divide each audio feature by its per-utterance s.d. (cepstral mean and variance "
+      "normalisation; never by less than half the training clips' median, so a steady hum is "
+      "not blown up): a telephone band or noise that flattens the spectrum reads like the training "
+      "speech again (off: the mean only)",
+      VOX_FIELD(clips.features.normalization.variance)));
+  variance.legacy = false;  // as DefaultVocalFeatures() had it before the option existed
+  fields.push_back(std::move(variance));
+  TrainOptionField augment = PlainField<Options>(
+      "augment", "--augment",
+      "Perturbed copies of each clip's sound that the vocal HMM also learns from, the face kept: "
+      "copies joined by ',', steps by '+' (speed=F with the tempo kept, band=LO-HI, rate=R, noise=SNR, "
+      "reverb=RT60, mp3=KBPS, opus=KBPS; docs/train-eval.md). The default: Ko et al.'s 0.9 and 1.1 speed "
+      "perturbation (other voices' pitch and vocal-tract length), pink noise at 15 dB and an 8 kHz "
+      "recording; 'none': the clips alone",
+      VOX_FIELD(clips.augment));
+  augment.legacy = "none";  // models trained before the option existed heard the clips alone
+  fields.push_back(std::move(augment));
   for (const OptionField<track::TrackVideoOptions>& f : track::TrackOptionFields())
     if (f.key != "init_points")  // the mesh's frame-0 placement belongs to one video, not to training
       fields.push_back(LiftField<Options>(f, VOX_FIELD(clips.track)));

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "augment/perturbation.h"
 #include "common/shell_util.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
@@ -183,6 +184,45 @@ TEST(PipelineShared, TrainingIsDeterministicForASeed) {
   const TrainedModel other = TrainModel(c->train, o);
   EXPECT_FALSE(other.model.facial.States() == a.model.facial.States() &&
                other.model.facial.transition == a.model.facial.transition);
+}
+
+// The perturbed copies (augment/perturbation.h) reach the audio side only: each clip carries one
+// feature matrix per copy on its own frame grid, the face side trains on the clips alone (the
+// same facial HMM with or without copies), and the vocal HMM's densities move. The variance
+// floors LoadClips found are recorded in the model's feature configuration.
+TEST(PipelineShared, AudioCopiesReachOnlyTheVocalSide) {
+  const SharedClips* c = Clips();
+  if (!c) GTEST_SKIP() << "../shared not present";
+  const size_t copies = augment::ParseRecipe(DefaultAugmentation()).size();
+  ASSERT_GT(copies, 0u);
+  for (const ClipData& clip : c->train) {
+    ASSERT_EQ(clip.audio_copies.size(), copies) << clip.name;
+    ASSERT_EQ(clip.audio_copy_names.size(), copies);
+    for (const Eigen::MatrixXd& f : clip.audio_copies) {
+      EXPECT_EQ(f.rows(), clip.features.rows());
+      EXPECT_EQ(f.cols(), clip.features.cols());
+      EXPECT_TRUE(f.allFinite());
+      EXPECT_GT((f - clip.features).norm(), 0.1 * clip.features.norm()) << "a copy that is the clip";
+    }
+    EXPECT_EQ(clip.stddev_floor.size(), static_cast<size_t>(clip.features.cols()));
+  }
+  const std::vector<ClipData> heard = WithAudioCopies(c->train);
+  ASSERT_EQ(heard.size(), c->train.size() * (1 + copies));
+  EXPECT_EQ(heard[1].name, c->train[0].name + " [" + c->train[0].audio_copy_names[0] + "]");
+  EXPECT_EQ(heard[1].points, c->train[0].points);
+
+  TrainModelOptions o = SmallOptions();
+  o.hmm.max_iterations = 4;
+  const TrainedModel with = TrainModel(c->train, o);
+  std::vector<ClipData> plain = c->train;
+  for (ClipData& clip : plain) clip.audio_copies.clear(), clip.audio_copy_names.clear();
+  const TrainedModel without = TrainModel(plain, o);
+  EXPECT_EQ(with.model.facial.transition, without.model.facial.transition);
+  EXPECT_NE(with.model.vocal.outputs[0].mean, without.model.vocal.outputs[0].mean);
+  const nlohmann::json& config = with.model.feature_config;
+  ASSERT_TRUE(config.contains("normalize_stddev_floor"));
+  EXPECT_EQ(config["normalize_stddev_floor"].get<std::vector<double>>(), c->train[0].stddev_floor);
+  EXPECT_EQ(with.model.provenance["options"]["augment"], DefaultAugmentation());
 }
 
 TEST(PipelineShared, FewerFramesThanStatesNamesTheCounts) {

@@ -186,6 +186,28 @@ TEST(FeatureConfig, RoundTripsThroughJson) {
   EXPECT_TRUE(back.normalize);
   EXPECT_TRUE(back.normalization.mean);
   EXPECT_FALSE(back.normalization.variance);
+  EXPECT_TRUE(back.normalization.stddev_floor.empty());
+  o.normalization.variance = true;
+  o.normalization.stddev_floor = {0.5, 0.25, 2.0};
+  const features::FeaturePipelineOptions floored =
+      features::FeatureConfigFromJson(features::FeatureConfigToJson(o));
+  EXPECT_TRUE(floored.normalization.variance);
+  EXPECT_EQ(floored.normalization.stddev_floor, o.normalization.stddev_floor);
+}
+
+// The floors: a column flatter than its floor is divided by the floor, not by its own s.d.; one
+// above it by its own, as plain variance normalisation does.
+TEST(FeatureConfig, VarianceFloorsBoundTheScaling) {
+  Eigen::MatrixXd x(4, 2);
+  x << 0.01, 2, -0.01, -2, 0.01, 2, -0.01, -2;  // s.d. 0.01 and 2
+  features::NormalizationOptions o;
+  o.stddev_floor = {1.0, 1.0};
+  features::NormalizeColumns(o, &x);
+  EXPECT_NEAR(x(0, 0), 0.01, 1e-12);
+  EXPECT_NEAR(x(0, 1), 1.0, 1e-12);
+  o.stddev_floor = {1.0};
+  EXPECT_NE(ErrorOf([&] { features::NormalizeColumns(o, &x); }).find("1 s.d. floors for 2 columns"),
+            std::string::npos);
 }
 
 TEST(FeatureConfig, BadFieldsAreErrorsNamingThem) {
@@ -198,6 +220,9 @@ TEST(FeatureConfig, BadFieldsAreErrorsNamingThem) {
   j = features::FeatureConfigToJson(DefaultVocalFeatures());
   j["lpc_order"] = "twelve";
   EXPECT_NE(ErrorOf([&] { features::FeatureConfigFromJson(j); }).find("lpc_order"), std::string::npos);
+  j = features::FeatureConfigToJson(DefaultVocalFeatures());
+  j["normalize_stddev_floor"] = {1.0, -2.0};
+  EXPECT_NE(ErrorOf([&] { features::FeatureConfigFromJson(j); }).find("normalize_stddev_floor"), std::string::npos);
 }
 
 TEST(Provenance, OptionsAndClipsRoundTrip) {
@@ -291,6 +316,8 @@ TEST(Provenance, EveryRecordedOptionRoundTrips) {
   o.clips.track.Get<track::HybridOptions>().prior_sd_iod = 0.02;
   o.clips.max_frame_mismatch = 4;
   o.clips.features.normalize = false;
+  o.clips.augment = "noise=20+band=300-3400";
+  o.clips.features.normalization.variance = false;
   TrainedModel t;
   t.report.history.push_back({});
   const std::vector<ClipData> clips = {SyntheticClip(5, 1)};

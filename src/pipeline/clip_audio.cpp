@@ -1,0 +1,108 @@
+// Training clips' audio copies and variance floors (clip_audio.h).
+#include "pipeline/clip_audio.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+
+#include "audio/audio_source.h"
+#include "audio/memory_source.h"
+#include "augment/perturbation.h"
+#include "core/error.h"
+#include "features/frame_sink.h"
+
+namespace vox::pipeline {
+namespace {
+
+// FNV-1a of the clip's path: the perturbations' seed, so a clip's noise and room are the same
+// wherever it sits in the list.
+std::uint64_t ClipSeed(const std::string& name) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : name) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+Eigen::ArrayXd ColumnStddev(const Eigen::MatrixXd& x) {  // x mean-removed
+  return (x.array().square().colwise().sum() / static_cast<double>(std::max<Eigen::Index>(1, x.rows())))
+      .sqrt()
+      .transpose();
+}
+
+void DivideColumns(const Eigen::ArrayXd& floor, Eigen::MatrixXd* x) {
+  const Eigen::ArrayXd by = ColumnStddev(*x).max(floor);
+  for (Eigen::Index c = 0; c < x->cols(); ++c)
+    if (by(c) >= features::NormalizationOptions{}.min_stddev) x->col(c) /= by(c);
+}
+
+}  // namespace
+
+Eigen::MatrixXd ToFrames(const Eigen::MatrixXd& values, int t) {
+  Eigen::MatrixXd out(t, values.cols());
+  const int common = std::min(t, static_cast<int>(values.rows()));
+  out.topRows(common) = values.topRows(common);
+  for (int r = common; r < t; ++r) out.row(r) = values.row(common - 1);
+  return out;
+}
+
+void AddAudioCopies(const std::string& video, const ClipDataOptions& options, const features::FeaturePipelineOptions& fo,
+                    ClipData* clip) {
+  const std::vector<augment::Copy> copies = augment::ParseRecipe(options.augment);
+  if (copies.empty()) return;
+  std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(video, {});
+  const int rate = source->sample_rate();
+  const std::vector<float> samples = audio::ReadAllSamples(*source);
+  for (std::size_t i = 0; i < copies.size(); ++i) {
+    const std::string recipe = augment::RecipeText({copies[i]});
+    WithContext("audio copy " + recipe, [&] {
+      const std::vector<float> y = augment::ApplyCopy(copies[i], samples, rate, ClipSeed(video) + i);
+      std::unique_ptr<audio::AudioSource> copy = audio::OpenSamples(y.data(), y.size(), rate, 1, video, {});
+      features::FeatureTable table;
+      features::ExtractFeatures(*copy, fo, &table);
+      if (table.values.rows() < 1) Fail("no audio frames");
+      clip->audio_copies.push_back(ToFrames(table.values, clip->frames()));
+      clip->audio_copy_names.push_back(recipe);
+    });
+  }
+}
+
+bool FloorsPending(const features::FeaturePipelineOptions& o) {
+  return o.normalize && o.normalization.variance && o.normalization.stddev_floor.empty();
+}
+
+void ScaleClips(std::vector<ClipData>* clips) {
+  if (clips->empty()) return;
+  const Eigen::Index d = clips->front().features.cols();
+  Eigen::MatrixXd sds(static_cast<Eigen::Index>(clips->size()), d);
+  for (std::size_t i = 0; i < clips->size(); ++i)
+    sds.row(static_cast<Eigen::Index>(i)) = ColumnStddev((*clips)[i].features).transpose();
+  Eigen::ArrayXd floor(d);
+  for (Eigen::Index c = 0; c < d; ++c) {
+    std::vector<double> v(sds.col(c).data(), sds.col(c).data() + sds.rows());
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    floor(c) = kStddevFloorFraction * v[v.size() / 2];
+  }
+  for (ClipData& clip : *clips) {
+    DivideColumns(floor, &clip.features);
+    for (Eigen::MatrixXd& copy : clip.audio_copies) DivideColumns(floor, &copy);
+    clip.stddev_floor.assign(floor.data(), floor.data() + floor.size());
+  }
+}
+
+std::vector<ClipData> WithAudioCopies(const std::vector<ClipData>& clips) {
+  std::vector<ClipData> out;
+  for (const ClipData& c : clips) {
+    ClipData base = c;
+    base.audio_copies.clear();
+    base.audio_copy_names.clear();
+    out.push_back(base);
+    for (std::size_t i = 0; i < c.audio_copies.size(); ++i) {
+      ClipData copy = base;
+      copy.name = c.name + " [" + c.audio_copy_names[i] + "]";
+      copy.features = c.audio_copies[i];
+      out.push_back(std::move(copy));
+    }
+  }
+  return out;
+}
+
+}  // namespace vox::pipeline

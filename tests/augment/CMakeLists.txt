@@ -1,0 +1,1 @@
+vox_test_suite(augment LIBS vox::augment)
