@@ -50,6 +50,10 @@ typedef struct vf_animate_options {
   int soft;               /* 0: eq. 3 through the Viterbi state path; 1: posterior-weighted */
   double velocity_weight; /* weight of eq. 3's velocity term, in (0, 1000]; 1 as trained */
   double gain;            /* scale of the motion about the rest face, in (0, 10]; 1 as learned */
+  /* Since 0.2 (read only when `size` covers them): */
+  double warp;            /* every frequency of the voice scaled by this before analysis (VTLN), in
+                             [0.8, 1.25]; 1 as recorded */
+  int adapt;              /* 1: the warp chosen from the input's pitch against the model's speaker's */
 } vf_animate_options;
 
 /* The library's version, "MAJOR.MINOR.PATCH"; a static string. */
@@ -94,7 +98,7 @@ VOXFACE_API int vf_model_states(const vf_model* model);
 
 /* ---- animating ------------------------------------------------------------------------- */
 
-/* The defaults: soft 0, velocity_weight 1, gain 1 (and size). Options whose size is 0 or too
+/* The defaults: soft 0, velocity_weight 1, gain 1, warp 1, adapt 0 (and size). Options whose size is 0 or too
  * small for the fields below (a struct not filled by this function) give VF_INVALID_ARGUMENT. */
 VOXFACE_API void vf_animate_options_init(vf_animate_options* options);
 

@@ -109,6 +109,13 @@ struct AnimateOptions {
   double velocity_weight = 1.0;
   // Scale of the motion about the rest face: 1 as learned, 2 twice as large; in (0, 10].
   double gain = 1.0;
+  // Vocal-tract-length normalisation: every frequency of the voice (pitch and formants) scaled
+  // by `warp` before analysis; 1 as recorded, in [0.8, 1.25]. Below 1 suits a voice with a
+  // shorter vocal tract (higher formants) than the model's speaker.
+  double warp = 1.0;
+  // true: the warp is chosen from the input's first minute by the model's own likelihood (VTLN,
+  // as HTK and Kaldi choose one); `warp` is then ignored.
+  bool adapt = false;
 };
 
 // Synthesised facial motion: T frames of P named points, with the vocal state, its posterior

@@ -11,18 +11,20 @@
 namespace voxface::python {
 namespace {
 
-AnimateOptions Options(bool soft, double gain, double velocity_weight) {
+AnimateOptions Options(bool soft, double gain, double velocity_weight, double warp, bool adapt) {
   AnimateOptions o;
   o.soft = soft;
   o.gain = gain;
   o.velocity_weight = velocity_weight;
+  o.warp = warp;
+  o.adapt = adapt;
   return o;
 }
 
 // animate(path) or animate(samples, rate): one Python method, two library calls.
 Motion Animate(const Model& model, const py::object& audio, const py::object& rate, bool soft, double gain,
-               double velocity_weight, const std::string& name) {
-  const AnimateOptions options = Options(soft, gain, velocity_weight);
+               double velocity_weight, double warp, bool adapt, const std::string& name) {
+  const AnimateOptions options = Options(soft, gain, velocity_weight, warp, adapt);
   if (py::isinstance<py::str>(audio) || py::hasattr(audio, "__fspath__")) {
     if (!rate.is_none())
       throw py::type_error("animate: `rate` is for a numpy array of samples; a file carries its own");
@@ -66,8 +68,11 @@ void BindModel(py::module_& m) {
                              [](const Model& x) { return py::module_::import("json").attr("loads")(x.provenance_json()); })
       .def_property_readonly("provenance_json", &Model::provenance_json)
       .def("animate", &Animate, py::arg("audio"), py::arg("rate") = py::none(), py::kw_only(),
-           py::arg("soft") = false, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("name") = "",
-           "Facial motion for speech: a file path, or a numpy array of samples with its rate (Hz).")
+           py::arg("soft") = false, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("warp") = 1.0,
+           py::arg("adapt") = false, py::arg("name") = "",
+           "Facial motion for speech: a file path, or a numpy array of samples with its rate (Hz). warp scales "
+           "the voice's frequencies before analysis (VTLN, 0.8-1.25); adapt=True chooses it from the voice's "
+           "pitch against the model's speaker's.")
       .def("__repr__", [](const Model& x) {
         return "<voxface.Model " + x.name() + ": " + std::to_string(x.point_names().size()) + " points, " +
                std::to_string(x.states()) + " states>";

@@ -93,3 +93,11 @@ def test_save_json_and_csv(speech_motion, tmp_path):
     assert lines[0].startswith("frame,time,state,confidence,")
     assert len(lines) == speech_motion.frames + 1
     assert (tmp_path / "m.txt").read_bytes() == (tmp_path / "m.csv").read_bytes()
+
+
+def test_warp_and_adapt_keep_the_frames(model, speech_wav, speech_motion):
+    warped = model.animate(str(speech_wav), warp=0.88)
+    assert warped.frames == speech_motion.frames
+    assert not np.array_equal(warped.points, speech_motion.points)
+    adapted = model.animate(str(speech_wav), adapt=True)
+    assert adapted.frames == speech_motion.frames

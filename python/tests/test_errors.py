@@ -76,6 +76,8 @@ def test_bad_options(model, speech_wav):
         model.animate(str(speech_wav), gain=0.0)
     with pytest.raises(voxface.Error, match="gain"):
         model.animate(str(speech_wav), gain=11.0)
+    with pytest.raises(voxface.Error, match="warp"):
+        model.animate(str(speech_wav), warp=0.5)
 
 
 def test_bad_export_paths(speech_motion, tmp_path):

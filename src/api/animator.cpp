@@ -17,6 +17,8 @@ struct Animator::Impl {
     r.soft = o.soft;
     r.trajectory.velocity_weight = o.velocity_weight;
     r.gain = o.gain;
+    r.warp = o.warp;
+    r.adapt = o.adapt;
     return r;
   }
   Impl(const Model& m, const AnimateOptions& o) : model(m), options(o), animator(m.impl().model, Internal(o)) {}

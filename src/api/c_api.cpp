@@ -39,6 +39,10 @@ voxface::AnimateOptions Options(const vf_animate_options* o, const char* functio
   r.soft = o->soft != 0;
   r.velocity_weight = o->velocity_weight;
   r.gain = o->gain;
+  if (o->size >= offsetof(vf_animate_options, adapt) + sizeof(int)) {
+    r.warp = o->warp;
+    r.adapt = o->adapt != 0;
+  }
   return r;
 }
 
@@ -92,6 +96,8 @@ vf_status NewAnimator(const vf_model* model, const vf_animate_options* options, 
     if (options != nullptr && !(options->velocity_weight > 0.0 && options->velocity_weight <= 1e3))
       throw InvalidArgument{std::string(function) + ": velocity_weight " + std::to_string(options->velocity_weight) +
                             " is outside (0, 1000]"};
+    if (!(internal.warp >= 0.8 && internal.warp <= 1.25))
+      throw InvalidArgument{std::string(function) + ": warp " + std::to_string(internal.warp) + " is outside [0.8, 1.25]"};
     *out = new vf_animator{voxface::Animator(model->model, internal)};
   });
 }
@@ -208,6 +214,8 @@ void vf_animate_options_init(vf_animate_options* options) {
   options->soft = d.soft ? 1 : 0;
   options->velocity_weight = d.velocity_weight;
   options->gain = d.gain;
+  options->warp = d.warp;
+  options->adapt = d.adapt ? 1 : 0;
 }
 
 vf_status vf_animator_new(const vf_model* model, const vf_animate_options* options, vf_animator** out) {

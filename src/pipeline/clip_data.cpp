@@ -8,6 +8,7 @@
 
 #include "audio/audio_source.h"
 #include "features/frame_sink.h"
+#include "features/voice_pitch.h"
 #include "augment/perturbation.h"
 #include "pipeline/clip_audio.h"
 #include "core/error.h"
@@ -163,6 +164,7 @@ ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const t
            options.max_frame_mismatch);
     clip.features = ToFrames(table.values, t);
     AddAudioCopies(input.video, options, fo, &clip);
+    clip.voiced_f0 = features::VoicedF0(*audio::OpenAudio(input.video, {}));
     return clip;
   });
 }

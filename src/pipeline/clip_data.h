@@ -92,6 +92,9 @@ struct ClipData {
   // The per-column s.d. floors LoadClips found for variance normalisation (empty when the
   // options gave them or do not normalise the variance); TrainModel records them in the model.
   std::vector<double> stddev_floor;
+  // f0 (Hz) of the clip's voiced 10 ms analysis frames (features/voice_pitch.h): TrainModel
+  // records the training speaker's median, which VTLN compares an input's with.
+  std::vector<double> voiced_f0;
   int audio_frames = 0;          // rows the audio gave before trimming/padding to T
 
   int frames() const { return static_cast<int>(points.rows()); }

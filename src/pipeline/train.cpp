@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "features/feature_config_json.h"
+#include "features/voice_pitch.h"
 #include "controls/calibration.h"
 #include "core/error.h"
 #include "pipeline/train_option_fields.h"
@@ -132,6 +133,10 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
   if (used.normalize && used.normalization.variance && used.normalization.stddev_floor.empty())
     used.normalization.stddev_floor = first.stddev_floor;  // what LoadClips found
   m.feature_config = features::FeatureConfigToJson(used);
+  // The training speaker's typical pitch, for VTLN at animate time (runtime/warp.h).
+  std::vector<double> f0;
+  for (const ClipData& c : clips) f0.insert(f0.end(), c.voiced_f0.begin(), c.voiced_f0.end());
+  if (!f0.empty()) m.feature_config["reference_f0_hz"] = features::MedianF0(std::move(f0));
   m.feature_columns = first.feature_columns;
 
   const int ref = ReferenceFrame(first);

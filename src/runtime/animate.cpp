@@ -1,7 +1,14 @@
 #include "runtime/animate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+
+#include "audio/memory_source.h"
+#include "core/log.h"
+#include "features/video_alignment.h"
+#include "features/voice_pitch.h"
+#include "runtime/warp.h"
 
 #include "features/frame_sink.h"
 #include "core/error.h"
@@ -43,6 +50,7 @@ features::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
 void AnimateOptions::Validate() const {
   trajectory.Validate();
   if (!(gain > 0.0 && gain <= 10.0)) Fail("animate: gain {} is outside (0, 10]", gain);
+  if (!(warp >= 0.8 && warp <= 1.25)) Fail("animate: warp {} is outside [0.8, 1.25]", warp);
 }
 
 Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& options)
@@ -52,51 +60,126 @@ Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& optio
       emissions_(model_.vocal),
       synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory) {}
 
+struct Animator::Extracted {
+  features::FeatureTable table;
+  Eigen::VectorXd energy;  // raw log energy per frame (normalised features only)
+  int64_t samples = 0;     // input samples read
+};
+
+Animator::Extracted Animator::Extract(audio::AudioSource& source, double warp_factor) const {
+  const int rate = source.sample_rate();
+  const Warp warp = warp_factor == 1.0 ? Warp{rate, rate} : Warp::Of(warp_factor, rate);
+  std::unique_ptr<WarpedSource> warped;
+  audio::AudioSource* input = &source;
+  features::FeaturePipelineOptions fo = features_;
+  if (!warp.none()) {
+    warped = std::make_unique<WarpedSource>(source, warp);
+    input = warped.get();
+    fo.fps = warp.Fps(features_.fps);  // the warped signal is shorter or longer by alpha
+  }
+  Extracted out;
+  std::unique_ptr<features::NormalizingSink> normalizing;
+  std::unique_ptr<features::ColumnTap> raw_energy;
+  features::FrameSink* sink = &out.table;
+  if (features_.normalize) {
+    // The controls tell silence from speech by the log energy in its own units: taken before
+    // the per-utterance normalisation the model's features go through.
+    normalizing = std::make_unique<features::NormalizingSink>(features_.normalization, &out.table);
+    raw_energy = std::make_unique<features::ColumnTap>("energy", normalizing.get());
+    sink = raw_energy.get();
+  }
+  features::FeaturePipeline pipeline(fo, rate, source.name());
+  std::vector<float> block(1 << 14);
+  int64_t pushed = 0;
+  while (const std::size_t n = input->Read(block.data(), block.size())) {
+    pipeline.Push(block.data(), n, sink);
+    pushed += static_cast<int64_t>(n);
+  }
+  out.samples = warped ? warped->input_samples() : pushed;
+  // One frame lasts den/num s; anything shorter cannot carry even the first frame's interval.
+  const int64_t one_frame = (static_cast<int64_t>(rate) * model_.frame_rate.den + model_.frame_rate.num - 1) /
+                            model_.frame_rate.num;
+  if (out.samples < one_frame)
+    Fail("{}: audio is {:.3f} s long, shorter than one frame ({:.3f} s at {} fps)", source.name(),
+         static_cast<double>(out.samples) / rate,
+         static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num, model_.fps());
+  pipeline.Finish(sink);
+  if (out.table.columns != model_.feature_columns)
+    Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
+         source.name(), out.table.columns.size(), model_.feature_columns.size());
+  out.energy = raw_energy ? raw_energy->values() : Eigen::VectorXd();
+  if (warped) {
+    // The resampler's rounding can leave the warped signal's frame count one off the input's.
+    const Eigen::Index want = features::NumVideoFrames(out.samples, rate, model_.frame_rate);
+    const Eigen::Index have = out.table.values.rows();
+    if (have != want && have > 0) {
+      Eigen::MatrixXd v(want, out.table.values.cols());
+      Eigen::VectorXd e(out.energy.size() ? want : 0);
+      for (Eigen::Index t = 0; t < want; ++t) {
+        v.row(t) = out.table.values.row(std::min(t, have - 1));
+        if (e.size()) e(t) = out.energy(std::min(t, have - 1));
+      }
+      out.table.values = std::move(v);
+      out.energy = std::move(e);
+    }
+  }
+  return out;
+}
+
+double Animator::ChooseWarp(const std::vector<float>& samples, const std::string& name, double* f0_hz) const {
+  const double reference = model_.feature_config.value("reference_f0_hz", 0.0);
+  if (!(reference > 0))
+    Fail("{}: the model records no training speaker's pitch, which --adapt compares the voice with "
+         "(a model trained before voxface learnt it: retrain it, or give --warp)",
+         name);
+  auto source = audio::OpenSamples(samples.data(), samples.size(), open_options().target_rate, 1, name, open_options());
+  const double f0 = features::MedianF0(features::VoicedF0(*source));
+  if (f0_hz) *f0_hz = f0;
+  return f0 > 0 ? PitchWarp(f0, reference) : 1.0;
+}
+
 Animation Animator::Run(audio::AudioSource& source) const {
   const int rate = source.sample_rate();
   if (rate != open_options().target_rate)
     Fail("{}: audio at {} Hz, the model's features are computed at {} Hz", source.name(), rate,
          open_options().target_rate);
-  features::FeatureTable table;
-  std::unique_ptr<features::NormalizingSink> normalizing;
-  std::unique_ptr<features::ColumnTap> raw_energy;
-  features::FrameSink* sink = &table;
-  if (features_.normalize) {
-    // The controls tell silence from speech by the log energy in its own units: taken before
-    // the per-utterance normalisation the model's features go through.
-    normalizing = std::make_unique<features::NormalizingSink>(features_.normalization, &table);
-    raw_energy = std::make_unique<features::ColumnTap>("energy", normalizing.get());
-    sink = raw_energy.get();
+  double warp = options_.warp;
+  std::unique_ptr<ReplaySource> replay;
+  audio::AudioSource* input = &source;
+  if (options_.adapt) {
+    // The first minute chooses the warp, then is read again with the rest.
+    std::vector<float> head(static_cast<std::size_t>(kAdaptSeconds * rate));
+    std::size_t have = 0;
+    while (have < head.size())
+      if (const std::size_t n = source.Read(head.data() + have, head.size() - have)) have += n;
+      else break;
+    head.resize(have);
+    double f0 = 0;
+    // Under one frame there is nothing to listen to: Extract reports the input as too short.
+    if (static_cast<int64_t>(have) * model_.frame_rate.num >= static_cast<int64_t>(rate) * model_.frame_rate.den)
+      warp = ChooseWarp(head, source.name(), &f0);
+    if (f0 > 0)
+      LogInfo("animate: {}: VTLN warp {:.2f} (median pitch {:.0f} Hz over {:.1f} s, the model's speaker {:.0f} Hz)",
+              source.name(), warp, f0, static_cast<double>(have) / rate,
+              model_.feature_config.value("reference_f0_hz", 0.0));
+    else
+      LogInfo("animate: {}: no voiced speech in the first {:.1f} s: no VTLN warp", source.name(),
+              static_cast<double>(have) / rate);
+    replay = std::make_unique<ReplaySource>(std::move(head), source);
+    input = replay.get();
   }
-  features::FeaturePipeline pipeline(features_, rate, source.name());
-  std::vector<float> block(1 << 14);
-  int64_t total = 0;
-  while (const std::size_t n = source.Read(block.data(), block.size())) {
-    pipeline.Push(block.data(), n, sink);
-    total += static_cast<int64_t>(n);
-  }
-  // One frame lasts den/num s; anything shorter cannot carry even the first frame's interval.
-  const int64_t one_frame = (static_cast<int64_t>(rate) * model_.frame_rate.den + model_.frame_rate.num - 1) /
-                            model_.frame_rate.num;
-  if (total < one_frame)
-    Fail("{}: audio is {:.3f} s long, shorter than one frame ({:.3f} s at {} fps)", source.name(),
-         static_cast<double>(total) / rate, static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num,
-         model_.fps());
-  pipeline.Finish(sink);
-  if (table.columns != model_.feature_columns)
-    Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
-         source.name(), table.columns.size(), model_.feature_columns.size());
+  Extracted x = Extract(*input, warp);
   AnimateScratch scratch;
   Eigen::VectorXd energy;
   Animation a = WithContext(source.name(), [&] {
-    // The columns are the model's (checked above).
-    energy = raw_energy ? raw_energy->values() : EnergyColumn(table.values);
-    Emissions(table.values, scratch);
-    table.values.resize(0, 0);  // the features are spent: decode from log_b alone
+    // The columns are the model's (checked by Extract).
+    energy = x.energy.size() ? x.energy : EnergyColumn(x.table.values);
+    Emissions(x.table.values, scratch);
+    x.table.values.resize(0, 0);  // the features are spent: decode from log_b alone
     return Decode(scratch);
   });
   a.energy = std::move(energy);
-  a.samples = total;
+  a.samples = x.samples;
   a.sample_rate = rate;
   return a;
 }

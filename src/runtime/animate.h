@@ -38,8 +38,18 @@ struct AnimateOptions {
   // the PCA space, so timing and states are untouched. In (0, 10]: past 10 a trained face
   // turns into a caricature.
   double gain = 1.0;
+  // Vocal-tract-length normalisation (runtime/warp.h): every frequency of the input scaled by
+  // `warp` before analysis; 1 leaves it as it is. In [0.8, 1.25], the range of adult voices.
+  double warp = 1.0;
+  // true: the warp is chosen from the first kAdaptSeconds of the input (PitchWarp: its median
+  // pitch against the training speaker's); `warp` is then ignored.
+  bool adapt = false;
   void Validate() const;
 };
+
+// The input VTLN adaptation listens to: a minute holds every phone class many times over, and
+// the search stays a small fraction of an hour's animation.
+inline constexpr double kAdaptSeconds = 60.0;
 
 struct Animation {
   Rational frame_rate{25, 1};            // the model's frame rate; frame t is at t * den / num s
@@ -103,6 +113,10 @@ class Animator {
   // Reads `source` to the end. Throws vox::Error naming the source when it is shorter than one
   // video frame, or when its sample rate or feature columns differ from the model's.
   Animation Run(audio::AudioSource& source) const;
+  // The warp VTLN chooses for these samples (at the analysis rate): PitchWarp of their median
+  // voiced f0 (*f0_hz) against the model's reference_f0_hz. 1 when they hold no voiced frame.
+  // Throws vox::Error for a model trained before the reference pitch was recorded.
+  double ChooseWarp(const std::vector<float>& samples, const std::string& name, double* f0_hz = nullptr) const;
   // From features already at the model's frame rate (T x D, the model's feature columns).
   Animation RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
   // The two halves of RunFeatures: emission log-likelihoods into scratch.log_b, then decoding
@@ -113,6 +127,10 @@ class Animator {
   Eigen::VectorXd EnergyColumn(const Eigen::MatrixXd& features) const;
 
  private:
+  struct Extracted;
+  // The model's features of `source` under `warp` on the input's frame grid, with the raw log
+  // energy when they are normalised; throws naming the source when it is shorter than a frame.
+  Extracted Extract(audio::AudioSource& source, double warp) const;
   model::VoxfaceModel model_;
   AnimateOptions options_;
   features::FeaturePipelineOptions features_;

@@ -3,6 +3,7 @@
  * the bad inputs a C caller can pass. Usage: vox_capi_test WORK_DIR. The comparison with the C++
  * API is in tests/api/capi_match_test.cpp (it needs a C++ compiler). */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -137,6 +138,22 @@ int main(int argc, char** argv) {
   options.gain = 0;
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);
   CHECK(strstr(vf_last_error(), "gain") != NULL);
+  /* VTLN: a warp out of range is refused; --adapt on the default model (it records its speaker's
+     pitch) keeps the frames; a caller built before the fields (a 0.1 size) gets no warp. */
+  vf_animate_options_init(&options);
+  CHECK(options.warp == 1 && options.adapt == 0);
+  options.warp = 0.5;
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);
+  CHECK(strstr(vf_last_error(), "warp") != NULL);
+  options.warp = 1;
+  options.adapt = 1;
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK);
+  CHECK(m != NULL && vf_motion_frames(m) == vf_motion_frames(a));
+  vf_motion_free(m);
+  options.size = offsetof(vf_animate_options, gain) + sizeof(double);
+  options.warp = 0.5; /* beyond this caller's struct: not read */
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK && MaxDiff(a, m) == 0);
+  vf_motion_free(m);
   memset(&options, 0, sizeof options); /* not filled by vf_animate_options_init */
   options.gain = 1;
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);

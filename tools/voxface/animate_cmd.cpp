@@ -111,6 +111,14 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--gain", args->options.gain,
                   "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
       ->capture_default_str();
+  app->add_option("--warp", args->options.warp,
+                  "Scale every frequency of the voice by this before analysis (vocal-tract-length "
+                  "normalisation; below 1 for a higher voice than the model's speaker)")
+      ->check(CLI::Range(0.8, 1.25))
+      ->capture_default_str();
+  app->add_flag("--adapt", args->options.adapt,
+                "Choose the warp from the input's first minute by the model's likelihood (VTLN)")
+      ->excludes("--warp");
   // A turn without a 3D head to turn is a command-line mistake, reported with the others.
   app->parse_complete_callback([args] {
     bool head = args->view == "3d";
