@@ -85,6 +85,15 @@ class VOXFACE_API Model {
   // How it was trained (clips, options, software) as a JSON text.
   std::string provenance_json() const;
 
+  // The model adapted to one voice from recordings of it (any files the library decodes, 2 s of
+  // voiced speech at least): a vocal-tract-length warp from the voice's median pitch against the
+  // model's speaker's, which every Animator of the adapted model applies; the face is this
+  // model's. Throws Error for too little voiced speech (the message gives the minimum), a file
+  // that does not decode, or a model trained before it recorded its speaker's pitch.
+  Model AdaptedTo(const std::vector<std::string>& audio_paths) const;
+  // The warp the model applies to every input (1: none; AdaptedTo stores one).
+  double warp() const;
+
   // Writes the model as a .vxf file (replacing `path` only once the whole file is written).
   void Save(const std::string& path) const;
   // The .vxf file's bytes (what Save writes; FromBytes reads them back).

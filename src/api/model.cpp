@@ -1,7 +1,12 @@
 // voxface::Model: a loaded .vxf behind a shared pointer.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "api/internal.h"
+#include "audio/audio_source.h"
+#include "core/log.h"
+#include "runtime/voice_adaptation.h"
 
 namespace voxface {
 namespace {
@@ -37,6 +42,22 @@ Model Model::Default() {
   static const Model model = detail::Guard(
       [] { return Model(MakeImpl("<default>", vox::model::ParseModel(DefaultModelBytes(), "<default model>"))); });
   return model;
+}
+
+Model Model::AdaptedTo(const std::vector<std::string>& audio_paths) const {
+  return detail::Guard([&] {
+    std::vector<std::unique_ptr<vox::audio::AudioSource>> audio;
+    for (const std::string& path : audio_paths) audio.push_back(vox::audio::OpenAudio(path, {}));
+    const vox::runtime::VoiceAdaptation a = vox::runtime::AdaptToVoice(impl_->model, audio);
+    vox::LogInfo("adapt: warp {:.2f}: median pitch {:.0f} Hz over {:.1f} s voiced of {:.1f} s, the model's "
+                 "speaker {:.0f} Hz",
+                 a.warp, a.median_f0_hz, a.voiced_seconds, a.seconds, a.reference_f0_hz);
+    return Model(MakeImpl(impl_->name, vox::runtime::Adapted(impl_->model, a)));
+  });
+}
+
+double Model::warp() const {
+  return detail::Guard([&] { return vox::runtime::StoredWarp(impl_->model); });
 }
 
 const std::string& Model::name() const { return impl_->name; }

@@ -8,6 +8,7 @@
 #include "core/log.h"
 #include "features/video_alignment.h"
 #include "features/voice_pitch.h"
+#include "runtime/voice_adaptation.h"
 #include "runtime/warp.h"
 
 #include "features/frame_sink.h"
@@ -143,7 +144,8 @@ Animation Animator::Run(audio::AudioSource& source) const {
   if (rate != open_options().target_rate)
     Fail("{}: audio at {} Hz, the model's features are computed at {} Hz", source.name(), rate,
          open_options().target_rate);
-  double warp = options_.warp;
+  // --warp given: that; else the warp `voxface adapt` stored (1 without one); --adapt: chosen here.
+  double warp = options_.warp != 1.0 ? options_.warp : StoredWarp(model_);
   std::unique_ptr<ReplaySource> replay;
   audio::AudioSource* input = &source;
   if (options_.adapt) {

@@ -39,7 +39,8 @@ struct AnimateOptions {
   // turns into a caricature.
   double gain = 1.0;
   // Vocal-tract-length normalisation (runtime/warp.h): every frequency of the input scaled by
-  // `warp` before analysis; 1 leaves it as it is. In [0.8, 1.25], the range of adult voices.
+  // `warp` before analysis. In [0.8, 1.25], the range of adult voices. 1: the warp a model
+  // adapted by `voxface adapt` stores (voice_adaptation.h), none for others.
   double warp = 1.0;
   // true: the warp is chosen from the first kAdaptSeconds of the input (PitchWarp: its median
   // pitch against the training speaker's); `warp` is then ignored.

@@ -12,6 +12,7 @@
 #include "features/video_alignment.h"
 #include "pipeline/animate_test_util.h"
 #include "runtime/animate.h"
+#include "runtime/voice_adaptation.h"
 
 namespace vox::runtime {
 namespace {
@@ -116,6 +117,28 @@ TEST(Warp, AnimateKeepsTheInputsFramesAndAdaptNeedsTheReferencePitch) {
   auto source = pipeline::testing::MemorySource(x);
   EXPECT_EQ(animator.Run(*source).frames(), frames);
   EXPECT_THROW(AnimateOptions{.warp = 0.5}.Validate(), Error);
+}
+
+TEST(Warp, AdaptingAModelWithoutTheReferencePitchSaysToRetrain) {
+  model::VoxfaceModel old = pipeline::testing::NormalizedTestModel();
+  old.feature_config.erase("reference_f0_hz");
+  std::vector<std::unique_ptr<audio::AudioSource>> audio;
+  audio.push_back(pipeline::testing::MemorySource(Tone(150, 5.0)));
+  try {
+    AdaptToVoice(old, audio);
+    FAIL() << "adapted without a reference pitch";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("retrain"), std::string::npos) << e.what();
+  }
+  model::VoxfaceModel with = old;
+  with.feature_config["reference_f0_hz"] = 120.0;
+  const VoiceAdaptation a = AdaptToVoice(with, audio);
+  EXPECT_NEAR(a.median_f0_hz, 150, 2);
+  EXPECT_NEAR(a.warp, 0.92, 1e-9);  // cbrt(120 / 150) = 0.928
+  EXPECT_NEAR(a.seconds, 5.0, 1e-9);
+  const model::VoxfaceModel adapted = Adapted(with, a);
+  EXPECT_DOUBLE_EQ(StoredWarp(adapted), a.warp);
+  EXPECT_EQ(adapted.provenance["adaptation"]["audio"][0], "memory.wav");
 }
 
 }  // namespace
