@@ -83,6 +83,14 @@ VOXFACE_API vf_status vf_model_load_default(vf_model** out);
  * call). `name` (may be NULL: "<memory>") is used in error messages. */
 VOXFACE_API vf_status vf_model_from_bytes(const void* data, size_t size, const char* name, vf_model** out);
 VOXFACE_API void vf_model_free(vf_model* model);
+/* The model adapted to one voice from `count` recordings of it (any files the library decodes; at
+ * least 2 s voiced in all): a vocal-tract-length warp from the voice's pitch against the model's
+ * speaker's, stored in *out (free it with vf_model_free), which every animation with it applies.
+ * VF_ERROR for too little voiced speech (the message gives the minimum) or a file that does not
+ * decode; VF_INVALID_ARGUMENT for NULL paths or count 0. */
+VOXFACE_API vf_status vf_model_adapt(const vf_model* model, const char* const* paths, size_t count, vf_model** out);
+/* The warp the model applies to every input (1: none); -1 (and vf_last_error) for a NULL model. */
+VOXFACE_API double vf_model_warp(const vf_model* model);
 
 /* Its path, the name given to vf_model_from_bytes, or "<default>"; NULL for a NULL model. */
 VOXFACE_API const char* vf_model_name(const vf_model* model);

@@ -67,6 +67,15 @@ void BindModel(py::module_& m) {
       .def_property_readonly("provenance",
                              [](const Model& x) { return py::module_::import("json").attr("loads")(x.provenance_json()); })
       .def_property_readonly("provenance_json", &Model::provenance_json)
+      .def(
+          "adapted",
+          [](const Model& x, const std::vector<std::string>& paths) {
+            return Guarded([&] { return x.AdaptedTo(paths); });
+          },
+          py::arg("paths"),
+          "The model adapted to one voice from recordings of it (voxface adapt): a VTLN warp from the "
+          "voice's pitch against the model's speaker's, which its animations apply.")
+      .def_property_readonly("warp", [](const Model& x) { return Guarded([&] { return x.warp(); }); })
       .def("animate", &Animate, py::arg("audio"), py::arg("rate") = py::none(), py::kw_only(),
            py::arg("soft") = false, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("warp") = 1.0,
            py::arg("adapt") = false, py::arg("name") = "",

@@ -101,3 +101,11 @@ def test_warp_and_adapt_keep_the_frames(model, speech_wav, speech_motion):
     assert not np.array_equal(warped.points, speech_motion.points)
     adapted = model.animate(str(speech_wav), adapt=True)
     assert adapted.frames == speech_motion.frames
+
+
+def test_adapted_model_stores_a_warp_and_animates(model, speech_wav, speech_motion):
+    adapted = model.adapted([str(speech_wav)] * 2)
+    assert model.warp == 1.0
+    assert 0.84 <= adapted.warp <= 1.16
+    assert "adaptation" in adapted.provenance
+    assert adapted.animate(str(speech_wav)).frames == speech_motion.frames

@@ -147,6 +147,31 @@ vf_status vf_model_load_default(vf_model** out) {
   });
 }
 
+vf_status vf_model_adapt(const vf_model* model, const char* const* paths, size_t count, vf_model** out) {
+  return Call([&] {
+    Require(out, "vf_model_adapt", "out");
+    *out = nullptr;
+    Require(model, "vf_model_adapt", "model");
+    Require(paths, "vf_model_adapt", "paths");
+    if (count == 0) throw InvalidArgument{"vf_model_adapt: count is 0 (give at least one recording)"};
+    std::vector<std::string> list;
+    for (size_t i = 0; i < count; ++i) {
+      Require(paths[i], "vf_model_adapt", "paths[i]");
+      list.emplace_back(paths[i]);
+    }
+    *out = new vf_model{model->model.AdaptedTo(list)};
+  });
+}
+
+double vf_model_warp(const vf_model* model) {
+  double w = -1;
+  Call([&] {
+    Require(model, "vf_model_warp", "model");
+    w = model->model.warp();
+  });
+  return w;
+}
+
 vf_status vf_model_from_bytes(const void* data, size_t size, const char* name, vf_model** out) {
   return Call([&] {
     Require(out, "vf_model_from_bytes", "out");

@@ -154,6 +154,20 @@ int main(int argc, char** argv) {
   options.warp = 0.5; /* beyond this caller's struct: not read */
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK && MaxDiff(a, m) == 0);
   vf_motion_free(m);
+  /* Adaptation: the 1 s 220 Hz tone file three times is 3 s voiced at twice the default model's
+     speaker's pitch, so the lowest warp; one second alone is too little. */
+  {
+    const char* three[3];
+    vf_model* adapted = NULL;
+    three[0] = three[1] = three[2] = wav;
+    CHECK(vf_model_adapt(model, three, 3, &adapted) == VF_OK && adapted != NULL);
+    CHECK(fabs(vf_model_warp(adapted) - 0.84) < 1e-9 && vf_model_warp(model) == 1.0);
+    vf_model_free(adapted);
+    CHECK(vf_model_adapt(model, three, 1, &adapted) == VF_ERROR && adapted == NULL);
+    CHECK(strstr(vf_last_error(), "at least 2 s voiced") != NULL);
+    CHECK(vf_model_adapt(model, three, 0, &adapted) == VF_INVALID_ARGUMENT);
+    CHECK(vf_model_warp(NULL) == -1);
+  }
   memset(&options, 0, sizeof options); /* not filled by vf_animate_options_init */
   options.gain = 1;
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);

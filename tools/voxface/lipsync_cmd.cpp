@@ -19,6 +19,7 @@ struct LipsyncArgs {
   std::string input, output, model, dialog, recognizer = "pocketSphinx";
   voxface::LipsyncOptions options;
   bool quiet = false, machine_readable = false;
+  voxface::AnimateOptions animate;  // --warp / --adapt (docs/animate.md "Another voice")
   int threads = 0;
   std::string console_level = "error";
 };
@@ -43,7 +44,7 @@ void RunLipsync(const LipsyncArgs& a) {
                                                  " is read by Rhubarb's recognizer; voxface's cues come from the voice alone");
     if (events) events->Progress(0);
     const voxface::Model model = a.model.empty() ? voxface::Model::Default() : voxface::Model::Load(a.model);
-    const voxface::Motion motion = voxface::Animator(model).AnimateFile(a.input);
+    const voxface::Motion motion = voxface::Animator(model, a.animate).AnimateFile(a.input);
     if (events) events->Progress(1);
     Write(a, motion);
     if (events) events->Success();
@@ -77,6 +78,13 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--threads", a->threads, "Accepted for Rhubarb compatibility (voxface runs one utterance)");
   app->add_option("--consoleLevel", a->console_level, "Accepted for Rhubarb compatibility");
   app->add_option("--model", a->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
+  app->add_option("--warp", a->animate.warp,
+                  "voxface: scale every frequency of the voice by this before analysis (VTLN; as animate --warp)")
+      ->check(CLI::Range(0.8, 1.25))
+      ->capture_default_str();
+  app->add_flag("--adapt", a->animate.adapt,
+                "voxface: choose the warp from the input's pitch against the model's speaker's (as animate --adapt)")
+      ->excludes("--warp");
   // Rhubarb's option values are checked while parsing: a wrong one is a usage error (exit 2).
   app->parse_complete_callback([a] {
     try {
