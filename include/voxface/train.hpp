@@ -181,6 +181,9 @@ struct EvaluateOptions {
   // Score the vocal rows as `Animator` with AnimateOptions::soft would synthesise them.
   bool soft = false;
   double velocity_weight = 1.0;
+  // Score on the test clips' audio warped as `animate --adapt` would (every row: it is the front
+  // end the rows share); a model from `voxface adapt` applies its own warp either way.
+  bool adapt = false;
 };
 
 class VOXFACE_API Evaluation {

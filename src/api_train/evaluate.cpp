@@ -31,6 +31,7 @@ Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips, con
     o.baselines = options.baselines;
     o.animate.soft = options.soft;  // the vocal rows synthesised as `voxface animate --soft` does
     o.animate.trajectory.velocity_weight = options.velocity_weight;
+    o.animate.adapt = options.adapt;
     std::vector<vox::pipeline::ClipInput> inputs;
     for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks});
     auto impl = std::make_unique<Evaluation::Impl>();

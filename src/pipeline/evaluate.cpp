@@ -4,8 +4,11 @@
 
 #include <fmt/format.h>
 
+#include "audio/audio_source.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "pipeline/clip_audio.h"
+#include "runtime/voice_adaptation.h"
 #include "face/action_units.h"
 #include "face/face_vectors.h"
 #include "hmm/hmm_diagnostics.h"
@@ -204,7 +207,15 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
   };
   ClipDataOptions test_options = clip_options;
   test_options.augment = "none";  // the test clips are scored as they are
-  const std::vector<ClipData> test_clips = LoadClips(test, test_options, progress("test"));
+  std::vector<ClipData> test_clips = LoadClips(test, test_options, progress("test"));
+  // A warp (animate --warp, --adapt, or one `voxface adapt` stored): the test clips' features are
+  // the ones animate would compute, for every row alike (it is the front end, not a row's).
+  if (options.animate.adapt || options.animate.warp != 1.0 || runtime::StoredWarp(m) != 1.0)
+    for (ClipData& c : test_clips)
+      WithContext("clip " + c.name, [&] {
+        std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(c.name, animator.open_options());
+        c.features = ToFrames(animator.Features(*source), c.frames());
+      });
   std::vector<ClipData> train_clips;
   if (options.baselines)
     train_clips = LoadClips(ClipsFromProvenance(m.provenance), clip_options, progress("training"));

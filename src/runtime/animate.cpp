@@ -139,7 +139,7 @@ double Animator::ChooseWarp(const std::vector<float>& samples, const std::string
   return f0 > 0 ? PitchWarp(f0, reference) : 1.0;
 }
 
-Animation Animator::Run(audio::AudioSource& source) const {
+Animator::Extracted Animator::Analyse(audio::AudioSource& source) const {
   const int rate = source.sample_rate();
   if (rate != open_options().target_rate)
     Fail("{}: audio at {} Hz, the model's features are computed at {} Hz", source.name(), rate,
@@ -170,7 +170,13 @@ Animation Animator::Run(audio::AudioSource& source) const {
     replay = std::make_unique<ReplaySource>(std::move(head), source);
     input = replay.get();
   }
-  Extracted x = Extract(*input, warp);
+  return Extract(*input, warp);
+}
+
+Eigen::MatrixXd Animator::Features(audio::AudioSource& source) const { return Analyse(source).table.values; }
+
+Animation Animator::Run(audio::AudioSource& source) const {
+  Extracted x = Analyse(source);
   AnimateScratch scratch;
   Eigen::VectorXd energy;
   Animation a = WithContext(source.name(), [&] {
@@ -182,7 +188,7 @@ Animation Animator::Run(audio::AudioSource& source) const {
   });
   a.energy = std::move(energy);
   a.samples = x.samples;
-  a.sample_rate = rate;
+  a.sample_rate = source.sample_rate();
   return a;
 }
 

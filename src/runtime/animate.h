@@ -114,6 +114,9 @@ class Animator {
   // Reads `source` to the end. Throws vox::Error naming the source when it is shorter than one
   // video frame, or when its sample rate or feature columns differ from the model's.
   Animation Run(audio::AudioSource& source) const;
+  // The model's features of `source` as Run analyses them (T x D, the warp or the adaptation
+  // applied): for scoring other paths on the same front end (eval --adapt).
+  Eigen::MatrixXd Features(audio::AudioSource& source) const;
   // The warp VTLN chooses for these samples (at the analysis rate): PitchWarp of their median
   // voiced f0 (*f0_hz) against the model's reference_f0_hz. 1 when they hold no voiced frame.
   // Throws vox::Error for a model trained before the reference pitch was recorded.
@@ -132,6 +135,8 @@ class Animator {
   // The model's features of `source` under `warp` on the input's frame grid, with the raw log
   // energy when they are normalised; throws naming the source when it is shorter than a frame.
   Extracted Extract(audio::AudioSource& source, double warp) const;
+  // Extract under the warp the options and the model give (chosen from the input with adapt).
+  Extracted Analyse(audio::AudioSource& source) const;
   model::VoxfaceModel model_;
   AnimateOptions options_;
   features::FeaturePipelineOptions features_;

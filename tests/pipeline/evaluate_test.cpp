@@ -225,6 +225,29 @@ TEST(PipelineShared, AudioCopiesReachOnlyTheVocalSide) {
   EXPECT_EQ(with.model.provenance["options"]["augment"], DefaultAugmentation());
 }
 
+// eval --adapt scores the test clips through animate's front end: the training speaker's own
+// clip keeps warp 1 (its pitch is the model's speaker's), so the report is unchanged; a warp
+// given by hand changes the vocal row and not the state-sequence row (the truth's).
+TEST(PipelineShared, EvalWithTheWarpScoresAnimatesFrontEnd) {
+  if (Grid(kTest).empty()) GTEST_SKIP() << "../shared not present";
+  const SharedClips* c = Clips();
+  TrainModelOptions o = SmallOptions();
+  o.hmm.max_iterations = 4;
+  const model::VoxfaceModel m = TrainModel(c->train, o).model;
+  EvaluateOptions e;
+  e.baselines = false;
+  e.metrics = MetricsFor(m.face_space.point_names());
+  const EvaluationReport plain = EvaluateModelOnVideos(m, {{Grid(kTest), ""}}, e);
+  e.animate.adapt = true;
+  const EvaluationReport adapted = EvaluateModelOnVideos(m, {{Grid(kTest), ""}}, e);
+  EXPECT_EQ(adapted.ToJson(), plain.ToJson());
+  e.animate.adapt = false;
+  e.animate.warp = 0.88;
+  const EvaluationReport warped = EvaluateModelOnVideos(m, {{Grid(kTest), ""}}, e);
+  EXPECT_EQ(warped.rows[0].metrics.err, plain.rows[0].metrics.err);  // state_sequence
+  EXPECT_NE(warped.rows[1].metrics.err, plain.rows[1].metrics.err);  // vocal
+}
+
 TEST(PipelineShared, FewerFramesThanStatesNamesTheCounts) {
   const SharedClips* c = Clips();
   if (!c) GTEST_SKIP() << "../shared not present";

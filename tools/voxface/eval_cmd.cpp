@@ -51,6 +51,9 @@ RunFunction Setup(CLI::App* app) {
                 "Skip vocal_conventional and ridge (they re-track the model's training clips)");
   app->add_flag("--soft", a->options.soft,
                 "Score the vocal rows with the posterior-weighted trajectory (animate --soft)");
+  app->add_flag("--adapt", a->options.adapt,
+                "Warp each test clip's voice by its pitch against the model's speaker's, as animate --adapt "
+                "does (every row scores the warped audio)");
   app->add_option("--velocity-weight", a->options.velocity_weight,
                   "Eq. 3's velocity term weighted by this (animate --velocity-weight)")->capture_default_str();
   return [a] { RunEval(*a); };
