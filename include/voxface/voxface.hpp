@@ -125,6 +125,9 @@ struct AnimateOptions {
   // true: the warp is chosen from the input's first minute by the model's own likelihood (VTLN,
   // as HTK and Kaldi choose one); `warp` is then ignored.
   bool adapt = false;
+  // true: each frame's features normalised by the audio so far (5 s memory), as a live stream
+  // must be, instead of by the whole utterance's (the model's own training form).
+  bool running_normalization = false;
 };
 
 // Synthesised facial motion: T frames of P named points, with the vocal state, its posterior

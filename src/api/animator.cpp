@@ -19,6 +19,7 @@ struct Animator::Impl {
     r.gain = o.gain;
     r.warp = o.warp;
     r.adapt = o.adapt;
+    r.running_normalization = o.running_normalization;
     return r;
   }
   Impl(const Model& m, const AnimateOptions& o) : model(m), options(o), animator(m.impl().model, Internal(o)) {}

@@ -12,6 +12,7 @@
 #include "runtime/warp.h"
 
 #include "features/frame_sink.h"
+#include "features/running_normalizer.h"
 #include "core/error.h"
 #include "synth/pos_vel_states.h"
 #include "features/feature_config_json.h"
@@ -79,13 +80,20 @@ Animator::Extracted Animator::Extract(audio::AudioSource& source, double warp_fa
     fo.fps = warp.Fps(features_.fps);  // the warped signal is shorter or longer by alpha
   }
   Extracted out;
-  std::unique_ptr<features::NormalizingSink> normalizing;
+  std::unique_ptr<features::FrameSink> normalizing;
   std::unique_ptr<features::ColumnTap> raw_energy;
   features::FrameSink* sink = &out.table;
   if (features_.normalize) {
     // The controls tell silence from speech by the log energy in its own units: taken before
     // the per-utterance normalisation the model's features go through.
-    normalizing = std::make_unique<features::NormalizingSink>(features_.normalization, &out.table);
+    if (options_.running_normalization) {
+      features::RunningNormalizationOptions r;
+      r.normalization = features_.normalization;
+      r.memory_frames = std::max(1, static_cast<int>(std::lround(kRunningMemorySeconds * model_.fps())));
+      normalizing = std::make_unique<features::RunningNormalizingSink>(r, &out.table);
+    } else {
+      normalizing = std::make_unique<features::NormalizingSink>(features_.normalization, &out.table);
+    }
     raw_energy = std::make_unique<features::ColumnTap>("energy", normalizing.get());
     sink = raw_energy.get();
   }

@@ -45,8 +45,14 @@ struct AnimateOptions {
   // true: the warp is chosen from the first kAdaptSeconds of the input (PitchWarp: its median
   // pitch against the training speaker's); `warp` is then ignored.
   bool adapt = false;
+  // true: each frame's features normalised by the audio so far (features/running_normalizer.h,
+  // kRunningMemorySeconds), as a live stream must be, instead of by the whole utterance's.
+  bool running_normalization = false;
   void Validate() const;
 };
+
+// The running normalisation's memory: 5 s, a few sentences (running_normalizer.h).
+inline constexpr double kRunningMemorySeconds = 5.0;
 
 // The input VTLN adaptation listens to: a minute holds every phone class many times over, and
 // the search stays a small fraction of an hour's animation.

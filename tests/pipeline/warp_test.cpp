@@ -119,6 +119,28 @@ TEST(Warp, AnimateKeepsTheInputsFramesAndAdaptNeedsTheReferencePitch) {
   EXPECT_THROW(AnimateOptions{.warp = 0.5}.Validate(), Error);
 }
 
+// animate's running normalisation (features/running_normalizer.h): the same frames; on an input
+// shorter than its 5 s memory the last frame's features are the utterance form's (the running
+// statistics have seen all of it), the first ones are not (they had seen only themselves).
+TEST(Warp, RunningNormalizationKeepsTheFrames) {
+  const model::VoxfaceModel& m = pipeline::testing::NormalizedTestModel();
+  const std::vector<float> x = pipeline::testing::Recording({0.5, 0.8, 0.4, 0.8, 0.5, 0.8, 0.5}, 150);
+  AnimateOptions running;
+  running.running_normalization = true;
+  auto a = pipeline::testing::MemorySource(x);
+  auto b = pipeline::testing::MemorySource(x);
+  const Eigen::MatrixXd live = Animator(m, running).Features(*a);
+  const Eigen::MatrixXd whole = Animator(m, {}).Features(*b);
+  ASSERT_EQ(live.rows(), whole.rows());
+  ASSERT_LT(live.rows(), kRunningMemorySeconds * m.fps());
+  EXPECT_LT((live.bottomRows(1) - whole.bottomRows(1)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT((live.topRows(10) - whole.topRows(10)).cwiseAbs().maxCoeff(), 0.1);
+  auto c = pipeline::testing::MemorySource(x);
+  const Animation motion = Animator(m, running).Run(*c);
+  EXPECT_EQ(motion.frames(), live.rows());
+  EXPECT_TRUE(motion.points.allFinite());
+}
+
 TEST(Warp, AdaptingAModelWithoutTheReferencePitchSaysToRetrain) {
   model::VoxfaceModel old = pipeline::testing::NormalizedTestModel();
   old.feature_config.erase("reference_f0_hz");

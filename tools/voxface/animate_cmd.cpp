@@ -119,6 +119,9 @@ RunFunction Setup(CLI::App* app) {
   app->add_flag("--adapt", args->options.adapt,
                 "Choose the warp from the input's first minute by the model's likelihood (VTLN)")
       ->excludes("--warp");
+  app->add_flag("--running-normalization", args->options.running_normalization,
+                "Normalise each frame's features by the audio so far (5 s memory), as live input must be, "
+                "instead of by the whole recording's");
   // A turn without a 3D head to turn is a command-line mistake, reported with the others.
   app->parse_complete_callback([args] {
     bool head = args->view == "3d";
