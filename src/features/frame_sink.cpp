@@ -23,8 +23,8 @@ FeatureTable::~FeatureTable() = default;
 
 void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x) {
   if (x->rows() == 0) return;
-  const bool floored = options.variance && !options.stddev_floor.empty();
-  if (floored && static_cast<Eigen::Index>(options.stddev_floor.size()) != x->cols())
+  if (options.variance && !options.stddev_floor.empty() &&
+      static_cast<Eigen::Index>(options.stddev_floor.size()) != x->cols())
     Fail("features: {} s.d. floors for {} columns", options.stddev_floor.size(), x->cols());
   const double n = static_cast<double>(x->rows());
   for (Eigen::Index c = 0; c < x->cols(); ++c) {
@@ -33,13 +33,24 @@ void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x) {
     const double var = (col.array() - mean).square().sum() / n;
     const double sd = std::sqrt(var);
     if (options.mean) col.array() -= mean;
-    if (floored) {
-      const double by = std::max(sd, options.stddev_floor[static_cast<std::size_t>(c)]);
-      if (by >= options.min_stddev) col.array() /= by;
-    } else if (options.variance && sd >= options.min_stddev) {
-      col.array() /= sd;
-    }
+    if (!options.variance) continue;
+    const double by = StddevDivisor(options, static_cast<std::size_t>(c), sd);
+    if (by > 0) col.array() /= by;
   }
+}
+
+double StddevDivisor(const NormalizationOptions& options, std::size_t c, double sd) {
+  const double by = options.stddev_floor.empty() ? sd : std::max(sd, options.stddev_floor[c]);
+  return by >= options.min_stddev ? by : 0.0;
+}
+
+Eigen::MatrixXd FitRows(const Eigen::MatrixXd& values, Eigen::Index rows) {
+  VOX_ASSERT(values.rows() > 0 || rows == 0);
+  Eigen::MatrixXd out(rows, values.cols());
+  const Eigen::Index common = std::min(rows, values.rows());
+  out.topRows(common) = values.topRows(common);
+  for (Eigen::Index r = common; r < rows; ++r) out.row(r) = values.row(common - 1);
+  return out;
 }
 
 int FeatureTable::Column(const std::string& name) const {

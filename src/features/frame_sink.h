@@ -40,6 +40,15 @@ struct NormalizationOptions {
 // Normalises x (T x D, rows = frames) in place; population statistics over its rows.
 void NormalizeColumns(const NormalizationOptions& options, Eigen::MatrixXd* x);
 
+// What column `c`, of s.d. `sd`, is divided by under variance normalisation: the s.d., or its
+// floor where that is larger; 0 (not divided) below min_stddev. The one rule for the utterance
+// and the running forms (running_normalizer.h).
+double StddevDivisor(const NormalizationOptions& options, std::size_t c, double sd);
+
+// `values` with exactly `rows` rows: the last row repeated, or the extra rows dropped (a frame
+// count the audio gives one off the video's, or a warped signal's rounding).
+Eigen::MatrixXd FitRows(const Eigen::MatrixXd& values, Eigen::Index rows);
+
 class FrameSink {
  public:
   virtual ~FrameSink() = default;

@@ -38,13 +38,11 @@ void RunningNormalizingSink::Row(std::int64_t index, double time, const double* 
   mean_ += a * delta;
   var_ = (1.0 - a) * (var_ + a * delta.square());
   const NormalizationOptions& n = options_.normalization;
-  const std::vector<double>& floor = n.stddev_floor;
   for (Eigen::Index c = 0; c < mean_.size(); ++c) {
     double v = n.mean ? x(c) - mean_(c) : x(c);
     if (n.variance) {
-      const double sd = std::sqrt(var_(c));
-      const double by = floor.empty() ? sd : std::max(sd, floor[static_cast<std::size_t>(c)]);
-      if (by >= n.min_stddev) v /= by;
+      const double by = StddevDivisor(n, static_cast<std::size_t>(c), std::sqrt(var_(c)));
+      if (by > 0) v /= by;
     }
     out_(c) = v;
   }

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <memory>
 
-#include "audio/audio_source.h"
 #include "audio/memory_source.h"
 #include "augment/perturbation.h"
 #include "core/error.h"
@@ -28,38 +27,20 @@ Eigen::ArrayXd ColumnStddev(const Eigen::MatrixXd& x) {  // x mean-removed
       .transpose();
 }
 
-void DivideColumns(const Eigen::ArrayXd& floor, Eigen::MatrixXd* x) {
-  const Eigen::ArrayXd by = ColumnStddev(*x).max(floor);
-  for (Eigen::Index c = 0; c < x->cols(); ++c)
-    if (by(c) >= features::NormalizationOptions{}.min_stddev) x->col(c) /= by(c);
-}
-
 }  // namespace
 
-Eigen::MatrixXd ToFrames(const Eigen::MatrixXd& values, int t) {
-  Eigen::MatrixXd out(t, values.cols());
-  const int common = std::min(t, static_cast<int>(values.rows()));
-  out.topRows(common) = values.topRows(common);
-  for (int r = common; r < t; ++r) out.row(r) = values.row(common - 1);
-  return out;
-}
-
-void AddAudioCopies(const std::string& video, const ClipDataOptions& options, const features::FeaturePipelineOptions& fo,
-                    ClipData* clip) {
+void AddAudioCopies(const std::vector<float>& samples, int rate, const std::string& name,
+                    const ClipDataOptions& options, const features::FeaturePipelineOptions& fo, ClipData* clip) {
   const std::vector<augment::Copy> copies = augment::ParseRecipe(options.augment);
-  if (copies.empty()) return;
-  std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(video, {});
-  const int rate = source->sample_rate();
-  const std::vector<float> samples = audio::ReadAllSamples(*source);
   for (std::size_t i = 0; i < copies.size(); ++i) {
     const std::string recipe = augment::RecipeText({copies[i]});
     WithContext("audio copy " + recipe, [&] {
-      const std::vector<float> y = augment::ApplyCopy(copies[i], samples, rate, ClipSeed(video) + i);
-      std::unique_ptr<audio::AudioSource> copy = audio::OpenSamples(y.data(), y.size(), rate, 1, video, {});
+      const std::vector<float> y = augment::ApplyCopy(copies[i], samples, rate, ClipSeed(name) + i);
+      std::unique_ptr<audio::AudioSource> copy = audio::OpenSamples(y.data(), y.size(), rate, 1, name, {});
       features::FeatureTable table;
       features::ExtractFeatures(*copy, fo, &table);
       if (table.values.rows() < 1) Fail("no audio frames");
-      clip->audio_copies.push_back(ToFrames(table.values, clip->frames()));
+      clip->audio_copies.push_back(features::FitRows(table.values, clip->frames()));
       clip->audio_copy_names.push_back(recipe);
     });
   }
@@ -81,10 +62,20 @@ void ScaleClips(std::vector<ClipData>* clips) {
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
     floor(c) = kStddevFloorFraction * v[v.size() / 2];
   }
+  // The division alone (the clips are already mean-normalised, so the s.d. is the root mean
+  // square), by NormalizeColumns's rule (features::StddevDivisor).
+  features::NormalizationOptions divide;
+  divide.stddev_floor.assign(floor.data(), floor.data() + floor.size());
+  auto scale = [&](Eigen::MatrixXd* x) {
+    const Eigen::ArrayXd sd = ColumnStddev(*x);
+    for (Eigen::Index c = 0; c < x->cols(); ++c)
+      if (const double by = features::StddevDivisor(divide, static_cast<std::size_t>(c), sd(c)); by > 0)
+        x->col(c) /= by;
+  };
   for (ClipData& clip : *clips) {
-    DivideColumns(floor, &clip.features);
-    for (Eigen::MatrixXd& copy : clip.audio_copies) DivideColumns(floor, &copy);
-    clip.stddev_floor.assign(floor.data(), floor.data() + floor.size());
+    scale(&clip.features);
+    for (Eigen::MatrixXd& copy : clip.audio_copies) scale(&copy);
+    clip.stddev_floor = divide.stddev_floor;
   }
 }
 

@@ -13,14 +13,11 @@
 
 namespace vox::pipeline {
 
-// T rows: the audio's rows, the last repeated or the extra dropped (within max_frame_mismatch,
-// checked by the caller).
-Eigen::MatrixXd ToFrames(const Eigen::MatrixXd& values, int t);
-
-// Fills clip->audio_copies (one per copy of options.augment) from the video's sound, extracted
-// with `fo` (the clip's own feature options) onto the clip's frames.
-void AddAudioCopies(const std::string& video, const ClipDataOptions& options,
-                    const features::FeaturePipelineOptions& fo, ClipData* clip);
+// Fills clip->audio_copies (one per copy of options.augment) from the clip's sound (`samples` at
+// `rate`, decoded once by LoadClip), extracted with `fo` (the clip's own feature options) onto
+// the clip's frames. `name` seeds the copies' noise and rooms.
+void AddAudioCopies(const std::vector<float>& samples, int rate, const std::string& name,
+                    const ClipDataOptions& options, const features::FeaturePipelineOptions& fo, ClipData* clip);
 
 // Variance normalisation whose floors are still to be found from the training clips: the clips
 // are read mean-normalised and divided once every clip's s.d. is known (ScaleClips).

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <fstream>
 
-
 #include "audio/audio_source.h"
+#include "audio/memory_source.h"
 #include "features/frame_sink.h"
 #include "features/voice_pitch.h"
 #include "augment/perturbation.h"
@@ -78,14 +78,6 @@ std::vector<MeshEdge> EdgesFor(const track::Tracks& tr) {
   return face.edges;
 }
 
-features::FeatureTable ExtractClipFeatures(const std::string& video, const features::FeaturePipelineOptions& o) {
-  std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(video, {});
-  features::FeatureTable table;
-  features::ExtractFeatures(*source, o, &table);
-  return table;
-}
-
-
 }  // namespace
 
 long CountClipFrames(const std::vector<ClipInput>& inputs) {
@@ -104,18 +96,6 @@ ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options) {
   options.Validate();
   const std::unique_ptr<track::Tracker> tracker = input.tracks.empty() ? track::MakeTracker(options.track) : nullptr;
   return LoadClip(input, options, tracker.get());
-}
-
-namespace {
-
-ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker);
-
-}  // namespace
-
-ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker) {
-  std::vector<ClipData> one{LoadOne(input, options, tracker)};
-  if (FloorsPending(options.features)) ScaleClips(&one);
-  return std::move(one.front());
 }
 
 namespace {
@@ -153,7 +133,13 @@ ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const t
     if (FloorsPending(fo)) fo.normalization.variance = false;  // divided by ScaleClips
     fo.fps = info.fps;
     fo.num_video_frames = 0;  // the audio's own count, so a mismatch can be seen
-    features::FeatureTable table = ExtractClipFeatures(input.video, fo);
+    // Decoded once: the features, the perturbed copies and the pitch all read these samples.
+    std::unique_ptr<audio::AudioSource> decoded = audio::OpenAudio(input.video, {});
+    const int rate = decoded->sample_rate();
+    const std::vector<float> samples = audio::ReadAllSamples(*decoded);
+    auto sound = [&] { return audio::OpenSamples(samples.data(), samples.size(), rate, 1, input.video, {}); };
+    features::FeatureTable table;
+    features::ExtractFeatures(*sound(), fo, &table);
     clip.feature_columns = table.columns;
     clip.audio_frames = static_cast<int>(table.values.rows());
     const int t = tracks.frames();
@@ -162,14 +148,21 @@ ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const t
       Fail("{}: {} frames, but the audio gives {} at {} fps (more than {} apart)",
            input.tracks.empty() ? "the video's tracks" : input.tracks, t, clip.audio_frames, fo.fps.ToString(),
            options.max_frame_mismatch);
-    clip.features = ToFrames(table.values, t);
-    AddAudioCopies(input.video, options, fo, &clip);
-    clip.voiced_f0 = features::VoicedF0(*audio::OpenAudio(input.video, {}));
+    clip.features = features::FitRows(table.values, t);
+    AddAudioCopies(samples, rate, input.video, options, fo, &clip);
+    clip.voiced_f0 = features::VoicedF0(*sound());
     return clip;
   });
 }
 
 }  // namespace
+
+ClipData LoadClip(const ClipInput& input, const ClipDataOptions& options, const track::Tracker* tracker) {
+  std::vector<ClipData> one{LoadOne(input, options, tracker)};
+  if (FloorsPending(options.features)) ScaleClips(&one);
+  return std::move(one.front());
+}
+
 
 Eigen::RowVectorXd MeanFace(const ClipData& clip) { return clip.points.colwise().mean(); }
 

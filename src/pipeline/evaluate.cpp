@@ -7,7 +7,6 @@
 #include "audio/audio_source.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "pipeline/clip_audio.h"
 #include "runtime/voice_adaptation.h"
 #include "face/action_units.h"
 #include "face/face_vectors.h"
@@ -214,7 +213,7 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
     for (ClipData& c : test_clips)
       WithContext("clip " + c.name, [&] {
         std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(c.name, animator.open_options());
-        c.features = ToFrames(animator.Features(*source), c.frames());
+        c.features = features::FitRows(animator.Features(*source), c.frames());
       });
   std::vector<ClipData> train_clips;
   if (options.baselines)

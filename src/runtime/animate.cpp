@@ -62,6 +62,11 @@ Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& optio
       emissions_(model_.vocal),
       synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory) {}
 
+int64_t Animator::OneFrame(int rate) const {
+  // One frame lasts den/num s; anything shorter cannot carry even the first frame's interval.
+  return (static_cast<int64_t>(rate) * model_.frame_rate.den + model_.frame_rate.num - 1) / model_.frame_rate.num;
+}
+
 struct Animator::Extracted {
   features::FeatureTable table;
   Eigen::VectorXd energy;  // raw log energy per frame (normalised features only)
@@ -105,10 +110,7 @@ Animator::Extracted Animator::Extract(audio::AudioSource& source, double warp_fa
     pushed += static_cast<int64_t>(n);
   }
   out.samples = warped ? warped->input_samples() : pushed;
-  // One frame lasts den/num s; anything shorter cannot carry even the first frame's interval.
-  const int64_t one_frame = (static_cast<int64_t>(rate) * model_.frame_rate.den + model_.frame_rate.num - 1) /
-                            model_.frame_rate.num;
-  if (out.samples < one_frame)
+  if (out.samples < OneFrame(rate))
     Fail("{}: audio is {:.3f} s long, shorter than one frame ({:.3f} s at {} fps)", source.name(),
          static_cast<double>(out.samples) / rate,
          static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num, model_.fps());
@@ -120,16 +122,9 @@ Animator::Extracted Animator::Extract(audio::AudioSource& source, double warp_fa
   if (warped) {
     // The resampler's rounding can leave the warped signal's frame count one off the input's.
     const Eigen::Index want = features::NumVideoFrames(out.samples, rate, model_.frame_rate);
-    const Eigen::Index have = out.table.values.rows();
-    if (have != want && have > 0) {
-      Eigen::MatrixXd v(want, out.table.values.cols());
-      Eigen::VectorXd e(out.energy.size() ? want : 0);
-      for (Eigen::Index t = 0; t < want; ++t) {
-        v.row(t) = out.table.values.row(std::min(t, have - 1));
-        if (e.size()) e(t) = out.energy(std::min(t, have - 1));
-      }
-      out.table.values = std::move(v);
-      out.energy = std::move(e);
+    if (out.table.values.rows() != want && out.table.values.rows() > 0) {
+      out.table.values = features::FitRows(out.table.values, want);
+      if (out.energy.size()) out.energy = features::FitRows(out.energy, want).col(0);
     }
   }
   return out;
@@ -166,8 +161,7 @@ Animator::Extracted Animator::Analyse(audio::AudioSource& source) const {
     head.resize(have);
     double f0 = 0;
     // Under one frame there is nothing to listen to: Extract reports the input as too short.
-    if (static_cast<int64_t>(have) * model_.frame_rate.num >= static_cast<int64_t>(rate) * model_.frame_rate.den)
-      warp = ChooseWarp(head, source.name(), &f0);
+    if (static_cast<int64_t>(have) >= OneFrame(rate)) warp = ChooseWarp(head, source.name(), &f0);
     if (f0 > 0)
       LogInfo("animate: {}: VTLN warp {:.2f} (median pitch {:.0f} Hz over {:.1f} s, the model's speaker {:.0f} Hz)",
               source.name(), warp, f0, static_cast<double>(have) / rate,

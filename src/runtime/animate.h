@@ -138,6 +138,8 @@ class Animator {
 
  private:
   struct Extracted;
+  // Samples at `rate` in one frame of the model (rounded up): the shortest input it animates.
+  int64_t OneFrame(int rate) const;
   // The model's features of `source` under `warp` on the input's frame grid, with the raw log
   // energy when they are normalised; throws naming the source when it is shorter than a frame.
   Extracted Extract(audio::AudioSource& source, double warp) const;

@@ -14,6 +14,7 @@
 
 #include "command.h"
 #include "output_check.h"
+#include "voice_flags.h"
 #include "voxface/voxface.hpp"
 
 namespace vox::cli {
@@ -111,14 +112,7 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--gain", args->options.gain,
                   "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
       ->capture_default_str();
-  app->add_option("--warp", args->options.warp,
-                  "Scale every frequency of the voice by this before analysis (vocal-tract-length "
-                  "normalisation; below 1 for a higher voice than the model's speaker)")
-      ->check(CLI::Range(0.8, 1.25))
-      ->capture_default_str();
-  app->add_flag("--adapt", args->options.adapt,
-                "Choose the warp from the input's first minute by the model's likelihood (VTLN)")
-      ->excludes("--warp");
+  AddVoiceFlags(app, &args->options);
   app->add_flag("--running-normalization", args->options.running_normalization,
                 "Normalise each frame's features by the audio so far (5 s memory), as live input must be, "
                 "instead of by the whole recording's");

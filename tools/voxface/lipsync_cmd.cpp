@@ -9,6 +9,7 @@
 
 #include "command.h"
 #include "output_check.h"
+#include "voice_flags.h"
 #include "voxface/lipsync.hpp"
 #include "voxface/voxface.hpp"
 
@@ -78,13 +79,7 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--threads", a->threads, "Accepted for Rhubarb compatibility (voxface runs one utterance)");
   app->add_option("--consoleLevel", a->console_level, "Accepted for Rhubarb compatibility");
   app->add_option("--model", a->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
-  app->add_option("--warp", a->animate.warp,
-                  "voxface: scale every frequency of the voice by this before analysis (VTLN; as animate --warp)")
-      ->check(CLI::Range(0.8, 1.25))
-      ->capture_default_str();
-  app->add_flag("--adapt", a->animate.adapt,
-                "voxface: choose the warp from the input's pitch against the model's speaker's (as animate --adapt)")
-      ->excludes("--warp");
+  AddVoiceFlags(app, &a->animate);
   // Rhubarb's option values are checked while parsing: a wrong one is a usage error (exit 2).
   app->parse_complete_callback([a] {
     try {

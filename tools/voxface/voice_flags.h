@@ -1,0 +1,23 @@
+// The flags for another voice than the model's (docs/animate.md "Another voice"), shared by
+// `animate` and `lipsync`: --warp A scales the voice's frequencies before analysis, --adapt
+// chooses A from the input's pitch against the model's speaker's.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "voxface/voxface.hpp"
+
+namespace vox::cli {
+
+inline void AddVoiceFlags(CLI::App* app, voxface::AnimateOptions* options) {
+  app->add_option("--warp", options->warp,
+                  "Scale every frequency of the voice by this before analysis (vocal-tract-length "
+                  "normalisation; below 1 for a higher voice than the model's speaker)")
+      ->check(CLI::Range(0.8, 1.25))
+      ->capture_default_str();
+  app->add_flag("--adapt", options->adapt,
+                "Choose the warp from the input's first minute: its pitch against the model's speaker's (VTLN)")
+      ->excludes("--warp");
+}
+
+}  // namespace vox::cli
