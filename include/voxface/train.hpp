@@ -178,8 +178,9 @@ struct EvaluateOptions {
   // The conventional-HMM and ridge baselines, retrained from the model's training clips
   // (its provenance lists them); false scores only the model's own rows.
   bool baselines = true;
-  // Score the vocal rows as `Animator` with AnimateOptions::soft would synthesise them.
-  bool soft = false;
+  // Score the vocal rows as `Animator` with AnimateOptions::soft would synthesise them (its
+  // default, so eval scores what animate makes unless told otherwise).
+  bool soft = true;
   double velocity_weight = 1.0;
   // Score on the test clips' audio warped as `animate --adapt` would (every row: it is the front
   // end the rows share); a model from `voxface adapt` applies its own warp either way.

@@ -47,7 +47,7 @@ typedef struct vf_motion vf_motion;
  * pointer means the defaults. */
 typedef struct vf_animate_options {
   size_t size;            /* sizeof(vf_animate_options), set by vf_animate_options_init */
-  int soft;               /* 0: eq. 3 through the Viterbi state path; 1: posterior-weighted */
+  int soft;               /* 1: posterior-weighted (the default); 0: eq. 3 through the Viterbi path */
   double velocity_weight; /* weight of eq. 3's velocity term, in (0, 1000]; 1 as trained */
   double gain;            /* scale of the motion about the rest face, in (0, 10]; 1 as learned */
   /* Since 0.2 (read only when `size` covers them): */
@@ -106,7 +106,7 @@ VOXFACE_API int vf_model_states(const vf_model* model);
 
 /* ---- animating ------------------------------------------------------------------------- */
 
-/* The defaults: soft 0, velocity_weight 1, gain 1, warp 1, adapt 0 (and size). Options whose size is 0 or too
+/* The defaults: soft 1 (0 in releases before December 2026), velocity_weight 1, gain 1, warp 1, adapt 0 (and size). Options whose size is 0 or too
  * small for the fields below (a struct not filled by this function) give VF_INVALID_ARGUMENT. */
 VOXFACE_API void vf_animate_options_init(vf_animate_options* options);
 

@@ -110,9 +110,10 @@ class VOXFACE_API Model {
 
 // How the motion is synthesised.
 struct AnimateOptions {
-  // false: eq. 3 through the Viterbi state path (TR-98-20 §2.3); true: the posterior-weighted
-  // trajectory (smoother, slightly lower error on held-out speech).
-  bool soft = false;
+  // true (the default): the posterior-weighted trajectory, which follows the real mouth better on
+  // held-out speech, other voices and channels; false: eq. 3 through the Viterbi state path
+  // (TR-98-20 §2.3).
+  bool soft = true;
   // How strongly each frame's velocity is held to its state's (eq. 3's velocity term); 1 as
   // trained.
   double velocity_weight = 1.0;

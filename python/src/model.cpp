@@ -77,7 +77,7 @@ void BindModel(py::module_& m) {
           "voice's pitch against the model's speaker's, which its animations apply.")
       .def_property_readonly("warp", [](const Model& x) { return Guarded([&] { return x.warp(); }); })
       .def("animate", &Animate, py::arg("audio"), py::arg("rate") = py::none(), py::kw_only(),
-           py::arg("soft") = false, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("warp") = 1.0,
+           py::arg("soft") = true, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("warp") = 1.0,
            py::arg("adapt") = false, py::arg("name") = "",
            "Facial motion for speech: a file path, or a numpy array of samples with its rate (Hz). warp scales "
            "the voice's frequencies before analysis (VTLN, 0.8-1.25); adapt=True chooses it from the voice's "

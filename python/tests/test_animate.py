@@ -59,12 +59,13 @@ def test_stereo_frames_by_channels_matches_the_stereo_file(model, speech_wav, tm
     assert np.array_equal(from_floats.points, from_file.points)
 
 
-def test_soft_changes_the_trajectory_not_the_states(model, speech_wav, speech_motion):
-    soft = model.animate(str(speech_wav), soft=True)
-    assert soft.frames == speech_motion.frames
-    assert np.array_equal(soft.states, speech_motion.states)
-    assert not np.allclose(soft.points, speech_motion.points)
-    assert np.abs(soft.points - speech_motion.points).max() < 20  # same face, smoother path
+def test_soft_is_the_default_and_hard_changes_the_trajectory_not_the_states(model, speech_wav, speech_motion):
+    assert np.array_equal(model.animate(str(speech_wav), soft=True).points, speech_motion.points)
+    hard = model.animate(str(speech_wav), soft=False)
+    assert hard.frames == speech_motion.frames
+    assert np.array_equal(hard.states, speech_motion.states)
+    assert not np.allclose(hard.points, speech_motion.points)
+    assert np.abs(hard.points - speech_motion.points).max() < 20  # same face, the Viterbi path
 
 
 def test_gain_scales_the_motion_linearly(model, speech_wav, speech_motion):

@@ -27,9 +27,12 @@
 namespace vox::runtime {
 
 struct AnimateOptions {
-  // false: eq. 3 over the Viterbi state sequence, as TR-98-20 §2.3 synthesises; true: the
-  // posterior-weighted (Voice Puppetry) trajectory of algorithms.md §2 step 4.
-  bool soft = false;
+  // true: the posterior-weighted (Voice Puppetry) trajectory of algorithms.md §2 step 4; false:
+  // eq. 3 over the Viterbi state sequence, as TR-98-20 §2.3 synthesises. Soft by default: it
+  // follows the real mouth better than the hard path in every condition measured (the training
+  // speaker's clean held-out clips 0.831 -> 0.840, telephone 0.801 -> 0.810, 10 dB noise 0.728 ->
+  // 0.744, other talkers 0.538 -> 0.557; docs/train-eval.md "The best row"), at err within 0.002.
+  bool soft = true;
   // The trajectory solver's ridge (0 = eq. 3 exactly; trained covariances are PD).
   synth::TrajectoryOptions trajectory;
   // Scale of the synthesised motion about the model's rest face (its mean face): 1 gives the

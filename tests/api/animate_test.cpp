@@ -121,9 +121,10 @@ TEST(ApiAnimate, MotionAccessorsKeepToTheirBounds) {
 TEST(ApiAnimate, OptionsChangeTheMotionAndAreChecked) {
   const std::vector<float> audio = testing::Tone(16000, 1, 1.0);
   const Motion plain = DefaultAnimator().Animate(audio.data(), audio.size(), 16000);
-  const Motion soft = Animator(Model::Default(), {.soft = true}).Animate(audio.data(), audio.size(), 16000);
+  const Motion hard = Animator(Model::Default(), {.soft = false}).Animate(audio.data(), audio.size(), 16000);
   const Motion loud = Animator(Model::Default(), {.gain = 2.0}).Animate(audio.data(), audio.size(), 16000);
-  EXPECT_GT(testing::MaxPointDiff(plain, soft), 0.0);
+  EXPECT_TRUE(AnimateOptions{}.soft);  // the posterior-weighted path is the default
+  EXPECT_GT(testing::MaxPointDiff(plain, hard), 0.0);
   EXPECT_GT(testing::MaxPointDiff(plain, loud), 0.0);
   EXPECT_THROW(Animator(Model::Default(), {.gain = 0.0}), Error);
   EXPECT_THROW(Animator(Model::Default(), {.velocity_weight = -1.0}), Error);

@@ -45,7 +45,7 @@ std::string DirectPath(const std::string& audio, bool soft, MotionFormat format)
 
 std::string Cli(const std::string& audio, bool soft, const fs::path& out) {
   const std::string cmd = std::string(VOX_CLI_PATH) + " -q animate '" + audio + "' -o '" + out.string() + "'" +
-                          (soft ? " --soft" : "");
+                          (soft ? "" : " --hard");  // soft is the default
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << cmd;
   return testutil::ReadFile(out);
 }

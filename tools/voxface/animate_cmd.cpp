@@ -104,8 +104,9 @@ RunFunction Setup(CLI::App* app) {
           },
           "WxH"));
   app->add_option("--model", args->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
-  app->add_flag("--soft", args->options.soft,
-                "Posterior-weighted trajectory (Voice Puppetry) instead of the Viterbi path");
+  app->add_flag("--soft,!--hard", args->options.soft,
+                "--soft (the default): the posterior-weighted trajectory (Voice Puppetry); --hard: eq. 3 "
+                "through the Viterbi state path, as TR-98-20 synthesises");
   app->add_option("--velocity-weight", args->options.velocity_weight,
                   "Hold each frame's velocity this much more to its state's (eq. 3's velocity term)")
       ->capture_default_str();

@@ -49,8 +49,9 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--report", a->report, "Also write the table as JSON");
   app->add_flag("--no-baselines", a->no_baselines,
                 "Skip vocal_conventional and ridge (they re-track the model's training clips)");
-  app->add_flag("--soft", a->options.soft,
-                "Score the vocal rows with the posterior-weighted trajectory (animate --soft)");
+  app->add_flag("--soft,!--hard", a->options.soft,
+                "Score the vocal rows with the posterior-weighted trajectory (--soft, animate's default) "
+                "or through the Viterbi path (--hard)");
   app->add_flag("--adapt", a->options.adapt,
                 "Warp each test clip's voice by its pitch against the model's speaker's, as animate --adapt "
                 "does (every row scores the warped audio)");
