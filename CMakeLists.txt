@@ -66,6 +66,21 @@ pkg_check_modules(AVFILTER REQUIRED IMPORTED_TARGET libavfilter)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# The phonetic stream's phone-loop decoder (src/phonetic/) and its en-us acoustic model, read at
+# run time from the package's model directory.
+# Debian's pocketsphinx.pc names /usr/include/sphinxbase, which the multiarch package moved
+# under /usr/include/<triplet>/ (on the compiler's own path): an imported target would reject it,
+# so the target keeps the include directories that exist.
+pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx sphinxbase)
+pkg_get_variable(VOX_POCKETSPHINX_MODELDIR pocketsphinx modeldir)
+add_library(vox_pocketsphinx INTERFACE)
+foreach(dir IN LISTS POCKETSPHINX_INCLUDE_DIRS)
+  if(EXISTS "${dir}")
+    target_include_directories(vox_pocketsphinx SYSTEM INTERFACE "${dir}")
+  endif()
+endforeach()
+target_link_directories(vox_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARY_DIRS})
+target_link_libraries(vox_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARIES})
 
 # Where the shared reference data lives in CI and developer checkouts (absent in a user's clone).
 set(VOX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ reference data")

@@ -54,7 +54,7 @@ SHARED ?= ../shared
 default-model: build
 	@test -d $(SHARED)/data/grid-s1/video || { echo "default-model: $(SHARED)/data/grid-s1/video not found (set SHARED=...)"; exit 1; }
 	mkdir -p models
-	$(BUILD)/bin/voxface train $(sort $(wildcard $(SHARED)/data/grid-s1/video/*.mpg)) --seed 1 -o models/default.vxf
+	$(BUILD)/bin/voxface train $(sort $(wildcard $(SHARED)/data/grid-s1/video/*.mpg)) --seed 1 --phonetic -o models/default.vxf
 	@ls -l models/default.vxf
 
 # docs/options.md from the option tables (a test checks the committed page equals this).

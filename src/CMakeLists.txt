@@ -5,10 +5,14 @@ vox_stage(core RUNTIME DEPS Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
 # FFmpeg's handles, error text, log routing and in-memory input, for every stage that calls
 # FFmpeg (audio decoding, video decoding, the MP4 writers). Mostly header-only.
 vox_stage(ffmpeg RUNTIME DEPS vox::core PkgConfig::FFMPEG)
+# Speaker-independent phonetic evidence (issue 22): viseme-class posteriors from pocketsphinx's
+# phone-loop lattice, an optional extra stream of the vocal HMM's features.
+vox_stage(phonetic RUNTIME DEPS vox::core vox_pocketsphinx)
+target_compile_definitions(vox_phonetic_objects PRIVATE VOX_POCKETSPHINX_MODELDIR="${VOX_POCKETSPHINX_MODELDIR}")
 # Audio in: any file or buffer decoded, downmixed and resampled to the analysis rate.
 vox_stage(audio RUNTIME DEPS vox::core vox::ffmpeg PkgConfig::SNDFILE PkgConfig::SOXR PkgConfig::FFMPEG)
 # TR-98-20 §2.1's audio features (LPC, RASTA-PLP, prosody), frame-locked to the video.
-vox_stage(features RUNTIME DEPS vox::core vox::audio PkgConfig::FFTW3)
+vox_stage(features RUNTIME DEPS vox::core vox::audio vox::phonetic PkgConfig::FFTW3)
 # Eigen's FFT front end on FFTW instead of its built-in kissfft: the spectrum is the largest
 # cost of `animate` (~3x faster here). PUBLIC, because Eigen::FFT sits in the feature scratch
 # structs, so every user of those headers must see the same backend.
@@ -83,7 +87,7 @@ target_compile_definitions(voxface_runtime PRIVATE VOXFACE_BUILDING)
 # calls, as when they were hidden); nothing outside is meant to interpose them.
 target_link_options(voxface_runtime PRIVATE
   -Wl,--version-script=${PROJECT_SOURCE_DIR}/src/api/libvoxface.map -Wl,-Bsymbolic-functions)
-target_link_libraries(voxface_runtime PRIVATE vox_core_objects vox_ffmpeg_objects vox_audio_objects vox_features_objects vox_hmm_objects
+target_link_libraries(voxface_runtime PRIVATE vox_core_objects vox_ffmpeg_objects vox_audio_objects vox_features_objects vox_phonetic_objects vox_hmm_objects
   vox_face_objects vox_synth_objects vox_model_objects vox_controls_objects vox_runtime_objects vox_head_objects
   vox_export_objects)
 # The default model is embedded (src/api/default_model.cpp): rebuilt when the file changes.

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(features)
+add_subdirectory(phonetic)
 add_subdirectory(audio)
 add_subdirectory(video)
 add_subdirectory(track)

@@ -185,6 +185,8 @@ struct EvaluateOptions {
   // Score on the test clips' audio warped as `animate --adapt` would (every row: it is the front
   // end the rows share); a model from `voxface adapt` applies its own warp either way.
   bool adapt = false;
+  // The phonetic stream's weight in the vocal rows (AnimateOptions::phonetic_weight).
+  double phonetic_weight = 1.0;
 };
 
 class VOXFACE_API Evaluation {

@@ -129,6 +129,14 @@ struct AnimateOptions {
   // true: each frame's features normalised by the audio so far (5 s memory), as a live stream
   // must be, instead of by the whole utterance's (the model's own training form).
   bool running_normalization = false;
+  // For a model trained with the phonetic stream (`voxface train --phonetic`, the default
+  // model): true uses it; false leaves it out (each state's audio Gaussian marginalised to the
+  // acoustic features), ~20x faster and as accurate as a model without the stream. Models
+  // without it ignore this.
+  bool phonetic = true;
+  // The phonetic stream's weight against the acoustic features, in [0, 1] (the stream exponent
+  // of multi-stream HMMs): 1 the joint density, 0 the acoustic features alone.
+  double phonetic_weight = 1.0;
 };
 
 // Synthesised facial motion: T frames of P named points, with the vocal state, its posterior

@@ -20,6 +20,8 @@ struct Animator::Impl {
     r.warp = o.warp;
     r.adapt = o.adapt;
     r.running_normalization = o.running_normalization;
+    r.phonetic = o.phonetic;
+    r.phonetic_weight = o.phonetic_weight;
     return r;
   }
   Impl(const Model& m, const AnimateOptions& o) : model(m), options(o), animator(m.impl().model, Internal(o)) {}

@@ -43,6 +43,7 @@ voxface::AnimateOptions Options(const vf_animate_options* o, const char* functio
     r.warp = o->warp;
     r.adapt = o->adapt != 0;
   }
+  if (o->size >= offsetof(vf_animate_options, phonetic) + sizeof(int)) r.phonetic = o->phonetic != 0;
   return r;
 }
 
@@ -241,6 +242,7 @@ void vf_animate_options_init(vf_animate_options* options) {
   options->gain = d.gain;
   options->warp = d.warp;
   options->adapt = d.adapt ? 1 : 0;
+  options->phonetic = d.phonetic ? 1 : 0;
 }
 
 vf_status vf_animator_new(const vf_model* model, const vf_animate_options* options, vf_animator** out) {

@@ -32,6 +32,7 @@ Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips, con
     o.animate.soft = options.soft;  // the vocal rows synthesised as `voxface animate --soft` does
     o.animate.trajectory.velocity_weight = options.velocity_weight;
     o.animate.adapt = options.adapt;
+    o.animate.phonetic_weight = options.phonetic_weight;
     std::vector<vox::pipeline::ClipInput> inputs;
     for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks});
     auto impl = std::make_unique<Evaluation::Impl>();

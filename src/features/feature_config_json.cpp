@@ -17,6 +17,7 @@ nlohmann::json FeatureConfigToJson(const FeaturePipelineOptions& o) {
                       {"normalize_variance", o.normalization.variance}};
   // Only when set, so models without it keep their bytes.
   if (!o.normalization.stddev_floor.empty()) j["normalize_stddev_floor"] = o.normalization.stddev_floor;
+  if (o.phonetic) j["phonetic"] = true;
   return j;
 }
 
@@ -51,6 +52,10 @@ FeaturePipelineOptions FeatureConfigFromJson(const nlohmann::json& j) {
           Fail("'normalize_stddev_floor' must hold finite numbers >= 0");
         o.normalization.stddev_floor.push_back(v.get<double>());
       }
+    }
+    if (j.contains("phonetic")) {
+      if (!j.at("phonetic").is_boolean()) Fail("'phonetic' must be true or false");
+      o.phonetic = j.at("phonetic").get<bool>();
     }
     o.Validate();
     return o;

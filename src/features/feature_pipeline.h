@@ -38,6 +38,10 @@ struct FeaturePipelineOptions {
   // false: per-utterance normalisation needs the whole utterance before the first row.
   bool normalize = false;
   NormalizationOptions normalization;
+  // true: the callers that hold the whole utterance (training clips, animate) append the
+  // phonetic stream (phonetic/phone_posteriors.h, its ph_ columns) after these features; the
+  // streaming pipeline itself never computes it, and normalisation leaves it alone.
+  bool phonetic = false;
   void Validate() const;
   // Out of line (as FeatureSetOptions'), so the one definition is libvoxface's.
   FeaturePipelineOptions();

@@ -9,6 +9,7 @@
 #include "augment/perturbation.h"
 #include "core/error.h"
 #include "features/frame_sink.h"
+#include "features/phonetic_stream.h"
 
 namespace vox::pipeline {
 namespace {
@@ -40,6 +41,7 @@ void AddAudioCopies(const std::vector<float>& samples, int rate, const std::stri
       features::FeatureTable table;
       features::ExtractFeatures(*copy, fo, &table);
       if (table.values.rows() < 1) Fail("no audio frames");
+      features::AppendPhonetic(y, rate, fo, name, &table);
       clip->audio_copies.push_back(features::FitRows(table.values, clip->frames()));
       clip->audio_copy_names.push_back(recipe);
     });
@@ -52,10 +54,13 @@ bool FloorsPending(const features::FeaturePipelineOptions& o) {
 
 void ScaleClips(std::vector<ClipData>* clips) {
   if (clips->empty()) return;
-  const Eigen::Index d = clips->front().features.cols();
+  // The acoustic columns only: the phonetic stream (appended last) is log posteriors, already in
+  // units that do not depend on the voice or the channel.
+  const std::vector<std::string>& columns = clips->front().feature_columns;
+  const auto d = static_cast<Eigen::Index>(features::AcousticColumns(columns));
   Eigen::MatrixXd sds(static_cast<Eigen::Index>(clips->size()), d);
   for (std::size_t i = 0; i < clips->size(); ++i)
-    sds.row(static_cast<Eigen::Index>(i)) = ColumnStddev((*clips)[i].features).transpose();
+    sds.row(static_cast<Eigen::Index>(i)) = ColumnStddev((*clips)[i].features.leftCols(d)).transpose();
   Eigen::ArrayXd floor(d);
   for (Eigen::Index c = 0; c < d; ++c) {
     std::vector<double> v(sds.col(c).data(), sds.col(c).data() + sds.rows());
@@ -68,7 +73,7 @@ void ScaleClips(std::vector<ClipData>* clips) {
   divide.stddev_floor.assign(floor.data(), floor.data() + floor.size());
   auto scale = [&](Eigen::MatrixXd* x) {
     const Eigen::ArrayXd sd = ColumnStddev(*x);
-    for (Eigen::Index c = 0; c < x->cols(); ++c)
+    for (Eigen::Index c = 0; c < d; ++c)
       if (const double by = features::StddevDivisor(divide, static_cast<std::size_t>(c), sd(c)); by > 0)
         x->col(c) /= by;
   };

@@ -10,6 +10,7 @@
 #include "features/frame_sink.h"
 #include "features/voice_pitch.h"
 #include "augment/perturbation.h"
+#include "features/phonetic_stream.h"
 #include "pipeline/clip_audio.h"
 #include "core/error.h"
 #include "track/face_template.h"
@@ -140,6 +141,7 @@ ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const t
     auto sound = [&] { return audio::OpenSamples(samples.data(), samples.size(), rate, 1, input.video, {}); };
     features::FeatureTable table;
     features::ExtractFeatures(*sound(), fo, &table);
+    features::AppendPhonetic(samples, rate, fo, input.video, &table);
     clip.feature_columns = table.columns;
     clip.audio_frames = static_cast<int>(table.values.rows());
     const int t = tracks.frames();

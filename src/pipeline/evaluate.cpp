@@ -94,10 +94,20 @@ nlohmann::json MetricsJson(const eval::TrajectoryMetrics& t) {
 
 }  // namespace
 
-EvaluationReport EvaluateModel(const model::VoxfaceModel& m, const std::vector<ClipData>& test_clips,
-                               const std::vector<ClipData>& train, const EvaluateOptions& options) {
+EvaluationReport EvaluateModel(const model::VoxfaceModel& given, const std::vector<ClipData>& test_clips,
+                               const std::vector<ClipData>& given_train, const EvaluateOptions& options) {
   options.Validate();
-  m.Validate();
+  // Every row scores the features the animator computes: without the phonetic stream when the
+  // options leave it out, for the training clips (the baselines' data) as for the test clips.
+  const model::VoxfaceModel m = runtime::ModelFor(given, options.animate);
+  std::vector<ClipData> train = given_train;
+  for (ClipData& c : train)
+    if (c.feature_columns.size() > m.feature_columns.size()) {
+      const auto d = static_cast<Eigen::Index>(m.feature_columns.size());
+      c.feature_columns.resize(m.feature_columns.size());
+      c.features = Eigen::MatrixXd(c.features.leftCols(d));
+      for (Eigen::MatrixXd& copy : c.audio_copies) copy = Eigen::MatrixXd(copy.leftCols(d));
+    }
   if (test_clips.empty()) Fail("eval: no test clips");
   const std::vector<std::string>& names = m.face_space.point_names();
   std::vector<ClipData> test = test_clips;

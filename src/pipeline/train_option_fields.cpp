@@ -94,6 +94,16 @@ std::vector<TrainOptionField> MakeFields() {
       VOX_FIELD(clips.features.normalization.variance)));
   variance.legacy = false;  // as DefaultVocalFeatures() had it before the option existed
   fields.push_back(std::move(variance));
+  TrainOptionField phonetic = PlainField<Options>(
+      "phonetic", "--phonetic",
+      "Add speaker-independent phonetic evidence to the vocal HMM's features: per frame, the "
+      "posteriors of 15 viseme classes from pocketsphinx's phone-loop decode with its many-speaker "
+      "en-us model (docs/train-eval.md). Other talkers' mouths follow better (grid-other r 0.56 -> 0.63; the "
+      "default model has it), the training speaker's own voice worse (err +16 %), and animate runs ~30x "
+      "real time with it instead of ~600x: off by default, for models of the voice they animate",
+      VOX_FIELD(clips.features.phonetic));
+  phonetic.legacy = false;  // models trained before the option existed had no phonetic stream
+  fields.push_back(std::move(phonetic));
   TrainOptionField augment = PlainField<Options>(
       "augment", "--augment",
       "Perturbed copies of each clip's sound that the vocal HMM also learns from, the face kept: "

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "audio/memory_source.h"
 #include "core/log.h"
+#include "features/phonetic_stream.h"
 #include "features/video_alignment.h"
 #include "features/voice_pitch.h"
 #include "runtime/voice_adaptation.h"
@@ -33,9 +35,42 @@ Animation::~Animation() = default;
 
 namespace {
 
-const model::VoxfaceModel& Validated(const model::VoxfaceModel& m) {
+// The model as this animator uses it: validated, and without its phonetic stream when the
+// options leave it out. A Gaussian's marginal over some of its dimensions is the Gaussian of their
+// mean and covariance block, so each state's density over the acoustic features alone is exact.
+hmm::GaussianHmm Marginal(hmm::GaussianHmm h, Eigen::Index d) {
+  for (hmm::Gaussian& g : h.outputs) {
+    g.mean = Eigen::VectorXd(g.mean.head(d));
+    g.covariance = Eigen::MatrixXd(g.covariance.topLeftCorner(d, d));
+  }
+  return h;
+}
+
+Eigen::Index AcousticDims(const model::VoxfaceModel& m) {
+  return static_cast<Eigen::Index>(features::AcousticColumns(m.feature_columns));
+}
+
+bool HasPhonetic(const model::VoxfaceModel& m) { return AcousticDims(m) < m.vocal.Dims(); }
+
+}  // namespace
+
+model::VoxfaceModel ModelFor(const model::VoxfaceModel& m, const AnimateOptions& options) {
   m.Validate();
-  return m;
+  if (!HasPhonetic(m) || (options.phonetic && options.phonetic_weight > 0)) return m;
+  model::VoxfaceModel out = m;
+  out.feature_columns.resize(static_cast<std::size_t>(AcousticDims(m)));
+  out.vocal = Marginal(m.vocal, AcousticDims(m));
+  out.feature_config.erase("phonetic");
+  return out;
+}
+
+namespace {
+
+// Between the acoustic marginal (weight 0) and the joint density (1): the densities of the
+// acoustic features alone, which the weighted emissions interpolate against.
+std::optional<hmm::EmissionModel> AcousticEmissions(const model::VoxfaceModel& m, const AnimateOptions& o) {
+  if (!HasPhonetic(m) || o.phonetic_weight >= 1.0) return std::nullopt;
+  return hmm::EmissionModel(Marginal(m.vocal, AcousticDims(m)));
 }
 
 features::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
@@ -53,13 +88,17 @@ void AnimateOptions::Validate() const {
   trajectory.Validate();
   if (!(gain > 0.0 && gain <= 10.0)) Fail("animate: gain {} is outside (0, 10]", gain);
   if (!(warp >= 0.8 && warp <= 1.25)) Fail("animate: warp {} is outside [0.8, 1.25]", warp);
+  if (!(phonetic_weight >= 0.0 && phonetic_weight <= 1.0))
+    Fail("animate: phonetic weight {} is outside [0, 1]", phonetic_weight);
 }
 
 Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& options)
-    : model_(Validated(model)),
-      options_((options.Validate(), options)),
+    : model_((options.Validate(), ModelFor(model, options))),
+      options_(options),
       features_(ModelFeatures(model_)),
       emissions_(model_.vocal),
+      acoustic_emissions_(AcousticEmissions(model_, options_)),
+      acoustic_dims_(AcousticDims(model_)),
       synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory) {}
 
 int64_t Animator::OneFrame(int rate) const {
@@ -73,9 +112,20 @@ struct Animator::Extracted {
   int64_t samples = 0;     // input samples read
 };
 
-Animator::Extracted Animator::Extract(audio::AudioSource& source, double warp_factor) const {
-  const int rate = source.sample_rate();
+Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_factor) const {
+  const int rate = whole.sample_rate();
   const Warp warp = warp_factor == 1.0 ? Warp{rate, rate} : Warp::Of(warp_factor, rate);
+  // The phonetic stream decodes the whole utterance at once (a lattice over all of it), from the
+  // voice as recorded (its acoustic model already spans many voices): held in memory, then read.
+  std::vector<float> held;
+  std::unique_ptr<audio::AudioSource> memory;
+  audio::AudioSource* base = &whole;
+  if (features_.phonetic) {
+    held = audio::ReadAllSamples(whole);
+    memory = audio::OpenSamples(held.data(), held.size(), rate, 1, whole.name(), open_options());
+    base = memory.get();
+  }
+  audio::AudioSource& source = *base;
   std::unique_ptr<WarpedSource> warped;
   audio::AudioSource* input = &source;
   features::FeaturePipelineOptions fo = features_;
@@ -115,6 +165,7 @@ Animator::Extracted Animator::Extract(audio::AudioSource& source, double warp_fa
          static_cast<double>(out.samples) / rate,
          static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num, model_.fps());
   pipeline.Finish(sink);
+  features::AppendPhonetic(held, rate, features_, source.name(), &out.table);
   if (out.table.columns != model_.feature_columns)
     Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
          source.name(), out.table.columns.size(), model_.feature_columns.size());
@@ -222,6 +273,15 @@ void Animator::Emissions(const Eigen::MatrixXd& features, AnimateScratch& s) con
     const Eigen::Index n = std::min(kBlock, t_total - t0);
     s.block = features.middleRows(t0, n);
     emissions_.LogLikelihoods(s.block, s.block_log_b, s.emission);
+    if (acoustic_emissions_) {
+      // Multi-stream weighting (the stream exponents of HTK's multi-stream HMMs): the joint
+      // log-density is the acoustic one plus the phonetic stream's given the acoustic; that
+      // second term is scaled by the weight. log b = (1 - w) log b_acoustic + w log b_joint.
+      s.block_acoustic = s.block.leftCols(acoustic_dims_);
+      acoustic_emissions_->LogLikelihoods(s.block_acoustic, s.block_acoustic_log_b, s.emission);
+      const double w = options_.phonetic_weight;
+      s.block_log_b = w * s.block_log_b + (1.0 - w) * s.block_acoustic_log_b;
+    }
     s.log_b.middleRows(t0, n) = s.block_log_b;
   }
 }

@@ -26,6 +26,9 @@
 
 namespace vox::runtime {
 
+// See AnimateOptions::phonetic_weight.
+inline constexpr double kDefaultPhoneticWeight = 1.0;
+
 struct AnimateOptions {
   // true: the posterior-weighted (Voice Puppetry) trajectory of algorithms.md §2 step 4; false:
   // eq. 3 over the Viterbi state sequence, as TR-98-20 §2.3 synthesises. Soft by default: it
@@ -51,8 +54,22 @@ struct AnimateOptions {
   // true: each frame's features normalised by the audio so far (features/running_normalizer.h,
   // kRunningMemorySeconds), as a live stream must be, instead of by the whole utterance's.
   bool running_normalization = false;
+  // For a model trained with the phonetic stream (train --phonetic): true uses it; false leaves
+  // it out, each state's audio Gaussian marginalised to the acoustic features (exact), and runs
+  // ~20x faster (no phone-loop decode) at the accuracy of a model trained without it. Ignored
+  // for models without the stream.
+  bool phonetic = true;
+  // The phonetic stream's weight in the emissions, in [0, 1]: log b = (1 - w) log b(acoustic) +
+  // w log b(acoustic, phonetic), the stream exponent of multi-stream HMMs. 0 is `phonetic`
+  // false (without the decode's cost).
+  double phonetic_weight = kDefaultPhoneticWeight;
   void Validate() const;
 };
+
+// The model as an Animator with `options` uses it: validated, and without its phonetic stream
+// (each vocal state's Gaussian marginalised to the acoustic features, exact) when the options
+// leave the stream out. For scoring a model's rows on the features that Animator computes.
+model::VoxfaceModel ModelFor(const model::VoxfaceModel& model, const AnimateOptions& options);
 
 // The running normalisation's memory: 5 s, a few sentences (running_normalizer.h).
 inline constexpr double kRunningMemorySeconds = 5.0;
@@ -93,6 +110,7 @@ struct Animation {
 struct AnimateScratch {
   Eigen::MatrixXd log_b;                      // T x N emission log-likelihoods
   Eigen::MatrixXd block, block_log_b, emission;  // one block of frames' features and densities
+  Eigen::MatrixXd block_acoustic, block_acoustic_log_b;  // the same without the phonetic stream
   hmm::ViterbiScratch viterbi;                // N x T back-pointers
   hmm::ViterbiPath path;
   hmm::ForwardBackwardScratch forward_backward;
@@ -152,6 +170,9 @@ class Animator {
   AnimateOptions options_;
   features::FeaturePipelineOptions features_;
   hmm::EmissionModel emissions_;
+  // The acoustic features' marginal densities, when the phonetic stream is weighted below 1.
+  std::optional<hmm::EmissionModel> acoustic_emissions_;
+  Eigen::Index acoustic_dims_ = 0;
   synth::TrajectorySynthesizer synthesizer_;
 };
 

@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
 
   /* Options: a larger gain moves the points further from the default motion. */
   vf_animate_options_init(&options);
-  CHECK(options.size == sizeof options && options.gain == 1 && options.velocity_weight == 1 && options.soft == 1);
+  CHECK(options.size == sizeof options && options.gain == 1 && options.velocity_weight == 1 && options.soft == 1 &&
+        options.phonetic == 1);
   options.gain = 2;
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK && MaxDiff(a, m) > 0);
   vf_motion_free(m);

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
+#include "common/shell_util.h"
 #include "pipeline/animate_test_util.h"
 #include "preview/animate_video.h"
 #include "video/video_reader.h"
@@ -102,6 +103,25 @@ TEST_F(AnimateCli, ErrorsAreOneLineAndLeaveNoFile) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(dir / "x.mp4"));
   EXPECT_FALSE(fs::exists(out));
+}
+
+// The default model carries the phonetic stream: --no-phonetic leaves it out (another motion,
+// same frames), --phonetic-weight is checked against [0, 1] before any work.
+TEST_F(AnimateCli, TheDefaultModelsPhoneticStreamCanBeLeftOut) {
+  const std::string speech = (dir / "speech.wav").string();
+  ASSERT_EQ(Cli(speech + " -o " + (dir / "with.csv").string()), 0);
+  ASSERT_EQ(Cli(speech + " --no-phonetic -o " + (dir / "without.csv").string()), 0);
+  const std::string with = testutil::ReadFile(dir / "with.csv"), without = testutil::ReadFile(dir / "without.csv");
+  EXPECT_NE(with, without);
+  EXPECT_EQ(std::count(with.begin(), with.end(), '\n'), std::count(without.begin(), without.end(), '\n'));
+  std::string err;
+  EXPECT_EQ(Cli(speech + " --phonetic-weight 1.5 -o " + (dir / "w.csv").string(), &err), 2);
+  EXPECT_NE(err.find("--phonetic-weight"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "w.csv"));
+  // A model without the stream ignores the options.
+  ASSERT_EQ(Cli(speech + Model() + " --no-phonetic -o " + (dir / "a.csv").string()), 0);
+  ASSERT_EQ(Cli(speech + Model() + " -o " + (dir / "b.csv").string()), 0);
+  EXPECT_EQ(testutil::ReadFile(dir / "a.csv"), testutil::ReadFile(dir / "b.csv"));
 }
 
 // `-o` repeated: the motion once, every file as its own run writes it (the controls computed

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "model/voxface_model.h"
 #include "pipeline/evaluate.h"
+#include "runtime/animate.h"
 #include "pipeline/train.h"
 #include "track/ibug68.h"
 #include "track/mesh/mesh_backend.h"
@@ -223,6 +224,47 @@ TEST(PipelineShared, AudioCopiesReachOnlyTheVocalSide) {
   ASSERT_TRUE(config.contains("normalize_stddev_floor"));
   EXPECT_EQ(config["normalize_stddev_floor"].get<std::vector<double>>(), c->train[0].stddev_floor);
   EXPECT_EQ(with.model.provenance["options"]["augment"], DefaultAugmentation());
+}
+
+// The phonetic stream (train --phonetic) joins each clip's and copy's acoustic features as the
+// last 15 columns, unscaled by the variance floors; the facial HMM does not see it, and the vocal
+// means over the acoustic columns are those of the model trained without it (each state's mean is
+// the same weighted average of the same frames), so --no-phonetic is the model without it.
+TEST(PipelineShared, PhoneticStreamJoinsTheAcousticFeatures) {
+  const SharedClips* c = Clips();
+  if (!c) GTEST_SKIP() << "../shared not present";
+  TrainModelOptions o = SmallOptions();
+  o.hmm.max_iterations = 4;
+  o.clips.features.phonetic = true;
+  std::vector<ClipInput> in;
+  for (const std::string& s : kTrain) in.push_back({Grid(s), ""});
+  const std::vector<ClipData> clips = LoadClips(in, o.clips);
+  const std::size_t d = c->train[0].feature_columns.size();
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    const ClipData& clip = clips[i];
+    ASSERT_EQ(clip.feature_columns.size(), d + 15) << clip.name;
+    EXPECT_EQ(clip.feature_columns[d], "ph_sil");
+    EXPECT_EQ(clip.stddev_floor.size(), d);
+    // The acoustic columns are the clip's without the stream, to the bit.
+    EXPECT_EQ(Eigen::MatrixXd(clip.features.leftCols(static_cast<Eigen::Index>(d))), c->train[i].features);
+    const Eigen::MatrixXd ph = clip.features.rightCols(15);
+    EXPECT_LE(ph.maxCoeff(), std::log(1.01) + 1e-12);
+    EXPECT_GE(ph.minCoeff(), std::log(0.01) - 1e-12);
+    EXPECT_LT(ph.col(0).array().exp().mean(), 0.7) << "a spoken clip heard as silence";
+    for (const Eigen::MatrixXd& copy : clip.audio_copies) EXPECT_EQ(copy.cols(), clip.features.cols());
+  }
+  const TrainedModel with = TrainModel(clips, o);
+  o.clips.features.phonetic = false;
+  const TrainedModel without = TrainModel(c->train, o);
+  EXPECT_EQ(with.model.facial.transition, without.model.facial.transition);
+  EXPECT_TRUE(with.model.feature_config.value("phonetic", false));
+  EXPECT_EQ(with.model.provenance["options"]["phonetic"], true);
+  runtime::AnimateOptions off;
+  off.phonetic = false;
+  const model::VoxfaceModel marginal = runtime::ModelFor(with.model, off);
+  ASSERT_EQ(marginal.feature_columns, without.model.feature_columns);
+  for (std::size_t i = 0; i < marginal.vocal.outputs.size(); ++i)
+    EXPECT_TRUE(marginal.vocal.outputs[i].mean.isApprox(without.model.vocal.outputs[i].mean, 1e-9)) << "state " << i;
 }
 
 // eval --adapt scores the test clips through animate's front end: the training speaker's own

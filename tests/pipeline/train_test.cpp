@@ -187,6 +187,11 @@ TEST(FeatureConfig, RoundTripsThroughJson) {
   EXPECT_TRUE(back.normalization.mean);
   EXPECT_FALSE(back.normalization.variance);
   EXPECT_TRUE(back.normalization.stddev_floor.empty());
+  EXPECT_FALSE(back.phonetic);
+  EXPECT_FALSE(features::FeatureConfigToJson(o).contains("phonetic"));  // models without it keep their bytes
+  o.phonetic = true;
+  EXPECT_TRUE(features::FeatureConfigFromJson(features::FeatureConfigToJson(o)).phonetic);
+  o.phonetic = false;
   o.normalization.variance = true;
   o.normalization.stddev_floor = {0.5, 0.25, 2.0};
   const features::FeaturePipelineOptions floored =
@@ -318,6 +323,7 @@ TEST(Provenance, EveryRecordedOptionRoundTrips) {
   o.clips.features.normalize = false;
   o.clips.augment = "noise=20+band=300-3400";
   o.clips.features.normalization.variance = false;
+  o.clips.features.phonetic = true;
   TrainedModel t;
   t.report.history.push_back({});
   const std::vector<ClipData> clips = {SyntheticClip(5, 1)};

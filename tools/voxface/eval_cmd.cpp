@@ -55,6 +55,10 @@ RunFunction Setup(CLI::App* app) {
   app->add_flag("--adapt", a->options.adapt,
                 "Warp each test clip's voice by its pitch against the model's speaker's, as animate --adapt "
                 "does (every row scores the warped audio)");
+  app->add_option("--phonetic-weight", a->options.phonetic_weight,
+                  "The phonetic stream's weight in the vocal rows (animate --phonetic-weight)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app->add_option("--velocity-weight", a->options.velocity_weight,
                   "Eq. 3's velocity term weighted by this (animate --velocity-weight)")->capture_default_str();
   return [a] { RunEval(*a); };

@@ -18,6 +18,14 @@ inline void AddVoiceFlags(CLI::App* app, voxface::AnimateOptions* options) {
   app->add_flag("--adapt", options->adapt,
                 "Choose the warp from the input's first minute: its pitch against the model's speaker's (VTLN)")
       ->excludes("--warp");
+  app->add_flag("!--no-phonetic", options->phonetic,
+                "Leave out the model's phonetic stream (pocketsphinx's phone posteriors; train --phonetic): "
+                "~20x faster, follows other voices less well");
+  app->add_option("--phonetic-weight", options->phonetic_weight,
+                  "The phonetic stream's weight against the acoustic features (0-1; the stream exponent of "
+                  "multi-stream HMMs)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
 }
 
 }  // namespace vox::cli

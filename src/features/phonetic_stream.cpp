@@ -1,0 +1,29 @@
+// The phonetic stream appended to acoustic features (phonetic_stream.h).
+#include "features/phonetic_stream.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "phonetic/phone_posteriors.h"
+
+namespace vox::features {
+
+void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePipelineOptions& fo,
+                    const std::string& name, FeatureTable* table) {
+  if (!fo.phonetic) return;
+  if (rate != phonetic::kSampleRate)
+    Fail("{}: the phonetic stream needs {} Hz audio, not {} Hz", name, phonetic::kSampleRate, rate);
+  const Eigen::MatrixXd p = phonetic::PhoneClassFeatures(samples, fo.fps, table->values.rows(), name);
+  Eigen::MatrixXd joined(table->values.rows(), table->values.cols() + p.cols());
+  joined << table->values, p;
+  table->values = std::move(joined);
+  const std::vector<std::string>& names = phonetic::ColumnNames();
+  table->columns.insert(table->columns.end(), names.begin(), names.end());
+}
+
+std::size_t AcousticColumns(const std::vector<std::string>& columns) {
+  return static_cast<std::size_t>(
+      std::count_if(columns.begin(), columns.end(), [](const std::string& c) { return c.rfind("ph_", 0) != 0; }));
+}
+
+}  // namespace vox::features

@@ -1,0 +1,25 @@
+// The phonetic stream (phonetic/phone_posteriors.h) joined to a table of acoustic features, for
+// the callers that hold a whole utterance's samples: the training clips and their copies
+// (pipeline/clip_data.h) and animate (runtime/animate.h). FeaturePipelineOptions::phonetic says
+// whether a model's features carry it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "features/feature_pipeline.h"
+#include "features/frame_sink.h"
+
+namespace vox::features {
+
+// With fo.phonetic: the phonetic stream of `samples` (mono at `rate`, which must be the
+// decoder's 16 kHz) appended to `table`, one row per existing row at fo.fps, its ph_ columns
+// after the others. Without: nothing.
+void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePipelineOptions& fo,
+                    const std::string& name, FeatureTable* table);
+
+// The number of leading columns that are not the phonetic stream's (the ones normalisation
+// scales).
+std::size_t AcousticColumns(const std::vector<std::string>& columns);
+
+}  // namespace vox::features

@@ -1,0 +1,243 @@
+// Phone-loop lattice posteriors from pocketsphinx (phone_posteriors.h).
+#include "phonetic/phone_posteriors.h"
+
+#include <pocketsphinx.h>
+#include <sphinxbase/logmath.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <unordered_map>
+
+#include "core/error.h"
+
+#ifndef VOX_POCKETSPHINX_MODELDIR
+#define VOX_POCKETSPHINX_MODELDIR "/usr/share/pocketsphinx/model"
+#endif
+
+namespace vox::phonetic {
+namespace {
+
+// The CMU phone set of pocketsphinx-en-us (cmudict-en-us.dict), each with its viseme class:
+// the Oculus / MPEG-4 grouping by what the lips, teeth and tongue show.
+struct PhoneClass {
+  const char* phone;
+  int cls;
+};
+constexpr PhoneClass kPhones[] = {
+    {"P", 1},   {"B", 1},   {"M", 1},                                          // PP
+    {"F", 2},   {"V", 2},                                                      // FF
+    {"TH", 3},  {"DH", 3},                                                     // TH
+    {"T", 4},   {"D", 4},                                                      // DD
+    {"K", 5},   {"G", 5},   {"NG", 5},  {"HH", 5},                             // kk
+    {"CH", 6},  {"JH", 6},  {"SH", 6},  {"ZH", 6},                             // CH
+    {"S", 7},   {"Z", 7},                                                      // SS
+    {"N", 8},   {"L", 8},                                                      // nn
+    {"R", 9},   {"ER", 9},                                                     // RR
+    {"AA", 10}, {"AE", 10}, {"AH", 10}, {"AY", 10}, {"AW", 10},                // aa
+    {"EH", 11}, {"EY", 11},                                                    // E
+    {"IH", 12}, {"IY", 12}, {"Y", 12},                                         // ih
+    {"AO", 13}, {"OW", 13}, {"OY", 13},                                        // oh
+    {"UW", 14}, {"UH", 14}, {"W", 14},                                         // ou
+};
+constexpr int kClasses = 15;
+
+// Beams: the lattice keeps every phone within e^-46 of the best path (a few tens of thousands
+// of links for 3 s); pocketsphinx's defaults (1e-48) keep five times as many for the same
+// posteriors to two decimals, and twice the time.
+constexpr const char* kBeam = "1e-20";
+constexpr const char* kWordBeam = "1e-15";
+// The lattice's acoustic scores are log-likelihoods of 10 ms frames that are far from
+// independent: scaled by 1/10 before the forward-backward (the usual acoustic scale), the
+// posteriors are spread over the competing phones instead of all on the best path.
+constexpr double kAcousticScale = 0.1;
+// 20 s: a few sentences, ~0.5 M lattice links at most; the cut is sought in the last 4 s.
+constexpr Eigen::Index kMaxUtteranceFrames = 2000;
+constexpr Eigen::Index kCutSearchFrames = 400;
+
+struct DecoderDeleter {
+  void operator()(ps_decoder_t* d) const { ps_free(d); }
+};
+
+std::unique_ptr<ps_decoder_t, DecoderDeleter> MakeDecoder(const std::string& name) {
+  // cmd_ln and pocketsphinx's log set process-wide state: one decoder is built at a time.
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const std::string root = VOX_POCKETSPHINX_MODELDIR;
+  const std::string hmm = root + "/en-us/en-us", lm = root + "/en-us/en-us-phone.lm.bin";
+  // The dictionary is the phones themselves (added below), so the phone LM's words decode.
+  cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-lm", lm.c_str(), "-dict",
+                                 "/dev/null", "-logfn", "/dev/null", "-remove_silence", "no", "-fwdflat", "no",
+                                 "-bestpath", "no", "-beam", kBeam, "-pbeam", kBeam, "-wbeam", kWordBeam, nullptr);
+  if (config == nullptr) Fail("{}: pocketsphinx rejected its configuration", name);
+  std::unique_ptr<ps_decoder_t, DecoderDeleter> ps(ps_init(config));
+  cmd_ln_free_r(config);  // the decoder holds its own reference
+  if (!ps)
+    Fail("{}: pocketsphinx could not load its en-us acoustic model from {} (Debian package pocketsphinx-en-us)",
+         name, hmm);
+  const std::size_t n = std::size(kPhones);
+  for (std::size_t i = 0; i < n; ++i)
+    if (ps_add_word(ps.get(), kPhones[i].phone, kPhones[i].phone, i + 1 == n) < 0)
+      Fail("{}: pocketsphinx would not add the phone {}", name, kPhones[i].phone);
+  return ps;
+}
+
+double LogSumExp(double a, double b) {
+  if (a == -std::numeric_limits<double>::infinity()) return b;
+  if (b == -std::numeric_limits<double>::infinity()) return a;
+  const double m = std::max(a, b);
+  return m + std::log(std::exp(a - m) + std::exp(b - m));
+}
+
+}  // namespace
+
+const std::vector<std::string>& ColumnNames() {
+  static const std::vector<std::string> names = {"ph_sil", "ph_PP", "ph_FF", "ph_TH", "ph_DD",
+                                                 "ph_kk",  "ph_CH", "ph_SS", "ph_nn", "ph_RR",
+                                                 "ph_aa",  "ph_E",  "ph_ih", "ph_oh", "ph_ou"};
+  return names;
+}
+
+int ClassOf(const std::string& phone) {
+  for (const PhoneClass& p : kPhones)
+    if (phone == p.phone) return p.cls;
+  // Fillers: SIL, <s>, </s>, <sil>, [NOISE], [SPEECH] (pocketsphinx's noise dictionary).
+  if (phone == "SIL" || (!phone.empty() && (phone.front() == '<' || phone.front() == '['))) return 0;
+  return -1;
+}
+
+namespace {
+
+// One utterance's class posteriors per 10 ms frame into `post` (its rows), from the phone-loop
+// lattice's forward-backward.
+void DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, const std::string& name,
+                     Eigen::Ref<Eigen::MatrixXd> post) {
+  const Eigen::Index frames = post.rows();
+  if (ps_start_utt(ps) < 0 || ps_process_raw(ps, pcm, count, FALSE, TRUE) < 0 || ps_end_utt(ps) < 0)
+    Fail("{}: pocketsphinx failed to decode the audio", name);
+  ps_lattice_t* dag = ps_get_lattice(ps);  // owned by the decoder
+  // Silence throughout where the decoder found nothing (a silent or too short input).
+  post.setZero();
+  post.col(0).setOnes();
+  if (dag == nullptr) return;
+  const double log_base = std::log(logmath_get_base(ps_lattice_get_logmath(dag)));
+
+  // The lattice's links, in order of their start frame: a topological order, since every link
+  // starts after its source node's first frame.
+  struct Link {
+    int src, dst, start, end, cls;
+    double score;
+  };
+  std::unordered_map<ps_latnode_t*, int> index;
+  auto node = [&](ps_latnode_t* n) { return index.emplace(n, static_cast<int>(index.size())).first->second; };
+  std::vector<Link> links;
+  for (ps_latnode_iter_t* ni = ps_latnode_iter(dag); ni; ni = ps_latnode_iter_next(ni))
+    for (ps_latlink_iter_t* li = ps_latnode_exits(ps_latnode_iter_node(ni)); li; li = ps_latlink_iter_next(li)) {
+      ps_latlink_t* l = ps_latlink_iter_link(li);
+      int16 start = 0;
+      const int end = ps_latlink_times(l, &start);
+      int32 ascr = 0;
+      ps_latlink_prob(dag, l, &ascr);
+      ps_latnode_t* src = nullptr;
+      ps_latnode_t* dst = ps_latlink_nodes(l, &src);
+      const int cls = ClassOf(ps_latlink_baseword(dag, l));
+      links.push_back({node(src), node(dst), start, end, cls < 0 ? 0 : cls, kAcousticScale * ascr * log_base});
+    }
+  if (links.empty()) return;
+  std::stable_sort(links.begin(), links.end(), [](const Link& a, const Link& b) { return a.start < b.start; });
+  const double kNone = -std::numeric_limits<double>::infinity();
+  const std::size_t nodes = index.size();
+  std::vector<char> has_in(nodes, 0), has_out(nodes, 0);
+  for (const Link& l : links) has_out[l.src] = has_in[l.dst] = 1;
+  std::vector<double> alpha(nodes, kNone), beta(nodes, kNone);
+  for (std::size_t n = 0; n < nodes; ++n) {
+    if (!has_in[n]) alpha[n] = 0;  // the lattice's start
+    if (!has_out[n]) beta[n] = 0;  // its end
+  }
+  for (const Link& l : links) alpha[l.dst] = LogSumExp(alpha[l.dst], alpha[l.src] + l.score);
+  for (auto l = links.rbegin(); l != links.rend(); ++l) beta[l->src] = LogSumExp(beta[l->src], beta[l->dst] + l->score);
+  double total = kNone;
+  for (std::size_t n = 0; n < nodes; ++n)
+    if (!has_out[n]) total = LogSumExp(total, alpha[n]);
+  if (!std::isfinite(total)) return;
+  post.setZero();
+  for (const Link& l : links) {
+    const double p = std::exp(alpha[l.src] + l.score + beta[l.dst] - total);
+    if (!(p > 0)) continue;
+    for (int t = std::max(0, l.start); t <= l.end && t < frames; ++t) post(t, l.cls) += p;
+  }
+  // Frames no link covers (the end node's span, the last frames) are silence; every row is
+  // renormalised against the pruning's rounding.
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    const double sum = post.row(t).sum();
+    if (sum > 1e-9) post.row(t) /= sum;
+    else post.row(t).setZero(), post(t, 0) = 1;
+  }
+}
+
+}  // namespace
+
+Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name) {
+  constexpr std::size_t kShift = 160;  // pocketsphinx's 10 ms frame shift at 16 kHz
+  const auto frames = static_cast<Eigen::Index>(samples.size() / kShift);
+  Eigen::MatrixXd post = Eigen::MatrixXd::Zero(frames, kClasses);
+  if (frames == 0) return post;
+  auto ps = MakeDecoder(name);
+  std::vector<int16> pcm(samples.size());
+  std::vector<double> energy(static_cast<std::size_t>(frames), 0.0);  // per 10 ms frame
+  // Triangular dither of one LSB, from a fixed seed (the same input gives the same posteriors):
+  // digital silence has no spectrum for the cepstra to describe, and without it the decoder
+  // hears phones in it.
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> half(-0.5, 0.5);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const float x = std::clamp(samples[i], -1.0f, 1.0f);
+    const double dithered = static_cast<double>(x) * 32767.0 + half(rng) + half(rng);
+    pcm[i] = static_cast<int16>(std::clamp<long>(std::lround(dithered), -32768, 32767));
+    if (i / kShift < energy.size()) energy[i / kShift] += static_cast<double>(x) * x;
+  }
+  // Long inputs are decoded in utterances of at most kMaxUtteranceFrames, each cut at the
+  // quietest frame of its last kCutSearchFrames (a pause, mostly): the lattice of an hour would
+  // not fit in memory, and pocketsphinx's batch CMN then follows a recording's changes.
+  Eigen::Index start = 0;
+  while (start < frames) {
+    Eigen::Index end = frames;
+    if (frames - start > kMaxUtteranceFrames) {
+      const Eigen::Index last = start + kMaxUtteranceFrames;
+      end = last;
+      for (Eigen::Index t = last - kCutSearchFrames; t < last; ++t)
+        if (energy[static_cast<std::size_t>(t)] < energy[static_cast<std::size_t>(end - 1)]) end = t + 1;
+    }
+    const std::size_t first = static_cast<std::size_t>(start) * kShift;
+    const std::size_t count = end == frames ? samples.size() - first : static_cast<std::size_t>(end - start) * kShift;
+    DecodeUtterance(ps.get(), pcm.data() + first, count, name, post.middleRows(start, end - start));
+    start = end;
+  }
+  return post;
+}
+
+Eigen::MatrixXd PhoneClassFeatures(const std::vector<float>& samples, Rational fps, Eigen::Index frames,
+                                   const std::string& name) {
+  if (frames < 0 || fps.value() <= 0) Fail("{}: phonetic features need a frame rate and count", name);
+  const Eigen::MatrixXd post = FramePosteriors(samples, name);
+  Eigen::MatrixXd out(frames, kClasses);
+  // pocketsphinx's frame i spans [i 10 ms, i 10 ms + 25.6 ms): centred 12.8 ms in.
+  const double step = 0.010, centre = 0.0128, half = 0.5 / fps.value();
+  for (Eigen::Index k = 0; k < frames; ++k) {
+    const double t = static_cast<double>(k) / fps.value();
+    auto first = static_cast<Eigen::Index>(std::ceil((t - half - centre) / step));
+    auto last = static_cast<Eigen::Index>(std::ceil((t + half - centre) / step)) - 1;
+    first = std::clamp<Eigen::Index>(first, 0, std::max<Eigen::Index>(0, post.rows() - 1));
+    last = std::clamp<Eigen::Index>(last, first, std::max<Eigen::Index>(0, post.rows() - 1));
+    Eigen::RowVectorXd p = Eigen::RowVectorXd::Zero(kClasses);
+    if (post.rows() == 0) p(0) = 1;
+    else p = post.middleRows(first, last - first + 1).colwise().mean();
+    out.row(k) = (p.array() + kPosteriorFloor).log().matrix();
+  }
+  return out;
+}
+
+}  // namespace vox::phonetic

@@ -1,0 +1,45 @@
+// Speaker-independent phonetic evidence for the vocal HMM (issue 22 point 4): per video frame,
+// the posterior of each of 15 viseme classes of English phones, from a phone-loop decode by
+// Debian's pocketsphinx with its en-us acoustic model (trained on many speakers: the recogniser
+// Rhubarb Lip Sync uses). A soft stream, not a phoneme path: TR-98-20 §2.2 argues against
+// discretising the voice, so every class keeps its probability, and the vocal HMM's Gaussians
+// see log posteriors beside the acoustic features.
+//
+//   const Eigen::MatrixXd p = phonetic::PhoneClassFeatures(samples, Rational{25, 1}, frames, "a.wav");
+//   p(t, c)  // log(P(class c | audio around frame t) + kPosteriorFloor)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/rational.h"
+
+namespace vox::phonetic {
+
+// pocketsphinx's en-us model is trained on 16 kHz speech.
+inline constexpr int kSampleRate = 16000;
+// Added to each posterior before the log: a class the decoder ruled out reads log(0.01) = -4.6,
+// not -inf, and one at 1 % cannot stand far from one at 0 % (the lattice's pruning decides those).
+inline constexpr double kPosteriorFloor = 0.01;
+
+// The feature columns, "ph_" + the viseme (MPEG-4 / Oculus names, as the controls' visemes):
+// ph_sil, ph_PP, ph_FF, ph_TH, ph_DD, ph_kk, ph_CH, ph_SS, ph_nn, ph_RR, ph_aa, ph_E, ph_ih, ph_oh,
+// ph_ou.
+const std::vector<std::string>& ColumnNames();
+
+// The viseme class index of a CMU phone ("AA", "B", ...), or of a filler ("SIL", "<s>",
+// "[NOISE]"...: silence); -1 for anything else.
+int ClassOf(const std::string& phone);
+
+// Per 10 ms frame of `samples` (mono, kSampleRate, in [-1, 1]): class posteriors (rows sum to 1)
+// from the phone-loop lattice's forward-backward. `name` names the input in errors.
+Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name);
+
+// `frames` rows at `fps` (frame k centred at k / fps s): the 10 ms posteriors inside each frame's
+// interval averaged, floored and logged.
+Eigen::MatrixXd PhoneClassFeatures(const std::vector<float>& samples, Rational fps, Eigen::Index frames,
+                                   const std::string& name);
+
+}  // namespace vox::phonetic

@@ -1,0 +1,1 @@
+vox_test_suite(phonetic LIBS vox::phonetic vox::audio)
