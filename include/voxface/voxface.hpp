@@ -137,6 +137,9 @@ struct AnimateOptions {
   // The phonetic stream's weight against the acoustic features, in [0, 1] (the stream exponent
   // of multi-stream HMMs): 1 the joint density, 0 the acoustic features alone.
   double phonetic_weight = 1.0;
+  // What the speech says, when known (a dialog line, a script): the phonetic stream is aligned
+  // to these words instead of hearing free phones. Models without the stream do not use it.
+  std::string transcript;
 };
 
 // Synthesised facial motion: T frames of P named points, with the vocal state, its posterior

@@ -11,8 +11,10 @@
 namespace voxface::python {
 namespace {
 
-AnimateOptions Options(bool soft, double gain, double velocity_weight, double warp, bool adapt, bool phonetic) {
+AnimateOptions Options(bool soft, double gain, double velocity_weight, double warp, bool adapt, bool phonetic,
+                       const std::string& transcript) {
   AnimateOptions o;
+  o.transcript = transcript;
   o.phonetic = phonetic;
   o.soft = soft;
   o.gain = gain;
@@ -24,8 +26,9 @@ AnimateOptions Options(bool soft, double gain, double velocity_weight, double wa
 
 // animate(path) or animate(samples, rate): one Python method, two library calls.
 Motion Animate(const Model& model, const py::object& audio, const py::object& rate, bool soft, double gain,
-               double velocity_weight, double warp, bool adapt, bool phonetic, const std::string& name) {
-  const AnimateOptions options = Options(soft, gain, velocity_weight, warp, adapt, phonetic);
+               double velocity_weight, double warp, bool adapt, bool phonetic, const std::string& transcript,
+               const std::string& name) {
+  const AnimateOptions options = Options(soft, gain, velocity_weight, warp, adapt, phonetic, transcript);
   if (py::isinstance<py::str>(audio) || py::hasattr(audio, "__fspath__")) {
     if (!rate.is_none())
       throw py::type_error("animate: `rate` is for a numpy array of samples; a file carries its own");
@@ -79,11 +82,12 @@ void BindModel(py::module_& m) {
       .def_property_readonly("warp", [](const Model& x) { return Guarded([&] { return x.warp(); }); })
       .def("animate", &Animate, py::arg("audio"), py::arg("rate") = py::none(), py::kw_only(),
            py::arg("soft") = true, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("warp") = 1.0,
-           py::arg("adapt") = false, py::arg("phonetic") = true, py::arg("name") = "",
+           py::arg("adapt") = false, py::arg("phonetic") = true, py::arg("transcript") = "", py::arg("name") = "",
            "Facial motion for speech: a file path, or a numpy array of samples with its rate (Hz). warp scales "
            "the voice's frequencies before analysis (VTLN, 0.8-1.25); adapt=True chooses it from the voice's "
            "pitch against the model's speaker's. phonetic=False leaves out a model's phonetic stream (pocketsphinx's "
-           "phone posteriors; ~20x faster, other voices followed less well).")
+           "phone posteriors; ~20x faster, other voices followed less well). transcript: what the speech says, "
+           "aligned into the phonetic stream.")
       .def("__repr__", [](const Model& x) {
         return "<voxface.Model " + x.name() + ": " + std::to_string(x.point_names().size()) + " points, " +
                std::to_string(x.states()) + " states>";

@@ -110,3 +110,12 @@ def test_adapted_model_stores_a_warp_and_animates(model, speech_wav, speech_moti
     assert 0.84 <= adapted.warp <= 1.16
     assert "adaptation" in adapted.provenance
     assert adapted.animate(str(speech_wav)).frames == speech_motion.frames
+
+
+def test_the_phonetic_stream_can_be_left_out_and_given_a_transcript(model, speech_wav, speech_motion):
+    without = model.animate(str(speech_wav), phonetic=False)
+    assert without.frames == speech_motion.frames
+    assert not np.allclose(without.points, speech_motion.points)
+    aligned = model.animate(str(speech_wav), transcript="place blue at F two now")
+    assert aligned.frames == speech_motion.frames
+    assert np.isfinite(aligned.points).all()

@@ -22,6 +22,7 @@ struct Animator::Impl {
     r.running_normalization = o.running_normalization;
     r.phonetic = o.phonetic;
     r.phonetic_weight = o.phonetic_weight;
+    r.transcript = o.transcript;
     return r;
   }
   Impl(const Model& m, const AnimateOptions& o) : model(m), options(o), animator(m.impl().model, Internal(o)) {}

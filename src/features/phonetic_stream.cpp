@@ -9,11 +9,11 @@
 namespace vox::features {
 
 void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePipelineOptions& fo,
-                    const std::string& name, FeatureTable* table) {
+                    const std::string& name, FeatureTable* table, const std::string& transcript) {
   if (!fo.phonetic) return;
   if (rate != phonetic::kSampleRate)
     Fail("{}: the phonetic stream needs {} Hz audio, not {} Hz", name, phonetic::kSampleRate, rate);
-  const Eigen::MatrixXd p = phonetic::PhoneClassFeatures(samples, fo.fps, table->values.rows(), name);
+  const Eigen::MatrixXd p = phonetic::PhoneClassFeatures(samples, fo.fps, table->values.rows(), name, {transcript});
   Eigen::MatrixXd joined(table->values.rows(), table->values.cols() + p.cols());
   joined << table->values, p;
   table->values = std::move(joined);

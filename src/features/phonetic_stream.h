@@ -15,8 +15,9 @@ namespace vox::features {
 // With fo.phonetic: the phonetic stream of `samples` (mono at `rate`, which must be the
 // decoder's 16 kHz) appended to `table`, one row per existing row at fo.fps, its ph_ columns
 // after the others. Without: nothing.
+// `transcript`: what the speech says, when known (phonetic::Transcript; empty: unknown).
 void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePipelineOptions& fo,
-                    const std::string& name, FeatureTable* table);
+                    const std::string& name, FeatureTable* table, const std::string& transcript = "");
 
 // The number of leading columns that are not the phonetic stream's (the ones normalisation
 // scales).

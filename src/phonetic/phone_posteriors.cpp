@@ -5,6 +5,8 @@
 #include <sphinxbase/logmath.h>
 
 #include <algorithm>
+#include <cctype>
+#include <fstream>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -13,6 +15,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/log.h"
 
 #ifndef VOX_POCKETSPHINX_MODELDIR
 #define VOX_POCKETSPHINX_MODELDIR "/usr/share/pocketsphinx/model"
@@ -57,6 +60,9 @@ constexpr double kAcousticScale = 0.1;
 // 20 s: a few sentences, ~0.5 M lattice links at most; the cut is sought in the last 4 s.
 constexpr Eigen::Index kMaxUtteranceFrames = 2000;
 constexpr Eigen::Index kCutSearchFrames = 400;
+// How much of a frame's posterior the transcript's alignment decides; the rest is the free
+// phone loop's, which the models are trained on.
+constexpr double kTranscriptWeight = 0.5;
 
 struct DecoderDeleter {
   void operator()(ps_decoder_t* d) const { ps_free(d); }
@@ -111,18 +117,20 @@ int ClassOf(const std::string& phone) {
 
 namespace {
 
-// One utterance's class posteriors per 10 ms frame into `post` (its rows), from the phone-loop
-// lattice's forward-backward.
-void DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, const std::string& name,
+// One utterance's class posteriors per 10 ms frame into `post` (its rows), from the forward-
+// backward over the lattice of the decoder's current search. False (and silence throughout) when
+// the search found no path: a silent or too short input, or an alignment the audio cannot follow.
+bool DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, const std::string& name,
                      Eigen::Ref<Eigen::MatrixXd> post) {
   const Eigen::Index frames = post.rows();
   if (ps_start_utt(ps) < 0 || ps_process_raw(ps, pcm, count, FALSE, TRUE) < 0 || ps_end_utt(ps) < 0)
     Fail("{}: pocketsphinx failed to decode the audio", name);
-  ps_lattice_t* dag = ps_get_lattice(ps);  // owned by the decoder
-  // Silence throughout where the decoder found nothing (a silent or too short input).
   post.setZero();
   post.col(0).setOnes();
-  if (dag == nullptr) return;
+  int32 score = 0;
+  if (ps_get_hyp(ps, &score) == nullptr) return false;  // no path reached the end
+  ps_lattice_t* dag = ps_get_lattice(ps);  // owned by the decoder
+  if (dag == nullptr) return false;
   const double log_base = std::log(logmath_get_base(ps_lattice_get_logmath(dag)));
 
   // The lattice's links, in order of their start frame: a topological order, since every link
@@ -146,7 +154,7 @@ void DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, cons
       const int cls = ClassOf(ps_latlink_baseword(dag, l));
       links.push_back({node(src), node(dst), start, end, cls < 0 ? 0 : cls, kAcousticScale * ascr * log_base});
     }
-  if (links.empty()) return;
+  if (links.empty()) return false;
   std::stable_sort(links.begin(), links.end(), [](const Link& a, const Link& b) { return a.start < b.start; });
   const double kNone = -std::numeric_limits<double>::infinity();
   const std::size_t nodes = index.size();
@@ -162,7 +170,7 @@ void DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, cons
   double total = kNone;
   for (std::size_t n = 0; n < nodes; ++n)
     if (!has_out[n]) total = LogSumExp(total, alpha[n]);
-  if (!std::isfinite(total)) return;
+  if (!std::isfinite(total)) return false;
   post.setZero();
   for (const Link& l : links) {
     const double p = std::exp(alpha[l.src] + l.score + beta[l.dst] - total);
@@ -176,11 +184,64 @@ void DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, cons
     if (sum > 1e-9) post.row(t) /= sum;
     else post.row(t).setZero(), post(t, 0) = 1;
   }
+  return true;
+}
+
+// cmudict's pronunciations of `words` (each its own and its alternatives "word(2)", ...).
+std::unordered_map<std::string, std::vector<std::string>> Pronunciations(const std::vector<std::string>& words) {
+  std::unordered_map<std::string, std::vector<std::string>> out;
+  for (const std::string& w : words) out.emplace(w, std::vector<std::string>{});
+  const std::string path = std::string(VOX_POCKETSPHINX_MODELDIR) + "/en-us/cmudict-en-us.dict";
+  std::ifstream in(path);
+  if (!in) Fail("{}: cannot read pocketsphinx's dictionary (Debian package pocketsphinx-en-us)", path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t space = line.find(' ');
+    if (space == std::string::npos) continue;
+    std::string head = line.substr(0, space);
+    if (const std::size_t paren = head.find('('); paren != std::string::npos) head.resize(paren);
+    const auto it = out.find(head);
+    if (it != out.end()) it->second.push_back(line.substr(space + 1));
+  }
+  return out;
 }
 
 }  // namespace
 
-Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name) {
+std::vector<std::string> TranscriptWords(const std::string& text) {
+  std::vector<std::string> words;
+  std::string w;
+  for (const char ch : text + " ") {
+    const auto c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) || c == '\'') w += static_cast<char>(std::tolower(c));
+    else if (!w.empty()) words.push_back(std::move(w)), w.clear();
+  }
+  return words;
+}
+
+std::string AlignmentGrammar(const std::vector<std::string>& words, std::vector<std::string>* unknown) {
+  const auto prons = Pronunciations(words);
+  std::string any;
+  for (const PhoneClass& p : kPhones) any += (any.empty() ? "" : " | ") + std::string(p.phone);
+  std::string body;
+  for (const std::string& w : words) {
+    const std::vector<std::string>& alts = prons.at(w);
+    if (alts.empty()) {
+      if (unknown) unknown->push_back(w);
+      body += " <any>+";
+      continue;
+    }
+    body += " (";
+    for (std::size_t i = 0; i < alts.size(); ++i) body += (i ? " | " : " ") + alts[i];
+    body += " )";
+  }
+  // Silences and noises between the words are pocketsphinx's fillers, which its grammar search
+  // inserts at every state.
+  return "#JSGF V1.0;\ngrammar align;\n<any> = " + any + ";\npublic <utterance> =" + body + ";\n";
+}
+
+Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
+                                const Transcript& transcript) {
   constexpr std::size_t kShift = 160;  // pocketsphinx's 10 ms frame shift at 16 kHz
   const auto frames = static_cast<Eigen::Index>(samples.size() / kShift);
   Eigen::MatrixXd post = Eigen::MatrixXd::Zero(frames, kClasses);
@@ -198,6 +259,32 @@ Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::st
     const double dithered = static_cast<double>(x) * 32767.0 + half(rng) + half(rng);
     pcm[i] = static_cast<int16>(std::clamp<long>(std::lround(dithered), -32768, 32767));
     if (i / kShift < energy.size()) energy[i / kShift] += static_cast<double>(x) * x;
+  }
+  const std::vector<std::string> words = TranscriptWords(transcript.text);
+  if (!words.empty()) {
+    if (static_cast<double>(frames) * 0.01 > kMaxAlignedSeconds) {
+      LogInfo("{}: {:.0f} s of audio is longer than the {:.0f} s a transcript is aligned to in one piece: "
+              "the phonetic stream ignores the transcript", name, static_cast<double>(frames) * 0.01,
+              kMaxAlignedSeconds);
+    } else {
+      std::vector<std::string> unknown;
+      const std::string grammar = AlignmentGrammar(words, &unknown);
+      if (!unknown.empty())
+        LogInfo("{}: {} of the transcript's {} words are not in pocketsphinx's dictionary (\"{}\"...): "
+                "aligned as free phones", name, unknown.size(), words.size(), unknown.front());
+      const std::string loop = ps_get_search(ps.get());
+      if (ps_set_jsgf_string(ps.get(), "align", grammar.c_str()) < 0 || ps_set_search(ps.get(), "align") < 0)
+        Fail("{}: pocketsphinx rejected the transcript's alignment grammar", name);
+      Eigen::MatrixXd aligned(frames, kClasses);
+      const bool found = DecodeUtterance(ps.get(), pcm.data(), pcm.size(), name, aligned);
+      if (ps_set_search(ps.get(), loop.c_str()) < 0) Fail("{}: pocketsphinx lost its phone loop", name);
+      if (found) {
+        Eigen::MatrixXd free = FramePosteriors(samples, name);
+        return kTranscriptWeight * aligned + (1.0 - kTranscriptWeight) * free;
+      }
+      LogInfo("{}: the transcript's words found no path through the audio: the phonetic stream uses the "
+              "free phone loop", name);
+    }
   }
   // Long inputs are decoded in utterances of at most kMaxUtteranceFrames, each cut at the
   // quietest frame of its last kCutSearchFrames (a pause, mostly): the lattice of an hour would
@@ -220,9 +307,9 @@ Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::st
 }
 
 Eigen::MatrixXd PhoneClassFeatures(const std::vector<float>& samples, Rational fps, Eigen::Index frames,
-                                   const std::string& name) {
+                                   const std::string& name, const Transcript& transcript) {
   if (frames < 0 || fps.value() <= 0) Fail("{}: phonetic features need a frame rate and count", name);
-  const Eigen::MatrixXd post = FramePosteriors(samples, name);
+  const Eigen::MatrixXd post = FramePosteriors(samples, name, transcript);
   Eigen::MatrixXd out(frames, kClasses);
   // pocketsphinx's frame i spans [i 10 ms, i 10 ms + 25.6 ms): centred 12.8 ms in.
   const double step = 0.010, centre = 0.0128, half = 0.5 / fps.value();

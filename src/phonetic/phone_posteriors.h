@@ -33,13 +33,36 @@ const std::vector<std::string>& ColumnNames();
 // "[NOISE]"...: silence); -1 for anything else.
 int ClassOf(const std::string& phone);
 
+// What the speech says, when known (lipsync --dialogFile, animate --transcript): the decode is
+// then constrained to these words' pronunciations in order (forced alignment), which sharpens
+// the posteriors. Empty: the free phone loop.
+struct Transcript {
+  std::string text;
+};
+
+// The words of `text` (letters, digits and apostrophes; lower-cased), in order.
+std::vector<std::string> TranscriptWords(const std::string& text);
+
+// The JSGF grammar that forces `words` in order: each word's pronunciations from pocketsphinx's
+// cmudict (alternatives in parentheses), a word the dictionary lacks as one or more free phones.
+// `unknown` (optional) receives those words.
+std::string AlignmentGrammar(const std::vector<std::string>& words, std::vector<std::string>* unknown = nullptr);
+
 // Per 10 ms frame of `samples` (mono, kSampleRate, in [-1, 1]): class posteriors (rows sum to 1)
-// from the phone-loop lattice's forward-backward. `name` names the input in errors.
-Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name);
+// from the lattice's forward-backward: of the phone loop, or of the transcript's alignment when
+// one is given. The transcript is a soft constraint: when its alignment finds no path through the
+// audio, or the input is longer than kMaxAlignedSeconds, the phone loop is used (and logged).
+// `name` names the input in errors.
+Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
+                                const Transcript& transcript = {});
+
+// The longest input aligned to a transcript in one piece: the alignment cannot be cut at pauses
+// without knowing which words fall on which side.
+inline constexpr double kMaxAlignedSeconds = 300.0;
 
 // `frames` rows at `fps` (frame k centred at k / fps s): the 10 ms posteriors inside each frame's
 // interval averaged, floored and logged.
 Eigen::MatrixXd PhoneClassFeatures(const std::vector<float>& samples, Rational fps, Eigen::Index frames,
-                                   const std::string& name);
+                                   const std::string& name, const Transcript& transcript = {});
 
 }  // namespace vox::phonetic

@@ -99,7 +99,11 @@ Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& optio
       emissions_(model_.vocal),
       acoustic_emissions_(AcousticEmissions(model_, options_)),
       acoustic_dims_(AcousticDims(model_)),
-      synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory) {}
+      synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory) {
+  if (!options_.transcript.empty() && !features_.phonetic)
+    LogInfo("animate: the model has no phonetic stream (voxface train --phonetic){}: the transcript is not used",
+            options_.phonetic ? "" : " or --no-phonetic leaves it out");
+}
 
 int64_t Animator::OneFrame(int rate) const {
   // One frame lasts den/num s; anything shorter cannot carry even the first frame's interval.
@@ -165,7 +169,7 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
          static_cast<double>(out.samples) / rate,
          static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num, model_.fps());
   pipeline.Finish(sink);
-  features::AppendPhonetic(held, rate, features_, source.name(), &out.table);
+  features::AppendPhonetic(held, rate, features_, source.name(), &out.table, options_.transcript);
   if (out.table.columns != model_.feature_columns)
     Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
          source.name(), out.table.columns.size(), model_.feature_columns.size());

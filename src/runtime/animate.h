@@ -63,6 +63,10 @@ struct AnimateOptions {
   // w log b(acoustic, phonetic), the stream exponent of multi-stream HMMs. 0 is `phonetic`
   // false (without the decode's cost).
   double phonetic_weight = kDefaultPhoneticWeight;
+  // What the speech says, when known (lipsync --dialogFile, animate --transcript): the phonetic
+  // stream aligns the audio to these words instead of a free phone loop (phonetic::Transcript).
+  // Models without the stream cannot use it (logged).
+  std::string transcript;
   void Validate() const;
 };
 

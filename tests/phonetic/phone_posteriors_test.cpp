@@ -81,6 +81,36 @@ TEST(PhonePosteriors, HearTheVowelsAndTheLips) {
   EXPECT_GT(mass(bb, "PP"), 0.1);
 }
 
+TEST(Transcript, WordsAndTheirAlignmentGrammar) {
+  EXPECT_EQ(TranscriptWords("Bin green, by S-zero; it's 2 AGAIN!\n"),
+            (std::vector<std::string>{"bin", "green", "by", "s", "zero", "it's", "2", "again"}));
+  EXPECT_TRUE(TranscriptWords(" \t\n.,").empty());
+  std::vector<std::string> unknown;
+  const std::string g = AlignmentGrammar({"bin", "xyzzyq", "zero"}, &unknown);
+  EXPECT_EQ(unknown, std::vector<std::string>{"xyzzyq"});
+  EXPECT_NE(g.find("#JSGF V1.0;"), std::string::npos) << g;
+  // In order: bin's one pronunciation, free phones for the unknown word, zero's two.
+  const std::size_t bin = g.find("( B IH N )"), any = g.find("<any>+"), zero = g.find("( Z IH R OW | Z IY R OW )");
+  ASSERT_NE(bin, std::string::npos) << g;
+  ASSERT_NE(zero, std::string::npos) << g;
+  EXPECT_LT(bin, any);
+  EXPECT_LT(any, zero);
+}
+
+// The transcript sharpens the stream where it is right: the lips' class gains on "mama bob",
+// every frame stays a distribution, and a transcript the audio cannot follow falls back to the
+// phone loop (the same posteriors as without one).
+TEST(Transcript, AlignmentSharpensThePosteriors) {
+  const std::vector<float> bb = Speak("mama bob mama bob", "bb.wav");
+  if (bb.empty()) GTEST_SKIP() << "espeak-ng not installed (scripts/install-deps)";
+  const Eigen::MatrixXd free = FramePosteriors(bb, "espeak");
+  const Eigen::MatrixXd aligned = FramePosteriors(bb, "espeak", {"Mama, Bob. Mama, Bob."});
+  ExpectDistributions(aligned);
+  EXPECT_GT(aligned.col(Class("PP")).sum(), free.col(Class("PP")).sum());
+  EXPECT_GT(aligned.col(Class("aa")).sum(), free.col(Class("aa")).sum());
+  EXPECT_EQ(FramePosteriors(bb, "espeak", {" \n"}), free);  // no words: no constraint
+}
+
 TEST(PhoneClassFeatures, OneFlooredLogRowPerVideoFrame) {
   const std::vector<float> quiet(kSampleRate, 0.0f);
   const Eigen::MatrixXd f = PhoneClassFeatures(quiet, Rational{25, 1}, 25, "silence");

@@ -118,6 +118,18 @@ TEST_F(AnimateCli, TheDefaultModelsPhoneticStreamCanBeLeftOut) {
   EXPECT_EQ(Cli(speech + " --phonetic-weight 1.5 -o " + (dir / "w.csv").string(), &err), 2);
   EXPECT_NE(err.find("--phonetic-weight"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "w.csv"));
+  // A transcript: read from its file (an unreadable or empty one is a one-line error naming it).
+  {
+    std::ofstream(dir / "words.txt") << "bin blue at f two now\n";
+    std::ofstream(dir / "blank.txt") << " \n";
+  }
+  ASSERT_EQ(Cli(speech + " --transcript " + (dir / "words.txt").string() + " -o " + (dir / "t.csv").string()), 0);
+  EXPECT_TRUE(fs::exists(dir / "t.csv"));
+  EXPECT_EQ(Cli(speech + " --transcript " + (dir / "none.txt").string() + " -o " + (dir / "n.csv").string(), &err), 1);
+  EXPECT_NE(err.find("none.txt: cannot read the transcript"), std::string::npos) << err;
+  EXPECT_EQ(Cli(speech + " --transcript " + (dir / "blank.txt").string() + " -o " + (dir / "n.csv").string(), &err), 1);
+  EXPECT_NE(err.find("blank.txt: the transcript is empty"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "n.csv"));
   // A model without the stream ignores the options.
   ASSERT_EQ(Cli(speech + Model() + " --no-phonetic -o " + (dir / "a.csv").string()), 0);
   ASSERT_EQ(Cli(speech + Model() + " -o " + (dir / "b.csv").string()), 0);

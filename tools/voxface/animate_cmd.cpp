@@ -21,7 +21,7 @@ namespace vox::cli {
 namespace {
 
 struct AnimateArgs {
-  std::string input, model, view = "2d", size;
+  std::string input, model, view = "2d", size, transcript;
   std::vector<std::string> outputs;
   double yaw = 0;
   voxface::AnimateOptions options;
@@ -54,8 +54,10 @@ void RunAnimate(const AnimateArgs& args) {
     CheckOutputPath(out, {args.input});
     if (!seen.insert(out).second) throw voxface::Error(out + ": given twice as an output");
   }
+  voxface::AnimateOptions options = args.options;
+  if (!args.transcript.empty()) options.transcript = ReadTranscript(args.transcript);
   const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
-  const voxface::Animator animator(model, args.options);
+  const voxface::Animator animator(model, options);
   const voxface::Motion motion = animator.AnimateFile(args.input);
   const auto [width, height] = ParseSize(args.size);
   for (std::size_t i = 0; i < args.outputs.size(); ++i) {
@@ -114,6 +116,9 @@ RunFunction Setup(CLI::App* app) {
                   "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
       ->capture_default_str();
   AddVoiceFlags(app, &args->options);
+  app->add_option("--transcript", args->transcript,
+                  "What the speech says (a text file): the phonetic stream aligns the audio to its words "
+                  "instead of hearing free phones");
   app->add_flag("--running-normalization", args->options.running_normalization,
                 "Normalise each frame's features by the audio so far (5 s memory), as live input must be, "
                 "instead of by the whole recording's");

@@ -40,12 +40,11 @@ void RunLipsync(const LipsyncArgs& a) {
   try {
     CheckOutputPath(a.output, {a.input});
     if (a.quiet || a.machine_readable) voxface::SetLogLevel(voxface::LogLevel::kQuiet);
-    if (!a.dialog.empty())
-      voxface::Log(voxface::LogLevel::kInfo, "lipsync: --dialogFile " + a.dialog +
-                                                 " is read by Rhubarb's recognizer; voxface's cues come from the voice alone");
+    voxface::AnimateOptions animate = a.animate;
+    if (!a.dialog.empty()) animate.transcript = ReadTranscript(a.dialog);
     if (events) events->Progress(0);
     const voxface::Model model = a.model.empty() ? voxface::Model::Default() : voxface::Model::Load(a.model);
-    const voxface::Motion motion = voxface::Animator(model, a.animate).AnimateFile(a.input);
+    const voxface::Motion motion = voxface::Animator(model, animate).AnimateFile(a.input);
     if (events) events->Progress(1);
     Write(a, motion);
     if (events) events->Success();
@@ -73,7 +72,8 @@ RunFunction Setup(CLI::App* app) {
   app->add_flag("-q,--quiet", a->quiet, "No progress or log output on stderr");
   app->add_flag("--machineReadable", a->machine_readable, "Progress and result as JSON lines on stderr (Rhubarb's)");
   app->add_option("-d,--dialogFile", a->dialog,
-                  "Accepted for Rhubarb compatibility; voxface derives the cues from the voice alone");
+                  "What the speech says (a text file, as Rhubarb's): the phonetic stream aligns the audio to its "
+                  "words");
   app->add_option("-r,--recognizer", a->recognizer, "Accepted for Rhubarb compatibility (pocketSphinx, phonetic)")
       ->check(CLI::IsMember({"pocketSphinx", "phonetic"}));
   app->add_option("--threads", a->threads, "Accepted for Rhubarb compatibility (voxface runs one utterance)");

@@ -3,6 +3,10 @@
 // chooses A from the input's pitch against the model's speaker's.
 #pragma once
 
+#include <fstream>
+#include <sstream>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "voxface/voxface.hpp"
@@ -26,6 +30,18 @@ inline void AddVoiceFlags(CLI::App* app, voxface::AnimateOptions* options) {
                   "multi-stream HMMs)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+}
+
+// The text of a transcript file (animate --transcript, lipsync --dialogFile), for the phonetic
+// stream's alignment. Throws naming the file when it cannot be read or holds no words.
+inline std::string ReadTranscript(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw voxface::Error(path + ": cannot read the transcript");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  if (s.find_first_not_of(" \t\r\n") == std::string::npos) throw voxface::Error(path + ": the transcript is empty");
+  return s;
 }
 
 }  // namespace vox::cli
