@@ -56,6 +56,8 @@ typedef struct vf_animate_options {
   int adapt;              /* 1: the warp chosen from the input's pitch against the model's speaker's */
   /* Since December 2026 (read only when `size` covers it): */
   int phonetic;           /* 1: a model's phonetic stream used (the default); 0: left out, ~20x faster */
+  const char* transcript; /* what the speech says (UTF-8 text), aligned into the phonetic stream; NULL:
+                             unknown. Copied during the call; the library keeps no pointer to it */
 } vf_animate_options;
 
 /* The library's version, "MAJOR.MINOR.PATCH"; a static string. */
@@ -109,7 +111,7 @@ VOXFACE_API int vf_model_states(const vf_model* model);
 /* ---- animating ------------------------------------------------------------------------- */
 
 /* The defaults: soft 1 (0 in releases before December 2026), velocity_weight 1, gain 1, warp 1, adapt 0,
- * phonetic 1 (and size). Options whose size is 0 or too
+ * phonetic 1, transcript NULL (and size). Options whose size is 0 or too
  * small for the fields below (a struct not filled by this function) give VF_INVALID_ARGUMENT. */
 VOXFACE_API void vf_animate_options_init(vf_animate_options* options);
 

@@ -139,7 +139,7 @@ struct AnimateOptions {
   double phonetic_weight = 1.0;
   // What the speech says, when known (a dialog line, a script): the phonetic stream is aligned
   // to these words instead of hearing free phones. Models without the stream do not use it.
-  std::string transcript;
+  std::string transcript{};
 };
 
 // Synthesised facial motion: T frames of P named points, with the vocal state, its posterior

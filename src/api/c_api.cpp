@@ -44,6 +44,8 @@ voxface::AnimateOptions Options(const vf_animate_options* o, const char* functio
     r.adapt = o->adapt != 0;
   }
   if (o->size >= offsetof(vf_animate_options, phonetic) + sizeof(int)) r.phonetic = o->phonetic != 0;
+  if (o->size >= offsetof(vf_animate_options, transcript) + sizeof(const char*) && o->transcript != nullptr)
+    r.transcript = o->transcript;
   return r;
 }
 
@@ -243,6 +245,7 @@ void vf_animate_options_init(vf_animate_options* options) {
   options->warp = d.warp;
   options->adapt = d.adapt ? 1 : 0;
   options->phonetic = d.phonetic ? 1 : 0;
+  options->transcript = nullptr;
 }
 
 vf_status vf_animator_new(const vf_model* model, const vf_animate_options* options, vf_animator** out) {

@@ -66,7 +66,7 @@ struct AnimateOptions {
   // What the speech says, when known (lipsync --dialogFile, animate --transcript): the phonetic
   // stream aligns the audio to these words instead of a free phone loop (phonetic::Transcript).
   // Models without the stream cannot use it (logged).
-  std::string transcript;
+  std::string transcript{};
   void Validate() const;
 };
 

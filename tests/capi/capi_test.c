@@ -151,6 +151,19 @@ int main(int argc, char** argv) {
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK);
   CHECK(m != NULL && vf_motion_frames(m) == vf_motion_frames(a));
   vf_motion_free(m);
+  /* The phonetic stream of the default model: left out, the motion changes and keeps its frames;
+     a transcript is accepted (a tone: its words find no path, and the loop is used). */
+  vf_animate_options_init(&options);
+  CHECK(options.transcript == NULL);
+  options.phonetic = 0;
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK);
+  CHECK(m != NULL && vf_motion_frames(m) == vf_motion_frames(a) && MaxDiff(a, m) > 0);
+  vf_motion_free(m);
+  options.phonetic = 1;
+  options.transcript = "bin blue at f two now";
+  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK);
+  CHECK(m != NULL && vf_motion_frames(m) == vf_motion_frames(a));
+  vf_motion_free(m);
   options.size = offsetof(vf_animate_options, gain) + sizeof(double);
   options.warp = 0.5; /* beyond this caller's struct: not read */
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK && MaxDiff(a, m) == 0);
