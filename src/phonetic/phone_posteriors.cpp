@@ -5,6 +5,10 @@
 #include <sphinxbase/logmath.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <utility>
 #include <cctype>
 #include <fstream>
 #include <cmath>
@@ -63,6 +67,9 @@ constexpr Eigen::Index kCutSearchFrames = 400;
 // How much of a frame's posterior the transcript's alignment decides; the rest is the free
 // phone loop's, which the models are trained on.
 constexpr double kTranscriptWeight = 0.5;
+// Decoders at once for a long input (one per core up to this): each holds its own copy of the
+// acoustic model, ~20 MB.
+constexpr std::size_t kMaxDecoders = 8;
 
 struct DecoderDeleter {
   void operator()(ps_decoder_t* d) const { ps_free(d); }
@@ -241,7 +248,7 @@ std::string AlignmentGrammar(const std::vector<std::string>& words, std::vector<
 }
 
 Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
-                                const Transcript& transcript) {
+                                const Transcript& transcript, std::size_t decoders) {
   constexpr std::size_t kShift = 160;  // pocketsphinx's 10 ms frame shift at 16 kHz
   const auto frames = static_cast<Eigen::Index>(samples.size() / kShift);
   Eigen::MatrixXd post = Eigen::MatrixXd::Zero(frames, kClasses);
@@ -288,9 +295,10 @@ Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::st
   }
   // Long inputs are decoded in utterances of at most kMaxUtteranceFrames, each cut at the
   // quietest frame of its last kCutSearchFrames (a pause, mostly): the lattice of an hour would
-  // not fit in memory, and pocketsphinx's batch CMN then follows a recording's changes.
-  Eigen::Index start = 0;
-  while (start < frames) {
+  // not fit in memory, and pocketsphinx's batch CMN then follows a recording's changes. The cuts
+  // depend on the energy alone, so the utterances are known before any is decoded.
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> spans;
+  for (Eigen::Index start = 0; start < frames;) {
     Eigen::Index end = frames;
     if (frames - start > kMaxUtteranceFrames) {
       const Eigen::Index last = start + kMaxUtteranceFrames;
@@ -298,11 +306,43 @@ Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::st
       for (Eigen::Index t = last - kCutSearchFrames; t < last; ++t)
         if (energy[static_cast<std::size_t>(t)] < energy[static_cast<std::size_t>(end - 1)]) end = t + 1;
     }
-    const std::size_t first = static_cast<std::size_t>(start) * kShift;
-    const std::size_t count = end == frames ? samples.size() - first : static_cast<std::size_t>(end - start) * kShift;
-    DecodeUtterance(ps.get(), pcm.data() + first, count, name, post.middleRows(start, end - start));
+    spans.emplace_back(start, end);
     start = end;
   }
+  // Each utterance by a decoder of its own: pocketsphinx carries state from one utterance to the
+  // next (its noise estimate, its CMN's start), so the posteriors would depend on which utterance
+  // came before on the same decoder. Fresh, every utterance is decoded as a training clip is.
+  auto decode = [&](std::size_t k) {
+    const auto [start, end] = spans[k];
+    auto fresh = k == 0 ? std::unique_ptr<ps_decoder_t, DecoderDeleter>() : MakeDecoder(name);
+    ps_decoder_t* decoder = k == 0 ? ps.get() : fresh.get();
+    const std::size_t first = static_cast<std::size_t>(start) * kShift;
+    const std::size_t count = end == frames ? samples.size() - first : static_cast<std::size_t>(end - start) * kShift;
+    DecodeUtterance(decoder, pcm.data() + first, count, name, post.middleRows(start, end - start));
+  };
+  // Independent utterances, so each core takes the next (each writes its own rows): the same
+  // posteriors whatever the number of cores.
+  const std::size_t cores = decoders > 0 ? decoders : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min<std::size_t>({spans.size(), cores, kMaxDecoders});
+  if (workers <= 1) {
+    for (std::size_t k = 0; k < spans.size(); ++k) decode(k);
+    return post;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(workers);
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      try {
+        for (std::size_t k; (k = next++) < spans.size();) decode(k);
+      } catch (...) {
+        errors[w] = std::current_exception();
+        next = spans.size();  // the others stop after their current utterance
+      }
+    });
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   return post;
 }
 

@@ -52,9 +52,10 @@ std::string AlignmentGrammar(const std::vector<std::string>& words, std::vector<
 // from the lattice's forward-backward: of the phone loop, or of the transcript's alignment when
 // one is given. The transcript is a soft constraint: when its alignment finds no path through the
 // audio, or the input is longer than kMaxAlignedSeconds, the phone loop is used (and logged).
-// `name` names the input in errors.
+// `name` names the input in errors. A long input's utterances are decoded on up to `decoders`
+// cores at once (0: one per core, at most 8); the posteriors are the same for any number.
 Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
-                                const Transcript& transcript = {});
+                                const Transcript& transcript = {}, std::size_t decoders = 0);
 
 // The longest input aligned to a transcript in one piece: the alignment cannot be cut at pauses
 // without knowing which words fall on which side.

@@ -137,8 +137,11 @@ TEST(PhonePosteriors, LongInputsAreCutIntoUtterances) {
   // Each 15 s third holds speech (the cuts lose none of it).
   for (int third = 0; third < 3; ++third)
     EXPECT_LT(post.col(0).segment(third * 1500, 1500).mean(), 0.8) << "third " << third;
-  // Deterministic.
+  // Deterministic, and the same on one core as on several: every utterance has a decoder of its
+  // own, so none depends on which came before it.
   EXPECT_EQ(FramePosteriors(x, "long"), post);
+  EXPECT_EQ(FramePosteriors(x, "long", {}, 1), post);
+  EXPECT_EQ(FramePosteriors(x, "long", {}, 3), post);
 }
 
 }  // namespace
