@@ -5,6 +5,7 @@
 #include <sphinxbase/logmath.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <atomic>
 #include <exception>
 #include <thread>
@@ -71,6 +72,13 @@ constexpr double kTranscriptWeight = 0.5;
 // acoustic model, ~20 MB.
 constexpr std::size_t kMaxDecoders = 8;
 
+// pocketsphinx's model folder: $VOXFACE_POCKETSPHINX_MODELDIR when set (a model installed
+// elsewhere than Debian puts it), else the one pkg-config named at build time.
+std::string ModelRoot() {
+  const char* env = std::getenv("VOXFACE_POCKETSPHINX_MODELDIR");
+  return env && *env ? std::string(env) : std::string(VOX_POCKETSPHINX_MODELDIR);
+}
+
 struct DecoderDeleter {
   void operator()(ps_decoder_t* d) const { ps_free(d); }
 };
@@ -79,7 +87,7 @@ std::unique_ptr<ps_decoder_t, DecoderDeleter> MakeDecoder(const std::string& nam
   // cmd_ln and pocketsphinx's log set process-wide state: one decoder is built at a time.
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
-  const std::string root = VOX_POCKETSPHINX_MODELDIR;
+  const std::string root = ModelRoot();
   const std::string hmm = root + "/en-us/en-us", lm = root + "/en-us/en-us-phone.lm.bin";
   // The dictionary is the phones themselves (added below), so the phone LM's words decode.
   cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-lm", lm.c_str(), "-dict",
@@ -89,7 +97,8 @@ std::unique_ptr<ps_decoder_t, DecoderDeleter> MakeDecoder(const std::string& nam
   std::unique_ptr<ps_decoder_t, DecoderDeleter> ps(ps_init(config));
   cmd_ln_free_r(config);  // the decoder holds its own reference
   if (!ps)
-    Fail("{}: pocketsphinx could not load its en-us acoustic model from {} (Debian package pocketsphinx-en-us)",
+    Fail("{}: pocketsphinx could not load its en-us acoustic model from {} (Debian package pocketsphinx-en-us, "
+         "or set VOXFACE_POCKETSPHINX_MODELDIR; animate --no-phonetic leaves the phonetic stream out)",
          name, hmm);
   const std::size_t n = std::size(kPhones);
   for (std::size_t i = 0; i < n; ++i)
@@ -198,7 +207,7 @@ bool DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, cons
 std::unordered_map<std::string, std::vector<std::string>> Pronunciations(const std::vector<std::string>& words) {
   std::unordered_map<std::string, std::vector<std::string>> out;
   for (const std::string& w : words) out.emplace(w, std::vector<std::string>{});
-  const std::string path = std::string(VOX_POCKETSPHINX_MODELDIR) + "/en-us/cmudict-en-us.dict";
+  const std::string path = ModelRoot() + "/en-us/cmudict-en-us.dict";
   std::ifstream in(path);
   if (!in) Fail("{}: cannot read pocketsphinx's dictionary (Debian package pocketsphinx-en-us)", path);
   std::string line;

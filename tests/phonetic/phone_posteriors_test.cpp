@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "audio/audio_source.h"
+#include "core/error.h"
 #include "common/shell_util.h"
 
 namespace vox::phonetic {
@@ -109,6 +111,24 @@ TEST(Transcript, AlignmentSharpensThePosteriors) {
   EXPECT_GT(aligned.col(Class("PP")).sum(), free.col(Class("PP")).sum());
   EXPECT_GT(aligned.col(Class("aa")).sum(), free.col(Class("aa")).sum());
   EXPECT_EQ(FramePosteriors(bb, "espeak", {" \n"}), free);  // no words: no constraint
+}
+
+// The model folder can be moved ($VOXFACE_POCKETSPHINX_MODELDIR); a missing one is an error that
+// names it, the package and the way around it.
+TEST(PhonePosteriors, AMissingAcousticModelIsAnErrorNamingIt) {
+  ::setenv("VOXFACE_POCKETSPHINX_MODELDIR", "/nonexistent/pocketsphinx", 1);
+  try {
+    FramePosteriors(std::vector<float>(kSampleRate, 0.0f), "x.wav");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("x.wav"), std::string::npos) << what;
+    EXPECT_NE(what.find("/nonexistent/pocketsphinx/en-us/en-us"), std::string::npos) << what;
+    EXPECT_NE(what.find("pocketsphinx-en-us"), std::string::npos) << what;
+    EXPECT_NE(what.find("--no-phonetic"), std::string::npos) << what;
+  }
+  ::unsetenv("VOXFACE_POCKETSPHINX_MODELDIR");
+  EXPECT_EQ(FramePosteriors(std::vector<float>(kSampleRate, 0.0f), "x.wav").rows(), 100);
 }
 
 TEST(PhoneClassFeatures, OneFlooredLogRowPerVideoFrame) {
