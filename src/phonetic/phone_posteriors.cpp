@@ -10,8 +10,6 @@
 #include <exception>
 #include <thread>
 #include <utility>
-#include <cctype>
-#include <fstream>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -72,12 +70,6 @@ constexpr double kTranscriptWeight = 0.5;
 // acoustic model, ~20 MB.
 constexpr std::size_t kMaxDecoders = 8;
 
-// pocketsphinx's model folder: $VOXFACE_POCKETSPHINX_MODELDIR when set (a model installed
-// elsewhere than Debian puts it), else the one pkg-config named at build time.
-std::string ModelRoot() {
-  const char* env = std::getenv("VOXFACE_POCKETSPHINX_MODELDIR");
-  return env && *env ? std::string(env) : std::string(VOX_POCKETSPHINX_MODELDIR);
-}
 
 struct DecoderDeleter {
   void operator()(ps_decoder_t* d) const { ps_free(d); }
@@ -121,6 +113,22 @@ const std::vector<std::string>& ColumnNames() {
                                                  "ph_kk",  "ph_CH", "ph_SS", "ph_nn", "ph_RR",
                                                  "ph_aa",  "ph_E",  "ph_ih", "ph_oh", "ph_ou"};
   return names;
+}
+
+// pocketsphinx's model folder: $VOXFACE_POCKETSPHINX_MODELDIR when set (a model installed
+// elsewhere than Debian puts it), else the one pkg-config named at build time.
+std::string ModelRoot() {
+  const char* env = std::getenv("VOXFACE_POCKETSPHINX_MODELDIR");
+  return env && *env ? std::string(env) : std::string(VOX_POCKETSPHINX_MODELDIR);
+}
+
+const std::vector<std::string>& Phones() {
+  static const std::vector<std::string> phones = [] {
+    std::vector<std::string> p;
+    for (const PhoneClass& c : kPhones) p.push_back(c.phone);
+    return p;
+  }();
+  return phones;
 }
 
 int ClassOf(const std::string& phone) {
@@ -203,58 +211,8 @@ bool DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, cons
   return true;
 }
 
-// cmudict's pronunciations of `words` (each its own and its alternatives "word(2)", ...).
-std::unordered_map<std::string, std::vector<std::string>> Pronunciations(const std::vector<std::string>& words) {
-  std::unordered_map<std::string, std::vector<std::string>> out;
-  for (const std::string& w : words) out.emplace(w, std::vector<std::string>{});
-  const std::string path = ModelRoot() + "/en-us/cmudict-en-us.dict";
-  std::ifstream in(path);
-  if (!in) Fail("{}: cannot read pocketsphinx's dictionary (Debian package pocketsphinx-en-us)", path);
-  std::string line;
-  while (std::getline(in, line)) {
-    const std::size_t space = line.find(' ');
-    if (space == std::string::npos) continue;
-    std::string head = line.substr(0, space);
-    if (const std::size_t paren = head.find('('); paren != std::string::npos) head.resize(paren);
-    const auto it = out.find(head);
-    if (it != out.end()) it->second.push_back(line.substr(space + 1));
-  }
-  return out;
-}
 
 }  // namespace
-
-std::vector<std::string> TranscriptWords(const std::string& text) {
-  std::vector<std::string> words;
-  std::string w;
-  for (const char ch : text + " ") {
-    const auto c = static_cast<unsigned char>(ch);
-    if (std::isalnum(c) || c == '\'') w += static_cast<char>(std::tolower(c));
-    else if (!w.empty()) words.push_back(std::move(w)), w.clear();
-  }
-  return words;
-}
-
-std::string AlignmentGrammar(const std::vector<std::string>& words, std::vector<std::string>* unknown) {
-  const auto prons = Pronunciations(words);
-  std::string any;
-  for (const PhoneClass& p : kPhones) any += (any.empty() ? "" : " | ") + std::string(p.phone);
-  std::string body;
-  for (const std::string& w : words) {
-    const std::vector<std::string>& alts = prons.at(w);
-    if (alts.empty()) {
-      if (unknown) unknown->push_back(w);
-      body += " <any>+";
-      continue;
-    }
-    body += " (";
-    for (std::size_t i = 0; i < alts.size(); ++i) body += (i ? " | " : " ") + alts[i];
-    body += " )";
-  }
-  // Silences and noises between the words are pocketsphinx's fillers, which its grammar search
-  // inserts at every state.
-  return "#JSGF V1.0;\ngrammar align;\n<any> = " + any + ";\npublic <utterance> =" + body + ";\n";
-}
 
 Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
                                 const Transcript& transcript, std::size_t decoders) {

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "core/rational.h"
+#include "phonetic/alignment.h"
 
 namespace vox::phonetic {
 
@@ -33,20 +34,13 @@ const std::vector<std::string>& ColumnNames();
 // "[NOISE]"...: silence); -1 for anything else.
 int ClassOf(const std::string& phone);
 
-// What the speech says, when known (lipsync --dialogFile, animate --transcript): the decode is
-// then constrained to these words' pronunciations in order (forced alignment), which sharpens
-// the posteriors. Empty: the free phone loop.
-struct Transcript {
-  std::string text;
-};
+// pocketsphinx's model folder (holding en-us/en-us, en-us/en-us-phone.lm.bin and
+// en-us/cmudict-en-us.dict): $VOXFACE_POCKETSPHINX_MODELDIR when set, else Debian's
+// pocketsphinx-en-us folder that pkg-config named at build time.
+std::string ModelRoot();
 
-// The words of `text` (letters, digits and apostrophes; lower-cased), in order.
-std::vector<std::string> TranscriptWords(const std::string& text);
-
-// The JSGF grammar that forces `words` in order: each word's pronunciations from pocketsphinx's
-// cmudict (alternatives in parentheses), a word the dictionary lacks as one or more free phones.
-// `unknown` (optional) receives those words.
-std::string AlignmentGrammar(const std::vector<std::string>& words, std::vector<std::string>* unknown = nullptr);
+// The 39 CMU phones the decoder tells apart (cmudict's set), in the order of their classes.
+const std::vector<std::string>& Phones();
 
 // Per 10 ms frame of `samples` (mono, kSampleRate, in [-1, 1]): class posteriors (rows sum to 1)
 // from the lattice's forward-backward: of the phone loop, or of the transcript's alignment when
