@@ -2,6 +2,8 @@
 #include "phonetic/phone_posteriors.h"
 
 #include <pocketsphinx.h>
+#include <sphinxbase/fsg_model.h>
+#include <sphinxbase/jsgf.h>
 #include <sphinxbase/logmath.h>
 
 #include <algorithm>
@@ -97,6 +99,19 @@ std::unique_ptr<ps_decoder_t, DecoderDeleter> MakeDecoder(const std::string& nam
     if (ps_add_word(ps.get(), kPhones[i].phone, kPhones[i].phone, i + 1 == n) < 0)
       Fail("{}: pocketsphinx would not add the phone {}", name, kPhones[i].phone);
   return ps;
+}
+
+// The grammar as the decoder's "align" search, made current. Built here rather than by
+// ps_set_jsgf_string, which leaks the parsed grammar in this pocketsphinx (LeakSanitizer).
+void SetGrammar(ps_decoder_t* ps, const std::string& jsgf, const std::string& name) {
+  jsgf_t* grammar = jsgf_parse_string(jsgf.c_str(), nullptr);
+  if (grammar == nullptr) Fail("{}: pocketsphinx could not parse the transcript's alignment grammar", name);
+  jsgf_rule_t* rule = jsgf_get_public_rule(grammar);
+  fsg_model_t* fsg = rule ? jsgf_build_fsg(grammar, rule, ps_get_logmath(ps), 1.0f) : nullptr;
+  const bool ok = fsg != nullptr && ps_set_fsg(ps, "align", fsg) >= 0 && ps_set_search(ps, "align") >= 0;
+  if (fsg) fsg_model_free(fsg);  // the search holds its own reference
+  jsgf_grammar_free(grammar);
+  if (!ok) Fail("{}: pocketsphinx rejected the transcript's alignment grammar", name);
 }
 
 double LogSumExp(double a, double b) {
@@ -246,13 +261,11 @@ Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::st
       if (!unknown.empty())
         LogInfo("{}: {} of the transcript's {} words are not in pocketsphinx's dictionary (\"{}\"...): "
                 "aligned as free phones", name, unknown.size(), words.size(), unknown.front());
-      const std::string loop = ps_get_search(ps.get());
-      if (ps_set_jsgf_string(ps.get(), "align", grammar.c_str()) < 0 || ps_set_search(ps.get(), "align") < 0)
-        Fail("{}: pocketsphinx rejected the transcript's alignment grammar", name);
+      // A decoder of its own for the alignment, so the phone loop's stays as it was.
+      const auto aligner = MakeDecoder(name);
+      SetGrammar(aligner.get(), grammar, name);
       Eigen::MatrixXd aligned(frames, kClasses);
-      const bool found = DecodeUtterance(ps.get(), pcm.data(), pcm.size(), name, aligned);
-      if (ps_set_search(ps.get(), loop.c_str()) < 0) Fail("{}: pocketsphinx lost its phone loop", name);
-      if (found) {
+      if (DecodeUtterance(aligner.get(), pcm.data(), pcm.size(), name, aligned)) {
         Eigen::MatrixXd free = FramePosteriors(samples, name);
         return kTranscriptWeight * aligned + (1.0 - kTranscriptWeight) * free;
       }
