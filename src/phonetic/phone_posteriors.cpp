@@ -107,7 +107,9 @@ void SetGrammar(ps_decoder_t* ps, const std::string& jsgf, const std::string& na
   jsgf_t* grammar = jsgf_parse_string(jsgf.c_str(), nullptr);
   if (grammar == nullptr) Fail("{}: pocketsphinx could not parse the transcript's alignment grammar", name);
   jsgf_rule_t* rule = jsgf_get_public_rule(grammar);
-  fsg_model_t* fsg = rule ? jsgf_build_fsg(grammar, rule, ps_get_logmath(ps), 1.0f) : nullptr;
+  // The decoder's language weight on the grammar's transitions, as ps_set_jsgf_string applies it.
+  const auto lw = static_cast<float32>(cmd_ln_float_r(ps_get_config(ps), "-lw"));
+  fsg_model_t* fsg = rule ? jsgf_build_fsg(grammar, rule, ps_get_logmath(ps), lw) : nullptr;
   const bool ok = fsg != nullptr && ps_set_fsg(ps, "align", fsg) >= 0 && ps_set_search(ps, "align") >= 0;
   if (fsg) fsg_model_free(fsg);  // the search holds its own reference
   jsgf_grammar_free(grammar);
