@@ -138,8 +138,10 @@ const vox::controls::Controls& Motion::Impl::Controls(unsigned parts) const {
   // From the points and the audio's energy; the cues end with the audio.
   const double duration =
       animation.sample_rate > 0 ? static_cast<double>(animation.samples) / animation.sample_rate : 0.0;
+  vox::controls::ControlOptions options;
+  options.voicing.silence_energy = animation.silence_energy;  // digital silence is silent
   vox::controls::Controls c = vox::controls::ComputeControls(model->impl().model, animation.points, animation.energy,
-                                                             animation.frame_rate.value(), {}, duration, missing);
+                                                             animation.frame_rate.value(), options, duration, missing);
   if ((missing & vox::controls::kBlendshapes) != 0) {
     controls_.blendshapes = std::move(c.blendshapes);
     controls_.undriven = std::move(c.undriven);

@@ -14,6 +14,8 @@ void VoicingOptions::Validate() const {
   if (!(soft_db > 0) || !std::isfinite(soft_db)) Fail("voicing: soft width must be positive");
   if (!(min_range_db >= 0) || !std::isfinite(min_range_db)) Fail("voicing: minimum range must be >= 0");
   if (smooth_frames < 1 || smooth_frames > 1000) Fail("voicing: smoothing must be 1-1000 frames");
+  if (std::isnan(silence_energy)) Fail("voicing: the energy of digital silence is NaN");
+  if (!(silence_margin >= 0) || !std::isfinite(silence_margin)) Fail("voicing: the silence margin must be >= 0");
 }
 
 namespace {
@@ -32,10 +34,15 @@ Eigen::VectorXd Voicing(const Eigen::VectorXd& energy, Eigen::Index frames, cons
   if (energy.size() != frames) Fail("controls: {} energies for {} frames", energy.size(), frames);
   const std::vector<double> e(energy.data(), energy.data() + energy.size());
   const double quiet = Percentile(e, 10), loud = Percentile(e, 90);
-  if (loud - quiet < o.min_range_db) return voiced;
-  const double threshold = quiet + o.threshold_fraction * (loud - quiet);
+  if (loud - quiet >= o.min_range_db) {
+    const double threshold = quiet + o.threshold_fraction * (loud - quiet);
+    for (Eigen::Index t = 0; t < frames; ++t)
+      voiced(t) = std::clamp((energy(t) - threshold) / o.soft_db + 0.5, 0.0, 1.0);
+  }
+  // Whatever the utterance's range: a frame near the energy of digital silence has no sound to
+  // speak with (an utterance of silence alone has no range, and read as all voiced before).
   for (Eigen::Index t = 0; t < frames; ++t)
-    voiced(t) = std::clamp((energy(t) - threshold) / o.soft_db + 0.5, 0.0, 1.0);
+    if (energy(t) < o.silence_energy + o.silence_margin) voiced(t) = 0.0;
   // Centred moving average, the window shrunk at the ends.
   Eigen::VectorXd smooth(frames);
   const Eigen::Index half = o.smooth_frames / 2;

@@ -2,6 +2,8 @@
 // Rhubarb mouth shapes) are chosen from, and the voicing that tells speech from silence.
 #pragma once
 
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "controls/calibration.h"
@@ -29,6 +31,13 @@ struct VoicingOptions {
   // Voicing is averaged over this many frames centred on each (0.2 s at 25 fps, a syllable):
   // a consonant's dip or a breath's bump does not open or close an utterance.
   int smooth_frames = 5;
+  // The energy of digital silence in the energy's units (runtime Animation::silence_energy: the
+  // feature pipeline's dither floor); -inf when unknown. A frame within `silence_margin` of it is
+  // silent whatever the utterance's range: 2.3 (the energy is a natural log of power: 10 dB)
+  // takes in near-digital silence (white noise at -75 dBFS reads 1.6 above the floor) and stays
+  // far below a quiet room (GRID's silences: 6.5 above it).
+  double silence_energy = -std::numeric_limits<double>::infinity();
+  double silence_margin = 2.3;
   void Validate() const;  // throws vox::Error
 };
 

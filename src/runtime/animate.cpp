@@ -52,6 +52,21 @@ Eigen::Index AcousticDims(const model::VoxfaceModel& m) {
 
 bool HasPhonetic(const model::VoxfaceModel& m) { return AcousticDims(m) < m.vocal.Dims(); }
 
+// The raw energy column's value for 0.2 s of digital zeros through the model's pipeline (the
+// dither floor of powspec.m), -inf without an energy column.
+double SilenceEnergy(features::FeaturePipelineOptions o, int rate) {
+  o.normalize = false;
+  o.phonetic = false;
+  o.num_video_frames = 0;
+  const std::vector<float> zeros(static_cast<std::size_t>(rate / 5), 0.0f);
+  auto source = audio::OpenSamples(zeros.data(), zeros.size(), rate, 1, "digital silence", {});
+  features::FeatureTable table;
+  features::ExtractFeatures(*source, o, &table);
+  const auto col = std::find(table.columns.begin(), table.columns.end(), "energy");
+  if (col == table.columns.end() || table.values.rows() == 0) return -std::numeric_limits<double>::infinity();
+  return table.values.col(col - table.columns.begin()).maxCoeff();
+}
+
 }  // namespace
 
 model::VoxfaceModel ModelFor(const model::VoxfaceModel& m, const AnimateOptions& options) {
@@ -99,7 +114,8 @@ Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& optio
       emissions_(model_.vocal),
       acoustic_emissions_(AcousticEmissions(model_, options_)),
       acoustic_dims_(AcousticDims(model_)),
-      synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory) {
+      synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory),
+      silence_energy_(SilenceEnergy(features_, open_options().target_rate)) {
   if (!options_.transcript.empty() && !features_.phonetic)
     LogInfo("animate: the model has no phonetic stream (voxface train --phonetic){}: the transcript is not used",
             options_.phonetic ? "" : " or --no-phonetic leaves it out");
@@ -244,6 +260,7 @@ Animation Animator::Run(audio::AudioSource& source) const {
     return Decode(scratch);
   });
   a.energy = std::move(energy);
+  a.silence_energy = silence_energy_;
   a.samples = x.samples;
   a.sample_rate = source.sample_rate();
   return a;
@@ -253,6 +270,7 @@ Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch&
   Emissions(features, s);
   Animation a = Decode(s);
   a.energy = EnergyColumn(features);
+  a.silence_energy = silence_energy_;
   return a;
 }
 

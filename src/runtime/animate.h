@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,9 @@ struct Animation {
   // per-utterance normalisation) for telling speech from silence in the controls; empty when the
   // model's features have no energy column.
   Eigen::VectorXd energy;
+  // The `energy` of digital silence through the same pipeline (its dither floor), so the controls
+  // can tell silence from quiet speech in absolute terms; -inf when there is no energy column.
+  double silence_energy = -std::numeric_limits<double>::infinity();
   int64_t samples = 0;                   // audio samples analysed
   int sample_rate = 0;                   // their rate
 
@@ -177,6 +181,7 @@ class Animator {
   // The acoustic features' marginal densities, when the phonetic stream is weighted below 1.
   std::optional<hmm::EmissionModel> acoustic_emissions_;
   Eigen::Index acoustic_dims_ = 0;
+  double silence_energy_ = -std::numeric_limits<double>::infinity();  // Animation::silence_energy
   synth::TrajectorySynthesizer synthesizer_;
 };
 

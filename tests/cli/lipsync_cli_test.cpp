@@ -18,18 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 16-bit mono WAV: 0.5 s quiet, 1.5 s of a 150 Hz buzz with harmonics, 0.5 s quiet.
-fs::path SpeechWav() {
-  const fs::path path = testutil::ScratchDir("voxface_lipsync_cli") / "speech.wav";
-  const int rate = 16000, n = rate * 5 / 2;
-  std::vector<int16_t> s(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) / rate;
-    double v = 0;
-    for (int h = 1; h <= 6; ++h) v += 0.25 / h * std::sin(2 * M_PI * 150 * h * t) * (1 + 0.5 * std::sin(2 * M_PI * 4 * t));
-    if (t < 0.5 || t > 2.0) v *= 0.01;
-    s[static_cast<std::size_t>(i)] = static_cast<int16_t>(std::lround(v * 12000));
-  }
+// 16-bit mono WAV of these samples.
+fs::path Wav(const std::string& name, const std::vector<int16_t>& s) {
+  const fs::path path = testutil::ScratchDir("voxface_lipsync_cli") / name;
+  const int rate = 16000, n = static_cast<int>(s.size());
   std::ofstream f(path, std::ios::binary);
   auto u32 = [&](uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
   auto u16 = [&](uint16_t v) { f.write(reinterpret_cast<const char*>(&v), 2); };
@@ -39,8 +31,35 @@ fs::path SpeechWav() {
   return path;
 }
 
+// 0.5 s quiet, 1.5 s of a 150 Hz buzz with harmonics, 0.5 s quiet.
+fs::path SpeechWav() {
+  const int rate = 16000, n = rate * 5 / 2;
+  std::vector<int16_t> s(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / rate;
+    double v = 0;
+    for (int h = 1; h <= 6; ++h) v += 0.25 / h * std::sin(2 * M_PI * 150 * h * t) * (1 + 0.5 * std::sin(2 * M_PI * 4 * t));
+    if (t < 0.5 || t > 2.0) v *= 0.01;
+    s[static_cast<std::size_t>(i)] = static_cast<int16_t>(std::lround(v * 12000));
+  }
+  return Wav("speech.wav", s);
+}
+
+
 std::pair<int, std::string> Lipsync(const std::string& args) {
   return testutil::Shell(std::string(VOX_CLI_PATH) + " lipsync " + args);
+}
+
+// Digital silence, and a hiss one LSB deep, are Rhubarb's X throughout (issue 23: they read as
+// A and B once, an utterance with no loud part counting as all speech).
+TEST(LipsyncCli, DigitalSilenceIsX) {
+  std::vector<int16_t> zeros(32000, 0), lsb(32000);
+  for (std::size_t i = 0; i < lsb.size(); ++i) lsb[i] = static_cast<int16_t>((i * 7919) % 3) - 1;
+  for (const fs::path& wav : {Wav("zeros.wav", zeros), Wav("lsb.wav", lsb)}) {
+    const auto [rc, out] = Lipsync(wav.string());
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_EQ(out, "0.00\tX\n2.00\tX\n") << wav;
+  }
 }
 
 TEST(LipsyncCli, EveryFormatHasRhubarbsLayout) {

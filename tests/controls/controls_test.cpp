@@ -187,6 +187,24 @@ TEST(Controls, VoicingSplitsSpeechFromSilence) {
   // Flat energy (no silence to tell apart): every frame is speech.
   const Controls flat = ComputeControls(m, pts, Eigen::VectorXd::Constant(40, 25.0), 25);
   EXPECT_TRUE((flat.voiced.array() == 1).all());
+  // Unless it is the energy of digital silence (or within the margin of it): then every frame
+  // is silence, and the cues are X alone.
+  ControlOptions o;
+  o.voicing.silence_energy = 11.5;
+  const Controls digital = ComputeControls(m, pts, Eigen::VectorXd::Constant(40, 11.5), 25, o);
+  EXPECT_TRUE((digital.voiced.array() == 0).all());
+  for (const MouthCue& cue : digital.cues) EXPECT_EQ(cue.shape, MouthShape::X);
+  const Controls hiss = ComputeControls(m, pts, Eigen::VectorXd::Constant(40, 11.5 + 2.0), 25, o);
+  EXPECT_TRUE((hiss.voiced.array() == 0).all());
+  EXPECT_TRUE((ComputeControls(m, pts, Eigen::VectorXd::Constant(40, 25.0), 25, o).voiced.array() == 1).all());
+  // Speech after digital silence: the silent frames are silent, the rest as before.
+  Eigen::VectorXd after = Eigen::VectorXd::Constant(40, 11.5);
+  after.segment(20, 20).setConstant(28.0);
+  const Controls mixed = ComputeControls(m, pts, after, 25, o);
+  EXPECT_LT(mixed.voiced(5), 0.01);
+  EXPECT_GT(mixed.voiced(30), 0.99);
+  o.voicing.silence_margin = -1;
+  EXPECT_THROW(o.voicing.Validate(), Error);
 }
 
 TEST(ControlsWriter, LiveLinkLayoutAndTimecodes) {
