@@ -131,6 +131,9 @@ class VOXFACE_API TrainOptions {
 struct ClipInput {
   std::string video;
   std::string tracks = {};  // empty: track the video
+  // What the clip says (text), for a model with the phonetic stream: `Evaluate` scores the clip
+  // with its words aligned, as `animate --transcript` animates. Empty: unknown.
+  std::string transcript = {};
 };
 
 struct ClipProgress {

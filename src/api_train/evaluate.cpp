@@ -34,7 +34,7 @@ Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips, con
     o.animate.adapt = options.adapt;
     o.animate.phonetic_weight = options.phonetic_weight;
     std::vector<vox::pipeline::ClipInput> inputs;
-    for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks});
+    for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks, c.transcript});
     auto impl = std::make_unique<Evaluation::Impl>();
     impl->report = vox::pipeline::EvaluateModelOnVideos(m, inputs, o);
     return Evaluation(std::move(impl));

@@ -141,7 +141,7 @@ ClipData LoadOne(const ClipInput& input, const ClipDataOptions& options, const t
     auto sound = [&] { return audio::OpenSamples(samples.data(), samples.size(), rate, 1, input.video, {}); };
     features::FeatureTable table;
     features::ExtractFeatures(*sound(), fo, &table);
-    features::AppendPhonetic(samples, rate, fo, input.video, &table);
+    features::AppendPhonetic(samples, rate, fo, input.video, &table, input.transcript);
     clip.feature_columns = table.columns;
     clip.audio_frames = static_cast<int>(table.values.rows());
     const int t = tracks.frames();

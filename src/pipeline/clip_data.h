@@ -72,6 +72,9 @@ inline constexpr double kStddevFloorFraction = 0.5;
 struct ClipInput {
   std::string video;
   std::string tracks;
+  // What the clip says (text; empty: unknown): the phonetic stream is aligned to it
+  // (phonetic/alignment.h), for a model that has the stream.
+  std::string transcript = {};
 };
 
 struct ClipData {

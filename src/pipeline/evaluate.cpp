@@ -220,11 +220,19 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
   // A warp (animate --warp, --adapt, or one `voxface adapt` stored): the test clips' features are
   // the ones animate would compute, for every row alike (it is the front end, not a row's).
   if (options.animate.adapt || options.animate.warp != 1.0 || runtime::StoredWarp(m) != 1.0)
-    for (ClipData& c : test_clips)
+    for (std::size_t i = 0; i < test_clips.size(); ++i) {
+      ClipData& c = test_clips[i];
       WithContext("clip " + c.name, [&] {
         std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(c.name, animator.open_options());
-        c.features = features::FitRows(animator.Features(*source), c.frames());
+        if (test[i].transcript.empty()) {
+          c.features = features::FitRows(animator.Features(*source), c.frames());
+          return;
+        }
+        runtime::AnimateOptions aligned = options.animate;  // this clip's words in its phonetic stream
+        aligned.transcript = test[i].transcript;
+        c.features = features::FitRows(runtime::Animator(m, aligned).Features(*source), c.frames());
       });
+    }
   std::vector<ClipData> train_clips;
   if (options.baselines)
     train_clips = LoadClips(ClipsFromProvenance(m.provenance), clip_options, progress("training"));

@@ -253,6 +253,11 @@ TEST(PipelineShared, PhoneticStreamJoinsTheAcousticFeatures) {
     EXPECT_LT(ph.col(0).array().exp().mean(), 0.7) << "a spoken clip heard as silence";
     for (const Eigen::MatrixXd& copy : clip.audio_copies) EXPECT_EQ(copy.cols(), clip.features.cols());
   }
+  // A clip's transcript (eval --transcripts) moves its phonetic columns, not its acoustic ones.
+  const std::vector<ClipData> said = LoadClips({{Grid(kTrain[0]), "", "bin blue at f two now"}}, o.clips);
+  const Eigen::Index da = static_cast<Eigen::Index>(d);
+  EXPECT_EQ(Eigen::MatrixXd(said[0].features.leftCols(da)), Eigen::MatrixXd(clips[0].features.leftCols(da)));
+  EXPECT_GT((said[0].features.rightCols(15) - clips[0].features.rightCols(15)).norm(), 0.1);
   const TrainedModel with = TrainModel(clips, o);
   o.clips.features.phonetic = false;
   const TrainedModel without = TrainModel(c->train, o);

@@ -1,4 +1,4 @@
-// `voxface eval --model MODEL VIDEO... [--report r.json] [--no-baselines] [--soft]
+// `voxface eval --model MODEL VIDEO... [--tracks F...] [--transcripts F...] [--report r.json] [--no-baselines] [--hard]
 // [--velocity-weight W]`: TR-98-20 §3.1's reconstruction table on held-out clips (state
 // sequence, vocal, action units) with the conventional-HMM and ridge baselines, as a table on
 // stdout and optionally JSON (voxface::Evaluate; docs/train-eval.md).
@@ -11,6 +11,7 @@
 
 #include "command.h"
 #include "output_check.h"
+#include "voice_flags.h"
 #include "voxface/train.hpp"
 
 namespace vox::cli {
@@ -19,7 +20,7 @@ namespace {
 struct EvalArgs {
   std::string model;
   std::vector<std::string> videos;
-  std::vector<std::string> tracks;
+  std::vector<std::string> tracks, transcripts;
   std::string report;
   bool no_baselines = false;
   voxface::EvaluateOptions options;
@@ -30,12 +31,17 @@ void RunEval(EvalArgs& a) {
     throw voxface::Error(fmt::format(
         "--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
         a.tracks.size(), a.videos.size()));
+  if (!a.transcripts.empty() && a.transcripts.size() != a.videos.size())
+    throw voxface::Error(fmt::format(
+        "--transcripts: {} files for {} videos; give one per video, in order ('-' for none)",
+        a.transcripts.size(), a.videos.size()));
   CheckOutputPath(a.report, a.videos);
   const voxface::Model model = voxface::Model::Load(a.model);
   a.options.baselines = !a.no_baselines;
   std::vector<voxface::ClipInput> clips;
   for (size_t i = 0; i < a.videos.size(); ++i)
-    clips.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
+    clips.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i],
+                     a.transcripts.empty() || a.transcripts[i] == "-" ? "" : ReadTranscript(a.transcripts[i])});
   const voxface::Evaluation report = voxface::Evaluate(model, clips, a.options);
   if (!a.report.empty()) report.Save(a.report);
   std::fputs(report.table().c_str(), stdout);
@@ -47,6 +53,9 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("videos", a->videos, "Held-out videos (ground truth = their tracked motion)")->required();
   app->add_option("--tracks", a->tracks, "Tracks file per video, in order ('-' = track it)");
   app->add_option("--report", a->report, "Also write the table as JSON");
+  app->add_option("--transcripts", a->transcripts,
+                  "What each video says, a text file per video in order ('-' for none): a model with the "
+                  "phonetic stream is scored with the words aligned (animate --transcript)");
   app->add_flag("--no-baselines", a->no_baselines,
                 "Skip vocal_conventional and ridge (they re-track the model's training clips)");
   app->add_flag("--soft,!--hard", a->options.soft,
