@@ -7,17 +7,17 @@
 #include <sphinxbase/logmath.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <atomic>
-#include <exception>
-#include <thread>
-#include <utility>
 #include <cmath>
+#include <cstdlib>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <random>
+#include <thread>
 #include <unordered_map>
+#include <utility>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -71,7 +71,7 @@ constexpr double kTranscriptWeight = 0.5;
 // Decoders at once for a long input (one per core up to this): each holds its own copy of the
 // acoustic model, ~20 MB.
 constexpr std::size_t kMaxDecoders = 8;
-
+constexpr std::size_t kShift = 160;  // pocketsphinx's 10 ms frame shift at 16 kHz
 
 struct DecoderDeleter {
   void operator()(ps_decoder_t* d) const { ps_free(d); }
@@ -228,16 +228,67 @@ bool DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, cons
   return true;
 }
 
+// The free phone loop's posteriors of `pcm` into `post` (its 10 ms frames). Long inputs are
+// decoded in utterances of at most kMaxUtteranceFrames, each cut at the quietest frame
+// (`energy`, per 10 ms) of its last kCutSearchFrames (a pause, mostly): the lattice of an hour
+// would not fit in memory, and pocketsphinx's batch CMN then follows a recording's changes. The
+// cuts depend on the energy alone, so the utterances are known before any is decoded.
+void LoopPosteriors(const std::vector<int16>& pcm, const std::vector<double>& energy, const std::string& name,
+                    std::size_t decoders, Eigen::MatrixXd& post) {
+  const Eigen::Index frames = post.rows();
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> spans;
+  for (Eigen::Index start = 0; start < frames;) {
+    Eigen::Index end = frames;
+    if (frames - start > kMaxUtteranceFrames) {
+      const Eigen::Index last = start + kMaxUtteranceFrames;
+      end = last;
+      for (Eigen::Index t = last - kCutSearchFrames; t < last; ++t)
+        if (energy[static_cast<std::size_t>(t)] < energy[static_cast<std::size_t>(end - 1)]) end = t + 1;
+    }
+    spans.emplace_back(start, end);
+    start = end;
+  }
+  // Each utterance by a decoder of its own: pocketsphinx carries state from one utterance to the
+  // next (its noise estimate, its CMN's start), so the posteriors would depend on which utterance
+  // came before on the same decoder. Fresh, every utterance is decoded as a training clip is.
+  auto decode = [&](std::size_t k) {
+    const auto [start, end] = spans[k];
+    const std::size_t first = static_cast<std::size_t>(start) * kShift;
+    const std::size_t count = end == frames ? pcm.size() - first : static_cast<std::size_t>(end - start) * kShift;
+    DecodeUtterance(MakeDecoder(name).get(), pcm.data() + first, count, name, post.middleRows(start, end - start));
+  };
+  // Independent utterances, so each core takes the next (each writes its own rows): the same
+  // posteriors whatever the number of cores.
+  const std::size_t cores = decoders > 0 ? decoders : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min<std::size_t>({spans.size(), cores, kMaxDecoders});
+  if (workers <= 1) {
+    for (std::size_t k = 0; k < spans.size(); ++k) decode(k);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(workers);
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      try {
+        for (std::size_t k; (k = next++) < spans.size();) decode(k);
+      } catch (...) {
+        errors[w] = std::current_exception();
+        next = spans.size();  // the others stop after their current utterance
+      }
+    });
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
 
 }  // namespace
 
 Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
                                 const Transcript& transcript, std::size_t decoders) {
-  constexpr std::size_t kShift = 160;  // pocketsphinx's 10 ms frame shift at 16 kHz
   const auto frames = static_cast<Eigen::Index>(samples.size() / kShift);
   Eigen::MatrixXd post = Eigen::MatrixXd::Zero(frames, kClasses);
   if (frames == 0) return post;
-  auto ps = MakeDecoder(name);
   std::vector<int16> pcm(samples.size());
   std::vector<double> energy(static_cast<std::size_t>(frames), 0.0);  // per 10 ms frame
   // Triangular dither of one LSB, from a fixed seed (the same input gives the same posteriors):
@@ -263,68 +314,18 @@ Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::st
       if (!unknown.empty())
         LogInfo("{}: {} of the transcript's {} words are not in pocketsphinx's dictionary (\"{}\"...): "
                 "aligned as free phones", name, unknown.size(), words.size(), unknown.front());
-      // A decoder of its own for the alignment, so the phone loop's stays as it was.
       const auto aligner = MakeDecoder(name);
       SetGrammar(aligner.get(), grammar, name);
       Eigen::MatrixXd aligned(frames, kClasses);
       if (DecodeUtterance(aligner.get(), pcm.data(), pcm.size(), name, aligned)) {
-        Eigen::MatrixXd free = FramePosteriors(samples, name);
-        return kTranscriptWeight * aligned + (1.0 - kTranscriptWeight) * free;
+        LoopPosteriors(pcm, energy, name, decoders, post);
+        return kTranscriptWeight * aligned + (1.0 - kTranscriptWeight) * post;
       }
       LogInfo("{}: the transcript's words found no path through the audio: the phonetic stream uses the "
               "free phone loop", name);
     }
   }
-  // Long inputs are decoded in utterances of at most kMaxUtteranceFrames, each cut at the
-  // quietest frame of its last kCutSearchFrames (a pause, mostly): the lattice of an hour would
-  // not fit in memory, and pocketsphinx's batch CMN then follows a recording's changes. The cuts
-  // depend on the energy alone, so the utterances are known before any is decoded.
-  std::vector<std::pair<Eigen::Index, Eigen::Index>> spans;
-  for (Eigen::Index start = 0; start < frames;) {
-    Eigen::Index end = frames;
-    if (frames - start > kMaxUtteranceFrames) {
-      const Eigen::Index last = start + kMaxUtteranceFrames;
-      end = last;
-      for (Eigen::Index t = last - kCutSearchFrames; t < last; ++t)
-        if (energy[static_cast<std::size_t>(t)] < energy[static_cast<std::size_t>(end - 1)]) end = t + 1;
-    }
-    spans.emplace_back(start, end);
-    start = end;
-  }
-  // Each utterance by a decoder of its own: pocketsphinx carries state from one utterance to the
-  // next (its noise estimate, its CMN's start), so the posteriors would depend on which utterance
-  // came before on the same decoder. Fresh, every utterance is decoded as a training clip is.
-  auto decode = [&](std::size_t k) {
-    const auto [start, end] = spans[k];
-    auto fresh = k == 0 ? std::unique_ptr<ps_decoder_t, DecoderDeleter>() : MakeDecoder(name);
-    ps_decoder_t* decoder = k == 0 ? ps.get() : fresh.get();
-    const std::size_t first = static_cast<std::size_t>(start) * kShift;
-    const std::size_t count = end == frames ? samples.size() - first : static_cast<std::size_t>(end - start) * kShift;
-    DecodeUtterance(decoder, pcm.data() + first, count, name, post.middleRows(start, end - start));
-  };
-  // Independent utterances, so each core takes the next (each writes its own rows): the same
-  // posteriors whatever the number of cores.
-  const std::size_t cores = decoders > 0 ? decoders : std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t workers = std::min<std::size_t>({spans.size(), cores, kMaxDecoders});
-  if (workers <= 1) {
-    for (std::size_t k = 0; k < spans.size(); ++k) decode(k);
-    return post;
-  }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(workers);
-  std::vector<std::thread> pool;
-  for (std::size_t w = 0; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        for (std::size_t k; (k = next++) < spans.size();) decode(k);
-      } catch (...) {
-        errors[w] = std::current_exception();
-        next = spans.size();  // the others stop after their current utterance
-      }
-    });
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  LoopPosteriors(pcm, energy, name, decoders, post);
   return post;
 }
 
