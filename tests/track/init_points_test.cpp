@@ -45,6 +45,10 @@ TEST(InitPoints, MalformedFilesNameTheFileAndTheProblem) {
   EXPECT_EQ(ErrorOf(R"({"ear": [1, 2]})"), "reading p.json: unknown point name 'ear'");
   EXPECT_EQ(ErrorOf(R"({"chin": [1]})"), "reading p.json: point 'chin' must be [x, y] in pixels");
   EXPECT_NE(ErrorOf(R"({"chin": [1e999, 2]})").find("reading p.json: not valid JSON"), std::string::npos);
+  // Finite but past any frame (names are read in sorted order): the fuzzer's input, whose template similarity overflowed to Inf.
+  EXPECT_EQ(ErrorOf(R"({"mouth_r": [1e308, 0], "mouth_l": [-1e308, 0]})"),
+            "reading p.json: point 'mouth_l' is [-1e+308, 0], outside any frame (|x| and |y| must be "
+            "under 1000000 pixels)");
   EXPECT_NE(ErrorOf("{").find("reading p.json: not valid JSON"), std::string::npos);
 }
 

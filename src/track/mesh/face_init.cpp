@@ -32,6 +32,9 @@ std::string FindCascade(const std::string& file, const InitOptions& o) {
 
 namespace {
 
+// The largest |x| or |y| an --init point may have, in pixels (see ParseInitPoints).
+constexpr double kMaxInitCoordinate = 1e6;
+
 std::vector<cv::Rect> Detect(const std::string& file, const cv::Mat& img, cv::Size min_size,
                              const InitOptions& o, int neighbours) {
   cv::CascadeClassifier c;
@@ -176,6 +179,11 @@ std::vector<std::optional<cv::Point2d>> ParseInitPoints(std::string_view text, c
         Fail("point '{}' must be [x, y] in pixels", name);
       const cv::Point2d p(v[0].get<double>(), v[1].get<double>());
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) Fail("point '{}' is not finite", name);
+      // No frame is a million pixels across (FFmpeg's largest is 16384); coordinates past that
+      // are a mistake, and near 1e308 the template's similarity overflows to Inf.
+      if (std::abs(p.x) > kMaxInitCoordinate || std::abs(p.y) > kMaxInitCoordinate)
+        Fail("point '{}' is [{}, {}], outside any frame (|x| and |y| must be under {} pixels)", name,
+             p.x, p.y, kMaxInitCoordinate);
       given[k] = p;
     }
     return given;
