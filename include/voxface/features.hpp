@@ -27,6 +27,10 @@ struct FeatureOptions {
   int sample_rate = 0;     // analysis sample rate, Hz
 };
 
+// Throws UsageError naming the first value out of range (an unknown group, LPC order 100, a
+// negative frame count, a sample rate outside 4-384 kHz): what ExtractFeatures checks first.
+VOXFACE_API void CheckFeatureOptions(const FeatureOptions& options);
+
 // The defaults filled in (groups listed, LPC order, 16 kHz).
 VOXFACE_API FeatureOptions DefaultFeatureOptions();
 

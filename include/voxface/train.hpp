@@ -37,6 +37,8 @@ struct OptionInfo {
   bool negated_flag = false;
   // Recorded in a trained model (false: how the work runs, e.g. threads and file locations).
   bool recorded = true;
+  // The value's type: "boolean", "integer", "number" or "text" (what `--help` shows it as).
+  std::string type = "text";
 };
 
 // Tracking options (`voxface track`): tracker backend and its settings.
@@ -48,9 +50,12 @@ class VOXFACE_API TrackOptions {
   TrackOptions& operator=(const TrackOptions& other);
 
   static const std::vector<OptionInfo>& Describe();
-  // Throws Error naming the key for an unknown key or a value of the wrong type or range.
+  // Throws UsageError naming the key for an unknown key or a value of the wrong type.
   void Set(const std::string& key, const std::string& value);
   std::string Get(const std::string& key) const;
+  // Throws UsageError naming the first value out of range, or an option Set for a tracker that
+  // `tracker` does not run (it would be ignored); Track() checks the same.
+  void Validate() const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }
@@ -116,7 +121,8 @@ class VOXFACE_API TrainOptions {
   static const std::vector<OptionInfo>& Describe();
   void Set(const std::string& key, const std::string& value);
   std::string Get(const std::string& key) const;
-  // Throws Error naming the first invalid option (e.g. 1 state), so a long run fails at once.
+  // Throws UsageError naming the first invalid option (e.g. 1 state) or an option Set for a
+  // tracker that `tracker` does not run, so a long run fails at once.
   void Validate() const;
 
   struct Impl;

@@ -37,6 +37,14 @@ class VOXFACE_API Error : public std::runtime_error {
   explicit Error(const std::string& what);
 };
 
+// The caller's mistake rather than the input's: an option out of range, options that contradict
+// each other or one that would be ignored (a turn with no 3D head to turn). Thrown before any
+// input is read; `voxface` exits 2 on it, with a usage error line, and 1 on any other Error.
+class VOXFACE_API UsageError : public Error {
+ public:
+  explicit UsageError(const std::string& what);
+};
+
 // Progress messages (what `voxface` prints to stderr). By default they go to stderr; a callback
 // receives them instead, one line each, never concurrently. An empty callback restores stderr.
 enum class LogLevel { kQuiet = 0, kInfo = 1, kDebug = 2 };
@@ -93,6 +101,9 @@ class VOXFACE_API Model {
   Model AdaptedTo(const std::vector<std::string>& audio_paths) const;
   // The warp the model applies to every input (1: none; AdaptedTo stores one).
   double warp() const;
+  // Whether the vocal HMM hears the phonetic stream (`voxface train --phonetic`; the default
+  // model does): only then do AnimateOptions::phonetic, phonetic_weight and transcript matter.
+  bool phonetic() const;
 
   // Writes the model as a .vxf file (replacing `path` only once the whole file is written).
   void Save(const std::string& path) const;
@@ -141,6 +152,10 @@ struct AnimateOptions {
   // to these words instead of hearing free phones. Models without the stream do not use it.
   std::string transcript{};
 };
+
+// Throws UsageError naming the first option out of range (gain 0, warp 2, ...): what the
+// Animator's constructor checks, without a model.
+VOXFACE_API void CheckAnimateOptions(const AnimateOptions& options);
 
 // Synthesised facial motion: T frames of P named points, with the vocal state, its posterior
 // probability and the face-space coefficients of every frame.

@@ -6,25 +6,29 @@
 #include "audio/memory_source.h"
 
 namespace voxface {
+namespace {
+
+vox::runtime::AnimateOptions Internal(const AnimateOptions& o) {
+  vox::runtime::AnimateOptions r;
+  r.soft = o.soft;
+  r.trajectory.velocity_weight = o.velocity_weight;
+  r.gain = o.gain;
+  r.warp = o.warp;
+  r.adapt = o.adapt;
+  r.running_normalization = o.running_normalization;
+  r.phonetic = o.phonetic;
+  r.phonetic_weight = o.phonetic_weight;
+  r.transcript = o.transcript;
+  return r;
+}
+
+}  // namespace
 
 struct Animator::Impl {
   Model model;
   AnimateOptions options;
   vox::runtime::Animator animator;
 
-  static vox::runtime::AnimateOptions Internal(const AnimateOptions& o) {
-    vox::runtime::AnimateOptions r;
-    r.soft = o.soft;
-    r.trajectory.velocity_weight = o.velocity_weight;
-    r.gain = o.gain;
-    r.warp = o.warp;
-    r.adapt = o.adapt;
-    r.running_normalization = o.running_normalization;
-    r.phonetic = o.phonetic;
-    r.phonetic_weight = o.phonetic_weight;
-    r.transcript = o.transcript;
-    return r;
-  }
   Impl(const Model& m, const AnimateOptions& o) : model(m), options(o), animator(m.impl().model, Internal(o)) {}
 
   Motion Animate(const float* samples, std::size_t count, int rate, int channels, const std::string& name) const {
@@ -34,6 +38,10 @@ struct Animator::Impl {
     });
   }
 };
+
+void CheckAnimateOptions(const AnimateOptions& options) {
+  detail::Guard([&] { Internal(options).Validate(); });
+}
 
 Animator::Animator(const Model& model, const AnimateOptions& options)
     : impl_(detail::Guard([&] { return std::make_shared<const Impl>(model, options); })) {}

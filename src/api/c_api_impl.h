@@ -48,6 +48,9 @@ vf_status Call(Body&& body) {
     return VF_OK;
   } catch (const InvalidArgument& e) {
     return Fail(VF_INVALID_ARGUMENT, e.message);
+  } catch (const UsageError& e) {
+    // An option out of range that the library's own check caught (voxface.hpp UsageError).
+    return Fail(VF_INVALID_ARGUMENT, e.what());
   } catch (const std::bad_alloc&) {
     return Fail(VF_ERROR, "out of memory");
   } catch (const std::exception& e) {

@@ -42,6 +42,15 @@ std::unique_ptr<vox::audio::AudioSource> Open(const std::string& path, const Fea
 
 }  // namespace
 
+void CheckFeatureOptions(const FeatureOptions& options) {
+  detail::Guard([&] {
+    Internal(options);
+    vox::audio::OpenAudioOptions open;
+    if (options.sample_rate != 0) open.target_rate = options.sample_rate;
+    open.Validate();
+  });
+}
+
 FeatureOptions DefaultFeatureOptions() {
   const vox::features::FeaturePipelineOptions p;
   FeatureOptions o;

@@ -56,6 +56,8 @@ auto Guard(Body&& body) -> decltype(body()) {
     return body();
   } catch (const Error&) {
     throw;
+  } catch (const vox::OptionError& e) {
+    throw UsageError(vox::DescribeException(e));
   } catch (const std::exception& e) {
     throw Error(vox::DescribeException(e));
   }

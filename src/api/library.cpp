@@ -8,6 +8,7 @@ namespace voxface {
 std::string Version() { return VOX_VERSION; }
 
 Error::Error(const std::string& what) : std::runtime_error(what) {}
+UsageError::UsageError(const std::string& what) : Error(what) {}
 
 void SetLogCallback(LogCallback callback) {
   if (!callback) {

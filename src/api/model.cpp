@@ -6,6 +6,7 @@
 #include "api/internal.h"
 #include "audio/audio_source.h"
 #include "core/log.h"
+#include "features/feature_config_json.h"
 #include "runtime/voice_adaptation.h"
 
 namespace voxface {
@@ -58,6 +59,10 @@ Model Model::AdaptedTo(const std::vector<std::string>& audio_paths) const {
 
 double Model::warp() const {
   return detail::Guard([&] { return vox::runtime::StoredWarp(impl_->model); });
+}
+
+bool Model::phonetic() const {
+  return detail::Guard([&] { return vox::features::FeatureConfigFromJson(impl_->model.feature_config).phonetic; });
 }
 
 const std::string& Model::name() const { return impl_->name; }

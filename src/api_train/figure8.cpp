@@ -25,10 +25,16 @@ std::string RunFigure8Demo(const Figure8Options& flags, const std::string& out_d
     options.train.period_frames = flags.period;
     options.test.period_frames = flags.period;
     options.test.frames = static_cast<int>(std::lround(3 * flags.period));
-    const std::filesystem::path dir(out_dir);
+    std::filesystem::path dir = std::filesystem::path(out_dir).lexically_normal();
+    if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();  // "out/figure8/"
+    // The folder is the output, made here; the folder it goes in must exist, as every output's
+    // must (a typo in the path should not leave a tree of folders behind).
+    const std::filesystem::path parent = dir.has_parent_path() ? dir.parent_path() : std::filesystem::path(".");
     std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) vox::Fail("{}: cannot create folder: {}", dir.string(), ec.message());
+    if (!std::filesystem::is_directory(parent, ec))
+      vox::Fail("{}: cannot write here: the folder {} does not exist", dir.string(), parent.string());
+    std::filesystem::create_directory(dir, ec);
+    if (ec) vox::Fail("{}: cannot create the folder: {}", dir.string(), ec.message());
 
     vox::LogInfo("figure8: training entropic and conventional HMMs ({} initial states, seed {})",
                  options.training.states, options.training.seed);

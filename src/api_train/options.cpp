@@ -24,6 +24,14 @@ const std::vector<OptionInfo>& TrackOptions::Describe() {
 
 void TrackOptions::Set(const std::string& key, const std::string& value) {
   detail::Guard([&] { vox::SetOptionText(vox::track::TrackOptionFields(), key, value, impl_->options); });
+  impl_->given.push_back(key);
+}
+
+void TrackOptions::Validate() const {
+  detail::Guard([&] {
+    impl_->options.Validate();
+    vox::track::CheckGivenOptions(impl_->options, impl_->given);
+  });
 }
 
 std::string TrackOptions::Get(const std::string& key) const {
@@ -45,6 +53,7 @@ const std::vector<OptionInfo>& TrainOptions::Describe() {
 
 void TrainOptions::Set(const std::string& key, const std::string& value) {
   detail::Guard([&] { vox::SetOptionText(vox::pipeline::TrainOptionFields(), key, value, impl_->options); });
+  impl_->given.push_back(key);
 }
 
 std::string TrainOptions::Get(const std::string& key) const {
@@ -53,7 +62,10 @@ std::string TrainOptions::Get(const std::string& key) const {
 }
 
 void TrainOptions::Validate() const {
-  detail::Guard([&] { impl_->options.Validate(); });
+  detail::Guard([&] {
+    impl_->options.Validate();
+    vox::track::CheckGivenOptions(impl_->options.clips.track, impl_->given);
+  });
 }
 
 }  // namespace voxface

@@ -82,8 +82,8 @@ void CheckOverlayPath(const std::string& path) {
 
 Tracks Track(const std::string& video, const TrackOptions& options) {
   return detail::Guard([&] {
+    options.Validate();
     const vox::track::TrackVideoOptions& o = options.impl().options;
-    o.Validate();
     auto impl = std::make_unique<Tracks::Impl>();
     impl->tracks = vox::track::TrackVideo(video, o);
     return Tracks(std::move(impl));

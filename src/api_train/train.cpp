@@ -10,8 +10,8 @@ namespace voxface {
 
 TrainResult Train(const std::vector<ClipInput>& clips, const TrainOptions& options, const TrainProgress& progress) {
   return detail::Guard([&] {
+    options.Validate();
     const vox::pipeline::TrainModelOptions& o = options.impl().options;
-    o.Validate();
     if (clips.empty()) vox::Fail("train: no clips");
     std::vector<vox::pipeline::ClipInput> inputs;
     for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks});

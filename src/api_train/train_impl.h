@@ -2,6 +2,7 @@
 // they read. Private to libvoxface_train.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/option_table.h"
@@ -15,10 +16,12 @@ namespace voxface {
 
 struct TrackOptions::Impl {
   vox::track::TrackVideoOptions options;
+  std::vector<std::string> given;  // the keys Set, for vox::track::CheckGivenOptions
 };
 
 struct TrainOptions::Impl {
   vox::pipeline::TrainModelOptions options;
+  std::vector<std::string> given;
 };
 
 struct Tracks::Impl {
@@ -38,8 +41,12 @@ std::vector<OptionInfo> DescribeTable(const std::vector<vox::OptionField<Options
   std::vector<OptionInfo> out;
   for (const vox::OptionField<Options>& f : table) {
     const nlohmann::json value = f.get(defaults);
+    const char* type = value.is_boolean()            ? "boolean"
+                       : value.is_number_integer()   ? "integer"
+                       : value.is_number()           ? "number"
+                                                     : "text";
     out.push_back({f.key, f.flag, vox::OptionValueText(value), f.help, f.choices, value.is_boolean(),
-                   f.negated_flag, f.recorded});
+                   f.negated_flag, f.recorded, type});
   }
   return out;
 }

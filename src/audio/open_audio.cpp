@@ -118,12 +118,12 @@ void OpenAudioOptions::Validate() const {
   // 4 kHz is the lowest rate that still carries the first two formants (TR-98-20 §3 features);
   // 384 kHz is the highest any converter produces. Outside that range it is a typo.
   if (target_rate < 4000 || target_rate > 384000)
-    Fail("audio: target_rate {} Hz is outside 4000..384000", target_rate);
+    FailOption("audio: target_rate {} Hz is outside 4000..384000", target_rate);
   if (raw_rate < 0 || raw_rate > 384000)
-    Fail("audio: raw_rate {} Hz is outside 1..384000 (0 = not given)", raw_rate);
+    FailOption("audio: raw_rate {} Hz is outside 1..384000 (0 = not given)", raw_rate);
   if (raw_channels < 1 || raw_channels > kMaxChannels)
-    Fail("audio: raw_channels {} is outside 1..{}", raw_channels, kMaxChannels);
-  if (!(max_seconds > 0)) Fail("audio: max_seconds {} is not positive", max_seconds);
+    FailOption("audio: raw_channels {} is outside 1..{}", raw_channels, kMaxChannels);
+  if (!(max_seconds > 0)) FailOption("audio: max_seconds {} is not positive", max_seconds);
 }
 
 std::unique_ptr<AudioSource> OpenRawPcm(std::FILE* stream, const std::string& name,

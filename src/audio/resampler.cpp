@@ -9,7 +9,7 @@ namespace vox::audio {
 static_assert(SOXR_HQ == 4, "ResamplerOptions::quality_recipe default mirrors SOXR_HQ");
 
 void ResamplerOptions::Validate() const {
-  if (output_block == 0) Fail("resampler: output_block must be positive");
+  if (output_block == 0) FailOption("resampler: output_block must be positive");
 }
 
 Resampler::Resampler(int input_rate, int output_rate, const ResamplerOptions& options)

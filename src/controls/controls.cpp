@@ -57,7 +57,9 @@ Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd
     if ((parts & kMouth) != 0) {
       const MouthFeatures mouth = ComputeMouthFeatures(measures, energy_db, calibration, options.voicing);
       c.visemes = Visemes(mouth, options.visemes);
-      c.opening = mouth.open;
+      // Shut where there is no voice (issue 23: silence is X in the cues and no opening here),
+      // as the visemes put their weight on sil and the shapes on X.
+      c.opening = mouth.open.cwiseProduct(mouth.voiced);
       c.voiced = mouth.voiced;
       c.shapes = ChooseMouthShapes(mouth, options.shapes);
       c.cues = TimedCues(c.shapes, fps, options.cues, duration);

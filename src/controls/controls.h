@@ -33,7 +33,7 @@ struct Controls {
   Eigen::MatrixXd visemes;                 // T x 15, VisemeNames() order, rows sum to 1
   std::vector<std::string> action_units;   // face::KnownActionUnits() names
   Eigen::MatrixXd action_unit_values;      // T x AUs: least-squares activations (IOD units, signed)
-  Eigen::VectorXd opening;                 // T: calibrated mouth opening, [0, 1]
+  Eigen::VectorXd opening;                 // T: calibrated mouth opening, [0, 1], times voicing
   Eigen::VectorXd voiced;                  // T: [0, 1]
   std::vector<MouthShape> shapes;          // T: per frame, before timing
   std::vector<MouthCue> cues;              // Rhubarb cues (MakeMouthCues)

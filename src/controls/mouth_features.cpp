@@ -10,12 +10,13 @@
 namespace vox::controls {
 
 void VoicingOptions::Validate() const {
-  if (!(threshold_fraction > 0 && threshold_fraction < 1)) Fail("voicing: threshold fraction must be in (0, 1)");
-  if (!(soft_db > 0) || !std::isfinite(soft_db)) Fail("voicing: soft width must be positive");
-  if (!(min_range_db >= 0) || !std::isfinite(min_range_db)) Fail("voicing: minimum range must be >= 0");
-  if (smooth_frames < 1 || smooth_frames > 1000) Fail("voicing: smoothing must be 1-1000 frames");
-  if (std::isnan(silence_energy)) Fail("voicing: the energy of digital silence is NaN");
-  if (!(silence_margin >= 0) || !std::isfinite(silence_margin)) Fail("voicing: the silence margin must be >= 0");
+  if (!(threshold_fraction > 0 && threshold_fraction < 1)) FailOption("voicing: threshold fraction must be in (0, 1)");
+  if (!(soft_db > 0) || !std::isfinite(soft_db)) FailOption("voicing: soft width must be positive");
+  if (!(min_range_db >= 0) || !std::isfinite(min_range_db)) FailOption("voicing: minimum range must be >= 0");
+  if (smooth_frames < 1 || smooth_frames > 1000) FailOption("voicing: smoothing must be 1-1000 frames");
+  if (std::isnan(silence_energy)) FailOption("voicing: the energy of digital silence is NaN");
+  if (!(silence_margin >= 0) || !std::isfinite(silence_margin)) FailOption("voicing: the silence margin must be >= 0");
+  if (!(steady_margin >= 0) || !std::isfinite(steady_margin)) FailOption("voicing: the steady margin must be >= 0");
 }
 
 namespace {
@@ -38,6 +39,8 @@ Eigen::VectorXd Voicing(const Eigen::VectorXd& energy, Eigen::Index frames, cons
     const double threshold = quiet + o.threshold_fraction * (loud - quiet);
     for (Eigen::Index t = 0; t < frames; ++t)
       voiced(t) = std::clamp((energy(t) - threshold) / o.soft_db + 0.5, 0.0, 1.0);
+  } else if (Percentile(e, 50) < o.silence_energy + o.steady_margin) {
+    voiced.setZero();  // steady and quiet: a hiss or hum, no speech
   }
   // Whatever the utterance's range: a frame near the energy of digital silence has no sound to
   // speak with (an utterance of silence alone has no range, and read as all voiced before).

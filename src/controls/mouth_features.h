@@ -38,7 +38,12 @@ struct VoicingOptions {
   // far below a quiet room (GRID's silences: 6.5 above it).
   double silence_energy = -std::numeric_limits<double>::infinity();
   double silence_margin = 2.3;
-  void Validate() const;  // throws vox::Error
+  // An utterance with no range (min_range_db) is speech only if it is louder than a quiet room:
+  // more than this far above digital silence (6.9: 30 dB, about -52 dBFS; GRID's room tone reads
+  // 6.5 above it, a -60 dBFS hiss 5.1, a sustained vowel at -20 dBFS 14). A steady hiss or hum
+  // alone has no speech in it, and read as all voiced before. Unknown silence_energy: voiced.
+  double steady_margin = 6.9;
+  void Validate() const;  // throws vox::OptionError
 };
 
 // Per frame: T x kMeasureCount measures, T log energies in dB (empty: every frame voiced).

@@ -6,8 +6,8 @@ namespace vox::controls {
 
 void MouthShapeOptions::Validate() const {
   for (double v : {voiced, closed, slightly_open, wide, puckered, pucker_open, rounded, tucked})
-    if (!(v >= 0 && v <= 1)) Fail("mouth shapes: every threshold must be in [0, 1]");
-  if (!(closed < slightly_open && slightly_open < wide)) Fail("mouth shapes: need closed < slightly_open < wide");
+    if (!(v >= 0 && v <= 1)) FailOption("mouth shapes: every threshold must be in [0, 1]");
+  if (!(closed < slightly_open && slightly_open < wide)) FailOption("mouth shapes: need closed < slightly_open < wide");
 }
 
 std::vector<MouthShape> ChooseMouthShapes(const MouthFeatures& m, const MouthShapeOptions& o) {

@@ -40,7 +40,7 @@ const std::vector<std::string>& VisemeNames() {
 }
 
 void VisemeOptions::Validate() const {
-  if (!(kernel_width > 0) || !std::isfinite(kernel_width)) Fail("visemes: kernel width must be positive");
+  if (!(kernel_width > 0) || !std::isfinite(kernel_width)) FailOption("visemes: kernel width must be positive");
 }
 
 Eigen::MatrixXd Visemes(const MouthFeatures& m, const VisemeOptions& options) {

@@ -1,7 +1,10 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <sstream>
 #include <system_error>
 
@@ -32,11 +35,28 @@ AtomicFile::~AtomicFile() {
   }
 }
 
+void AtomicFile::FailWrite() const {
+  // The stream keeps no error code, and errno may have moved on since the write that failed
+  // (it can be any earlier one). One more byte written to the temporary with write(2) fails the
+  // same way and says why: "No space left on device", "Disk quota exceeded", "File too large".
+  int error = 0;
+  const int fd = ::open(temp_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) {
+    error = errno;
+  } else {
+    if (::write(fd, "", 1) < 0) error = errno;
+    ::close(fd);
+  }
+  if (error == 0) Fail("{}: write failed", path_.string());
+  Fail("{}: write failed: {}", path_.string(), std::strerror(error));
+}
+
 void AtomicFile::Commit() {
   if (out_.is_open()) {
     out_.flush();
-    if (!out_) Fail("{}: write failed", path_.string());
+    if (!out_) FailWrite();
     out_.close();
+    if (!out_) FailWrite();
   }
   std::error_code ec;
   std::filesystem::rename(temp_, path_, ec);

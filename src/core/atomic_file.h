@@ -24,6 +24,8 @@ class AtomicFile {
   void Commit();
 
  private:
+  [[noreturn]] void FailWrite() const;
+
   std::filesystem::path path_;
   std::filesystem::path temp_;
   std::ofstream out_;

@@ -3,6 +3,7 @@
 namespace vox {
 
 Error::~Error() = default;
+OptionError::~OptionError() = default;
 namespace {
 
 void Append(const std::exception& e, std::string* out) {

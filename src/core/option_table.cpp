@@ -10,10 +10,10 @@
 
 namespace vox {
 
-void FailUnknownOption(const std::string& key) { Fail("unknown option '{}'", key); }
+void FailUnknownOption(const std::string& key) { FailOption("unknown option '{}'", key); }
 
 void FailOptionValue(const std::string& key, const std::string& text, const std::string& why) {
-  Fail("option '{}': '{}' is not valid: {}", key, text, why);
+  FailOption("option '{}': '{}' is not valid: {}", key, text, why);
 }
 
 nlohmann::json ParseOptionText(const std::string& key, const std::string& text, const nlohmann::json& like,

@@ -38,14 +38,14 @@ Rational Rational::Parse(const std::string& text) {
       if (std::abs(static_cast<double>(r.num) / 1000.0 - v) > 1e-9) throw std::invalid_argument(text);
     }
   } catch (const std::logic_error&) {
-    Fail("--fps: '{}' is not a frame rate (use e.g. 25, 30000/1001 or 29.97)", text);
+    FailOption("'{}' is not a frame rate (use e.g. 25, 30000/1001 or 29.97)", text);
   }
   if (r.den > 0 && r.num > 0) {
     const std::int64_t g = std::gcd(r.num, r.den);
     r = {r.num / g, r.den / g};
   }
   if (!r.IsFrameRate())
-    Fail("--fps: {} is outside (0, 1000] frames per second (or its terms exceed 2^31 - 1)", text);
+    FailOption("frame rate {} is outside (0, 1000] frames per second (or its terms exceed 2^31 - 1)", text);
   return r;
 }
 

@@ -9,12 +9,12 @@
 namespace vox::eval {
 
 void Figure8Options::Validate() const {
-  if (frames < 1) Fail("figure8: frames must be >= 1, got {}", frames);
+  if (frames < 1) FailOption("figure8: frames must be >= 1, got {}", frames);
   if (!std::isfinite(period_frames) || period_frames <= 0)
-    Fail("figure8: period_frames must be > 0, got {}", period_frames);
+    FailOption("figure8: period_frames must be > 0, got {}", period_frames);
   if (!std::isfinite(noise_sigma) || noise_sigma < 0)
-    Fail("figure8: noise_sigma must be >= 0, got {}", noise_sigma);
-  if (!std::isfinite(phase)) Fail("figure8: phase must be finite");
+    FailOption("figure8: noise_sigma must be >= 0, got {}", noise_sigma);
+  if (!std::isfinite(phase)) FailOption("figure8: phase must be finite");
 }
 
 Eigen::Vector2d Figure8Point(double theta) {

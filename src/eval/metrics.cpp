@@ -105,9 +105,9 @@ TrajectoryMetrics Finish(const Sums& s, double constant_sd) {
 
 void MetricsOptions::Validate() const {
   if (!(constant_opening_px >= 0))
-    Fail("metrics: constant opening tolerance {} must be >= 0", constant_opening_px);
-  if (left_eye == right_eye) Fail("metrics: left and right eye are both '{}'", left_eye);
-  if (upper_lip == lower_lip) Fail("metrics: upper and lower lip are both '{}'", upper_lip);
+    FailOption("metrics: constant opening tolerance {} must be >= 0", constant_opening_px);
+  if (left_eye == right_eye) FailOption("metrics: left and right eye are both '{}'", left_eye);
+  if (upper_lip == lower_lip) FailOption("metrics: upper and lower lip are both '{}'", upper_lip);
 }
 
 double ErrRatio(double numerator, double denominator) {

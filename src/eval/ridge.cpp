@@ -70,12 +70,12 @@ double SquaredError(const Stats& s, const Eigen::MatrixXd& w, const Eigen::RowVe
 }  // namespace
 
 void RidgeOptions::Validate() const {
-  if (contexts.empty() || lambdas.empty()) Fail("ridge: empty context or lambda grid");
+  if (contexts.empty() || lambdas.empty()) FailOption("ridge: empty context or lambda grid");
   for (int k : contexts)
-    if (k < 0 || k > 100) Fail("ridge: context {} outside 0..100 frames", k);
+    if (k < 0 || k > 100) FailOption("ridge: context {} outside 0..100 frames", k);
   for (double l : lambdas)
-    if (!(l > 0) || !std::isfinite(l)) Fail("ridge: lambda {} must be positive and finite", l);
-  if (folds < 2) Fail("ridge: {} cross-validation folds, need >= 2", folds);
+    if (!(l > 0) || !std::isfinite(l)) FailOption("ridge: lambda {} must be positive and finite", l);
+  if (folds < 2) FailOption("ridge: {} cross-validation folds, need >= 2", folds);
 }
 
 Eigen::MatrixXd StackContext(const Eigen::MatrixXd& features, int context) {

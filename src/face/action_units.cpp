@@ -96,8 +96,8 @@ void ActionUnitOptions::Validate() const {
   for (const auto& u : units) {
     const auto& known = KnownActionUnits();
     if (std::find(known.begin(), known.end(), u) == known.end())
-      Fail("action units: unknown unit '{}'", u);
-    if (!seen.insert(u).second) Fail("action units: unit '{}' listed twice", u);
+      FailOption("action units: unknown unit '{}'", u);
+    if (!seen.insert(u).second) FailOption("action units: unit '{}' listed twice", u);
   }
 }
 

@@ -11,8 +11,8 @@ namespace vox::face {
 
 void PcaOptions::Validate() const {
   if (!(variance_fraction > 0.0 && variance_fraction <= 1.0))
-    Fail("pca: variance fraction {} must be in (0, 1]", variance_fraction);
-  if (max_components < 0) Fail("pca: max components {} must be >= 0", max_components);
+    FailOption("pca: variance fraction {} must be in (0, 1]", variance_fraction);
+  if (max_components < 0) FailOption("pca: max components {} must be >= 0", max_components);
 }
 
 Pca Pca::Fit(const std::vector<Eigen::MatrixXd>& sequences, const PcaOptions& options) {

@@ -10,11 +10,11 @@
 namespace vox::features {
 
 void BandEnergyOptions::Validate() const {
-  if (edges_hz.size() < 2) Fail("band energy options: need at least two band edges");
+  if (edges_hz.size() < 2) FailOption("band energy options: need at least two band edges");
   for (std::size_t i = 0; i < edges_hz.size(); ++i) {
-    if (!(edges_hz[i] >= 0.0)) Fail("band energy options: negative edge {} Hz", edges_hz[i]);
+    if (!(edges_hz[i] >= 0.0)) FailOption("band energy options: negative edge {} Hz", edges_hz[i]);
     if (i > 0 && !(edges_hz[i] > edges_hz[i - 1]))
-      Fail("band energy options: edges must ascend ({} then {} Hz)", edges_hz[i - 1], edges_hz[i]);
+      FailOption("band energy options: edges must ascend ({} then {} Hz)", edges_hz[i - 1], edges_hz[i]);
   }
 }
 

@@ -16,8 +16,8 @@ FeaturePipelineOptions::~FeaturePipelineOptions() = default;
 void FeaturePipelineOptions::Validate() const {
   features.Validate();
   if (!analysis_rate && !fps.IsFrameRate())
-    Fail("feature options: frame rate {} is outside (0, 1000] (or its terms exceed 2^31 - 1)", fps.ToString());
-  if (num_video_frames < 0) Fail("feature options: negative video frame count");
+    FailOption("feature options: frame rate {} is outside (0, 1000] (or its terms exceed 2^31 - 1)", fps.ToString());
+  if (num_video_frames < 0) FailOption("feature options: negative video frame count");
 }
 
 FeaturePipeline::FeaturePipeline(const FeaturePipelineOptions& options, int sample_rate,

@@ -40,11 +40,11 @@ std::vector<FeatureGroup> ParseFeatureGroups(const std::string& list) {
     const auto* it = std::find_if(std::begin(kGroupNames), std::end(kGroupNames),
                                   [&](const auto& p) { return name == p.second; });
     if (it == std::end(kGroupNames))
-      Fail("--set: unknown feature group '{}' (known: rasta-plp, plp, lpc, lpcc, formants, "
+      FailOption("feature set: unknown feature group '{}' (known: rasta-plp, plp, lpc, lpcc, formants, "
            "energy, bands, pitch)", name);
     if (!Has(groups, it->first)) groups.push_back(it->first);
   }
-  if (groups.empty()) Fail("--set: no feature group given");
+  if (groups.empty()) FailOption("feature set: no feature group given");
   return groups;
 }
 
@@ -55,7 +55,7 @@ std::string FeatureGroupName(FeatureGroup group) {
 }
 
 void FeatureSetOptions::Validate() const {
-  if (groups.empty()) Fail("feature options: no feature group selected");
+  if (groups.empty()) FailOption("feature options: no feature group selected");
   frame.Validate();
   plp.Validate();
   lpc.Validate();

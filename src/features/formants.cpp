@@ -10,9 +10,9 @@ namespace vox::features {
 
 void FormantOptions::Validate() const {
   if (lpc_order != 0 && (lpc_order < 4 || lpc_order > 64))
-    Fail("formant options: LPC order {} is outside 4..64 (0 = automatic)", lpc_order);
-  if (!(min_hz >= 0.0)) Fail("formant options: min_hz {} is negative", min_hz);
-  if (!(max_bandwidth_hz > 0.0)) Fail("formant options: max bandwidth must be positive");
+    FailOption("formant options: LPC order {} is outside 4..64 (0 = automatic)", lpc_order);
+  if (!(min_hz >= 0.0)) FailOption("formant options: min_hz {} is negative", min_hz);
+  if (!(max_bandwidth_hz > 0.0)) FailOption("formant options: max bandwidth must be positive");
 }
 
 int FormantOptions::ResolvedOrder(int sample_rate) const {

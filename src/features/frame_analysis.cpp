@@ -9,7 +9,7 @@ namespace vox::features {
 
 void FrameOptions::Validate() const {
   if (!(hop_s > 0.0 && hop_s <= window_s && window_s <= 1.0))
-    Fail("frame options: need 0 < hop ({} s) <= window ({} s) <= 1 s", hop_s, window_s);
+    FailOption("frame options: need 0 < hop ({} s) <= window ({} s) <= 1 s", hop_s, window_s);
 }
 
 FrameLayout FrameLayout::Make(const FrameOptions& options, int sample_rate) {

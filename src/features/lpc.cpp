@@ -43,11 +43,11 @@ void LpcToCepstrum(const double* a, int order, int num_cep, double* c) {
 }
 
 void LpcOptions::Validate() const {
-  if (order < 1 || order > 64) Fail("lpc options: order {} is outside 1..64", order);
+  if (order < 1 || order > 64) FailOption("lpc options: order {} is outside 1..64", order);
   if (!(preemphasis >= 0.0 && preemphasis < 1.0))
-    Fail("lpc options: pre-emphasis {} is outside [0, 1)", preemphasis);
+    FailOption("lpc options: pre-emphasis {} is outside [0, 1)", preemphasis);
   if (!(noise_correction >= 0.0 && noise_correction < 1.0))
-    Fail("lpc options: noise correction {} is outside [0, 1)", noise_correction);
+    FailOption("lpc options: noise correction {} is outside [0, 1)", noise_correction);
 }
 
 LpcComputer::LpcComputer(const LpcOptions& options, int frame_length) : options_(options) {

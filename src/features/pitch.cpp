@@ -11,12 +11,12 @@
 namespace vox::features {
 
 void PitchOptions::Validate() const {
-  if (!(min_hz > 0.0 && max_hz > min_hz)) Fail("pitch options: need 0 < min_hz < max_hz");
+  if (!(min_hz > 0.0 && max_hz > min_hz)) FailOption("pitch options: need 0 < min_hz < max_hz");
   if (!(window_s * min_hz >= 1.5))
-    Fail("pitch options: a {} s window holds under 1.5 periods of {} Hz", window_s, min_hz);
-  if (!(peak_ratio > 0.0 && peak_ratio <= 1.0)) Fail("pitch options: peak_ratio outside (0, 1]");
+    FailOption("pitch options: a {} s window holds under 1.5 periods of {} Hz", window_s, min_hz);
+  if (!(peak_ratio > 0.0 && peak_ratio <= 1.0)) FailOption("pitch options: peak_ratio outside (0, 1]");
   if (!(voicing_threshold >= 0.0 && voicing_threshold < 1.0))
-    Fail("pitch options: voicing_threshold outside [0, 1)");
+    FailOption("pitch options: voicing_threshold outside [0, 1)");
 }
 
 PitchComputer::PitchComputer(const PitchOptions& options, int sample_rate)

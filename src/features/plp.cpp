@@ -42,9 +42,9 @@ void RastaFilter::Apply(double* log_bands, State* state) const {
 }
 
 void PlpOptions::Validate() const {
-  if (order < 1 || order > 32) Fail("plp options: order {} is outside 1..32", order);
-  if (!(lifter >= 0.0 && lifter <= 2.0)) Fail("plp options: lifter {} is outside [0, 2]", lifter);
-  if (!(bark_width > 0.0)) Fail("plp options: Bark width {} must be positive", bark_width);
+  if (order < 1 || order > 32) FailOption("plp options: order {} is outside 1..32", order);
+  if (!(lifter >= 0.0 && lifter <= 2.0)) FailOption("plp options: lifter {} is outside [0, 2]", lifter);
+  if (!(bark_width > 0.0)) FailOption("plp options: Bark width {} must be positive", bark_width);
 }
 
 BarkFilterbank::BarkFilterbank(int num_bins, int sample_rate, double width)

@@ -8,7 +8,7 @@
 namespace vox::features {
 
 void RunningNormalizationOptions::Validate() const {
-  if (memory_frames < 1) Fail("running normalisation: memory_frames must be >= 1");
+  if (memory_frames < 1) FailOption("running normalisation: memory_frames must be >= 1");
 }
 
 RunningNormalizingSink::RunningNormalizingSink(const RunningNormalizationOptions& options, FrameSink* downstream)

@@ -110,8 +110,8 @@ double ScreenArea(const Eigen::MatrixX3d& x, const std::array<int, 3>& t) {
 }
 
 void HeadFitOptions::Validate() const {
-  if (!(cavity_depth > 0 && cavity_depth <= 5)) Fail("head: cavity depth {} not in (0, 5]", cavity_depth);
-  if (!(cavity_taper >= 0 && cavity_taper < 1)) Fail("head: cavity taper {} not in [0, 1)", cavity_taper);
+  if (!(cavity_depth > 0 && cavity_depth <= 5)) FailOption("head: cavity depth {} not in (0, 5]", cavity_depth);
+  if (!(cavity_taper >= 0 && cavity_taper < 1)) FailOption("head: cavity taper {} not in [0, 1)", cavity_taper);
 }
 
 Head FitHead(const std::vector<std::string>& names, const Eigen::MatrixXd& points, int width, int height,

@@ -15,12 +15,12 @@ double ZSchedule::At(int iteration) const {
 
 void ZSchedule::Validate() const {
   if (!std::isfinite(z_start) || !std::isfinite(z_final))
-    Fail("Z schedule: z_start ({}) and z_final ({}) must be finite", z_start, z_final);
+    FailOption("Z schedule: z_start ({}) and z_final ({}) must be finite", z_start, z_final);
   if (z_start > z_final)
-    Fail("Z schedule: z_start ({}) must not exceed z_final ({}); annealing raises Z", z_start,
+    FailOption("Z schedule: z_start ({}) must not exceed z_final ({}); annealing raises Z", z_start,
          z_final);
   if (anneal_iterations < 0)
-    Fail("Z schedule: anneal_iterations must be >= 0 (got {})", anneal_iterations);
+    FailOption("Z schedule: anneal_iterations must be >= 0 (got {})", anneal_iterations);
 }
 
 }  // namespace vox::hmm

@@ -54,9 +54,9 @@ double GaussianDensity::LogDensity(const Eigen::VectorXd& x) const {
 
 void GaussianFitOptions::Validate() const {
   if (!(variance_floor > 0) || !std::isfinite(variance_floor))
-    Fail("variance floor must be positive and finite (got {})", variance_floor);
-  if (!std::isfinite(z)) Fail("covariance prior weight z must be finite (got {})", z);
-  if (!(min_weight > 0)) Fail("min_weight must be positive (got {})", min_weight);
+    FailOption("variance floor must be positive and finite (got {})", variance_floor);
+  if (!std::isfinite(z)) FailOption("covariance prior weight z must be finite (got {})", z);
+  if (!(min_weight > 0)) FailOption("min_weight must be positive (got {})", min_weight);
 }
 
 Eigen::MatrixXd FloorCovariance(const Eigen::MatrixXd& k, double floor) {

@@ -139,7 +139,7 @@ Eigen::VectorXd StationaryDistribution(const Eigen::MatrixXd& transition) {
 
 void MarkovDiagnosticsOptions::Validate() const {
   if (!std::isfinite(max_dwell_frames) || max_dwell_frames < 1)
-    Fail("Markov diagnostics: max_dwell_frames = {} must be finite and >= 1", max_dwell_frames);
+    FailOption("Markov diagnostics: max_dwell_frames = {} must be finite and >= 1", max_dwell_frames);
 }
 
 MarkovDiagnostics DiagnoseMarkovChain(const Eigen::MatrixXd& transition) {

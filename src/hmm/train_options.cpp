@@ -27,20 +27,20 @@ const char* InitialisationName(Initialisation i) {
 }
 
 void TrainOptions::Validate() const {
-  if (states < 1) Fail("training: states must be >= 1 (got {})", states);
-  if (max_iterations < 0) Fail("training: max_iterations must be >= 0 (got {})", max_iterations);
+  if (states < 1) FailOption("training: states must be >= 1 (got {})", states);
+  if (max_iterations < 0) FailOption("training: max_iterations must be >= 0 (got {})", max_iterations);
   if (!(tolerance >= 0) || !std::isfinite(tolerance))
-    Fail("training: tolerance must be finite and >= 0 (got {})", tolerance);
-  if (trim_interval < 1) Fail("training: trim_interval must be >= 1 (got {})", trim_interval);
+    FailOption("training: tolerance must be finite and >= 0 (got {})", tolerance);
+  if (trim_interval < 1) FailOption("training: trim_interval must be >= 1 (got {})", trim_interval);
   if (!(variance_floor > 0) || !std::isfinite(variance_floor))
-    Fail("training: variance_floor must be positive and finite (got {})", variance_floor);
+    FailOption("training: variance_floor must be positive and finite (got {})", variance_floor);
   if (initialisation != Initialisation::kKMeans && initialisation != Initialisation::kRandom)
-    Fail("training: initialisation must be kKMeans or kRandom (got {})",
+    FailOption("training: initialisation must be kKMeans or kRandom (got {})",
          static_cast<int>(initialisation));
   if (kmeans_iterations < 0)
-    Fail("training: kmeans_iterations must be >= 0 (got {})", kmeans_iterations);
+    FailOption("training: kmeans_iterations must be >= 0 (got {})", kmeans_iterations);
   if (!(init_jitter >= 0) || !std::isfinite(init_jitter))
-    Fail("training: init_jitter must be finite and >= 0 (got {})", init_jitter);
+    FailOption("training: init_jitter must be finite and >= 0 (got {})", init_jitter);
   if (estimator == Estimator::kEntropic) z.Validate();
 }
 

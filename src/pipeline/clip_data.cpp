@@ -24,11 +24,11 @@
 namespace vox::pipeline {
 
 void ClipDataOptions::Validate() const {
-  track.Get<track::MeshOptions>().track.Validate();
+  track.Validate();
   features.Validate();
-  if (features.analysis_rate) Fail("clip data: features must be at the video frame rate");
-  if (max_frame_mismatch < 0) Fail("clip data: max_frame_mismatch must be >= 0");
-  WithContext("clip data: augment", [&] { augment::ParseRecipe(augment); });
+  if (features.analysis_rate) FailOption("clip data: features must be at the video frame rate");
+  if (max_frame_mismatch < 0) FailOption("clip data: max_frame_mismatch must be >= 0");
+  AsOptionError("augment recipe", [&] { augment::ParseRecipe(augment); });
 }
 
 features::FeaturePipelineOptions DefaultVocalFeatures() {

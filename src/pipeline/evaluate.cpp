@@ -2,6 +2,8 @@
 // start) and ridge baselines.
 #include "pipeline/evaluate.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "audio/audio_source.h"
@@ -214,6 +216,20 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
       LogInfo("eval: {} clip {}/{} {}: {} frames", what, i + 1, n, c.name, c.frames());
     };
   };
+  // The baselines' training clips before the test clips are tracked (minutes): a model used away
+  // from where it was trained (the default model outside the repository) records paths that are
+  // not there, and the user should hear so at once, with the way round it.
+  std::vector<ClipInput> train_inputs;
+  if (options.baselines) {
+    train_inputs = ClipsFromProvenance(m.provenance);
+    for (const ClipInput& c : train_inputs)
+      for (const std::string& file : {c.video, c.tracks})
+        if (!file.empty() && !std::filesystem::exists(file))
+          Fail("eval: the rows vocal_conventional, vocal_conventional_random, ridge and vocal_discriminative "
+               "re-train on the model's {} training clips, and {} is not there (paths as recorded in training): "
+               "run eval where the clips are, or give --no-baselines",
+               train_inputs.size(), file);
+  }
   ClipDataOptions test_options = clip_options;
   test_options.augment = "none";  // the test clips are scored as they are
   std::vector<ClipData> test_clips = LoadClips(test, test_options, progress("test"));
@@ -235,7 +251,7 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
     }
   std::vector<ClipData> train_clips;
   if (options.baselines)
-    train_clips = LoadClips(ClipsFromProvenance(m.provenance), clip_options, progress("training"));
+    train_clips = LoadClips(train_inputs, clip_options, progress("training"));
   return EvaluateModel(m, test_clips, train_clips, options);
 }
 

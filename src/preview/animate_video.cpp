@@ -30,14 +30,14 @@ class MonoFrames final : public audio::FrameDecoder {
 }  // namespace
 
 void VideoView::Validate() const {
-  if (!(std::abs(yaw_degrees) <= 60)) Fail("the head turn {} degrees is not within [-60, 60]", yaw_degrees);
-  if (!(turn_period >= 1 && turn_period <= 600)) Fail("the head turn's period {} s is not in [1, 600]", turn_period);
-  if (!three_d && yaw_degrees != 0) Fail("a head turn (yaw) needs the 3D view");
+  if (!(std::abs(yaw_degrees) <= 60)) FailOption("the head turn {} degrees is not within [-60, 60]", yaw_degrees);
+  if (!(turn_period >= 1 && turn_period <= 600)) FailOption("the head turn's period {} s is not in [1, 600]", turn_period);
+  if (!three_d && yaw_degrees != 0) FailOption("a head turn (yaw) needs the 3D view");
   if (width != 0 || height != 0) {
     if (!(width >= 16 && width <= 7680 && height >= 16 && height <= 7680))
-      Fail("the picture size {}x{} is not within 16x16 to 7680x7680", width, height);
+      FailOption("the picture size {}x{} is not within 16x16 to 7680x7680", width, height);
     if (width % 2 != 0 || height % 2 != 0)
-      Fail("the picture size {}x{} must be even in both directions (H.264's 4:2:0 colour)", width, height);
+      FailOption("the picture size {}x{} must be even in both directions (H.264's 4:2:0 colour)", width, height);
   }
 }
 

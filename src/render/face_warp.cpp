@@ -20,7 +20,7 @@ double Area2(const cv::Point2f& a, const cv::Point2f& b, const cv::Point2f& c) {
 }  // namespace
 
 void FaceWarpOptions::Validate() const {
-  if (anchors_per_side < 2) Fail("face warp: {} anchors per side, need at least the 2 corners",
+  if (anchors_per_side < 2) FailOption("face warp: {} anchors per side, need at least the 2 corners",
                                  anchors_per_side);
 }
 

@@ -9,9 +9,9 @@ namespace vox::render {
 
 void HeadViewOptions::Validate() const {
   if (width < 0 || height < 0 || width > 8192 || height > 8192)
-    Fail("3D view: size {}x{} not in 0..8192", width, height);
-  if (!(pivot_behind >= 0 && pivot_behind <= 50)) Fail("3D view: pivot {} not in [0, 50]", pivot_behind);
-  if (!(fill >= 0 && fill <= 1)) Fail("3D view: fill {} not in [0, 1]", fill);
+    FailOption("3D view: size {}x{} not in 0..8192", width, height);
+  if (!(pivot_behind >= 0 && pivot_behind <= 50)) FailOption("3D view: pivot {} not in [0, 50]", pivot_behind);
+  if (!(fill >= 0 && fill <= 1)) FailOption("3D view: fill {} not in [0, 1]", fill);
 }
 
 HeadView::HeadView(const head::Head& head, const cv::Mat& texture, const HeadViewOptions& options)

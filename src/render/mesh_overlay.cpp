@@ -16,9 +16,9 @@ bool Finite(const cv::Point2f& p) { return std::isfinite(p.x) && std::isfinite(p
 }  // namespace
 
 void MeshOverlayOptions::Validate() const {
-  if (point_radius < 1) Fail("mesh overlay: point radius must be >= 1 pixel, got {}", point_radius);
-  if (edge_thickness < 1) Fail("mesh overlay: edge thickness must be >= 1 pixel, got {}", edge_thickness);
-  if (!(label_scale > 0)) Fail("mesh overlay: label scale must be positive, got {}", label_scale);
+  if (point_radius < 1) FailOption("mesh overlay: point radius must be >= 1 pixel, got {}", point_radius);
+  if (edge_thickness < 1) FailOption("mesh overlay: edge thickness must be >= 1 pixel, got {}", edge_thickness);
+  if (!(label_scale > 0)) FailOption("mesh overlay: label scale must be positive, got {}", label_scale);
 }
 
 cv::Scalar ConfidenceColor(float confidence) {

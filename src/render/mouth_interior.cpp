@@ -11,8 +11,8 @@
 namespace vox::render {
 
 void MouthInteriorOptions::Validate() const {
-  if (!(opacity >= 0 && opacity <= 1)) Fail("mouth interior: opacity {} not in [0, 1]", opacity);
-  if (!(min_sample_area >= 0)) Fail("mouth interior: sample area must be >= 0");
+  if (!(opacity >= 0 && opacity <= 1)) FailOption("mouth interior: opacity {} not in [0, 1]", opacity);
+  if (!(min_sample_area >= 0)) FailOption("mouth interior: sample area must be >= 0");
 }
 
 double PolygonArea(std::span<const cv::Point2f> ring) {

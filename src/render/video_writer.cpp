@@ -16,17 +16,17 @@ namespace vox::render {
 
 void VideoWriterOptions::Validate() const {
   if (width <= 0 || height <= 0 || width % 2 || height % 2)
-    Fail("video writer: frame size must be positive and even (yuv420p), got {}x{}", width, height);
+    FailOption("video writer: frame size must be positive and even (yuv420p), got {}x{}", width, height);
   if (fps.num <= 0 || fps.den <= 0 || fps.num > INT32_MAX || fps.den > INT32_MAX)
-    Fail("video writer: frame rate must be a positive fraction, got {}/{}", fps.num, fps.den);
+    FailOption("video writer: frame rate must be a positive fraction, got {}/{}", fps.num, fps.den);
   if (audio_rate < 0 || audio_rate > 384000)
-    Fail("video writer: audio rate must be 0 (none) or a rate up to 384 kHz, got {}", audio_rate);
+    FailOption("video writer: audio rate must be 0 (none) or a rate up to 384 kHz, got {}", audio_rate);
   if (audio_channels < 1 || audio_channels > kMaxAudioChannels)
-    Fail("video writer: audio channels must be in 1..{} (mono to 7.1), got {}", kMaxAudioChannels,
+    FailOption("video writer: audio channels must be in 1..{} (mono to 7.1), got {}", kMaxAudioChannels,
          audio_channels);
-  if (crf < 0 || crf > 51) Fail("video writer: crf must be in 0..51, got {}", crf);
-  if (threads < 0) Fail("video writer: threads must be >= 0 (0 = automatic), got {}", threads);
-  if (audio_bitrate < 8000) Fail("video writer: audio bit rate must be >= 8000, got {}", audio_bitrate);
+  if (crf < 0 || crf > 51) FailOption("video writer: crf must be in 0..51, got {}", crf);
+  if (threads < 0) FailOption("video writer: threads must be >= 0 (0 = automatic), got {}", threads);
+  if (audio_bitrate < 8000) FailOption("video writer: audio bit rate must be >= 8000, got {}", audio_bitrate);
 }
 
 namespace {

@@ -101,10 +101,10 @@ features::FeaturePipelineOptions ModelFeatures(const model::VoxfaceModel& m) {
 
 void AnimateOptions::Validate() const {
   trajectory.Validate();
-  if (!(gain > 0.0 && gain <= 10.0)) Fail("animate: gain {} is outside (0, 10]", gain);
-  if (!(warp >= 0.8 && warp <= 1.25)) Fail("animate: warp {} is outside [0.8, 1.25]", warp);
+  if (!(gain > 0.0 && gain <= 10.0)) FailOption("animate: gain {} is outside (0, 10]", gain);
+  if (!(warp >= 0.8 && warp <= 1.25)) FailOption("animate: warp {} is outside [0.8, 1.25]", warp);
   if (!(phonetic_weight >= 0.0 && phonetic_weight <= 1.0))
-    Fail("animate: phonetic weight {} is outside [0, 1]", phonetic_weight);
+    FailOption("animate: phonetic weight {} is outside [0, 1]", phonetic_weight);
 }
 
 Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& options)

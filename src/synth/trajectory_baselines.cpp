@@ -95,7 +95,7 @@ MatrixXd Smoothed(const TrajectorySynthesizer& model, const PositionTerms& terms
 
 void SmoothingOptions::Validate() const {
   if (!std::isfinite(lambda) || lambda < 0)
-    Fail("trajectory: smoothing lambda must be >= 0, got {}", lambda);
+    FailOption("trajectory: smoothing lambda must be >= 0, got {}", lambda);
 }
 
 double AbsoluteSmoothingWeight(const TrajectorySynthesizer& model,

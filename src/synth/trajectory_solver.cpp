@@ -91,9 +91,9 @@ class SoftSystem final : public BlockTridiagonalSystem {
 }  // namespace
 
 void TrajectoryOptions::Validate() const {
-  if (!std::isfinite(ridge) || ridge < 0) Fail("trajectory: ridge must be >= 0, got {}", ridge);
+  if (!std::isfinite(ridge) || ridge < 0) FailOption("trajectory: ridge must be >= 0, got {}", ridge);
   if (!(velocity_weight > 0) || !(velocity_weight <= 1e3))
-    Fail("trajectory: velocity weight must be in (0, 1000], got {}", velocity_weight);
+    FailOption("trajectory: velocity weight must be in (0, 1000], got {}", velocity_weight);
 }
 
 TrajectorySynthesizer::TrajectorySynthesizer(const std::vector<PosVelGaussian>& states,

@@ -29,9 +29,9 @@ const char* RemapModeName(RemapMode mode) { return mode == RemapMode::kHard ? "h
 
 void VocalRemapOptions::Validate() const {
   if (!(variance_floor > 0) || !std::isfinite(variance_floor))
-    Fail("vocal remap variance floor {} must be positive", variance_floor);
+    FailOption("vocal remap variance floor {} must be positive", variance_floor);
   if (!(min_occupancy > 0) || !std::isfinite(min_occupancy))
-    Fail("vocal remap minimum occupancy {} must be positive", min_occupancy);
+    FailOption("vocal remap minimum occupancy {} must be positive", min_occupancy);
 }
 
 namespace {

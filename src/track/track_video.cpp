@@ -1,6 +1,8 @@
 // Video file -> tracks through the chosen backend; the options every backend keeps.
 #include "track/track_video.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "track/tracker_registry.h"
 
@@ -26,11 +28,26 @@ void TrackVideoOptions::Validate() const {
     std::string list;
     for (size_t i = 0; i < names.size(); ++i)
       list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-    Fail("unknown tracker '{}' (use {})", tracker, list);
+    FailOption("unknown tracker '{}' (use {})", tracker, list);
   }
   if (chosen->check_choice) chosen->check_choice(*this);
   for (const TrackerBackend& b : registry.backends())
     if (&b != chosen && b.check_choice) b.check_choice(*this);
+}
+
+void CheckGivenOptions(const TrackVideoOptions& options, const std::vector<std::string>& given) {
+  const TrackerRegistry& registry = TrackerBackends();
+  const TrackerBackend* chosen = registry.Find(options.tracker);
+  if (chosen == nullptr) return;  // Validate names the unknown tracker
+  for (const std::string& key : given)
+    for (const TrackerBackend& owner : registry.backends()) {
+      const auto* field = FindOptionField(owner.fields, key);
+      if (field == nullptr || owner.name == chosen->name) continue;
+      if (std::find(chosen->reads.begin(), chosen->reads.end(), owner.name) != chosen->reads.end()) continue;
+      const std::string name = field->flag.empty() ? "'" + key + "'" : field->flag;
+      FailOption("{} is an option of the {} tracker, which --tracker {} does not run (give --tracker {})", name,
+                 owner.name, options.tracker, owner.name);
+    }
 }
 
 Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options) {

@@ -40,12 +40,16 @@ struct TrackVideoOptions {
   }
 
   // Each backend's checks, then the tracker's name, then the checks on that choice; throws
-  // vox::Error.
+  // vox::OptionError.
   void Validate() const;
 
  private:
   std::vector<std::any> backends_;  // in registration order
 };
+
+// Refuses (vox::OptionError) an option the user gave, by key, that belongs to a backend the
+// chosen tracker neither is nor reads (`--lip-channel` with dlib): it would be silently ignored.
+void CheckGivenOptions(const TrackVideoOptions& options, const std::vector<std::string>& given);
 
 // Tracks `path` with options.tracker. Errors name the video: OpenVideo's (missing, corrupt, no
 // video stream), "no frames", no face found, a missing landmark model (install libdlib-data).

@@ -30,6 +30,9 @@ struct TrackerBackend {
   std::any options;
   // Its option table, on TrackVideoOptions (BackendFields); track_option_fields.cpp joins them.
   std::vector<OptionField<TrackVideoOptions>> fields;
+  // The other backends whose options it reads besides its own (hybrid: the mesh's and dlib's), so
+  // that an option of a backend nobody chosen reads is refused instead of ignored.
+  std::vector<std::string> reads;
   // Checks its own settings; run for every backend whichever is chosen, as they always were.
   std::function<void(const TrackVideoOptions&)> validate;
   // Checks against the choice of options.tracker (a file the chosen one needs, a setting only

@@ -19,9 +19,9 @@ namespace vox::video {
 static_assert(VideoReaderOptions{}.max_pixels == ffmpeg::kDefaultMaxVideoPixels);
 
 void VideoReaderOptions::Validate() const {
-  if (threads < 0) Fail("video reader: threads must be >= 0 (0 = one per core), got {}", threads);
+  if (threads < 0) FailOption("video reader: threads must be >= 0 (0 = one per core), got {}", threads);
   if (max_pixels < 1 || max_pixels > INT_MAX)
-    Fail("video reader: max_pixels must be in 1..{}, got {}", INT_MAX, max_pixels);
+    FailOption("video reader: max_pixels must be in 1..{}, got {}", INT_MAX, max_pixels);
 }
 
 namespace {

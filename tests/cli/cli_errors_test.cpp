@@ -78,7 +78,8 @@ TEST(CliErrors, TrackChecksTheOverlayBeforeWritingTheTracks) {
   for (const std::string& overlay : {(dir / "nodir" / "o.mp4").string(), (dir / "o.avi").string()}) {
     const auto [rc, text] =
         testutil::Cli("-q track /no/video/needed.mpg -o " + tracks.string() + " --overlay " + overlay);
-    EXPECT_EQ(rc, 1) << text;
+    // A missing folder is the work's failure (1); a format no writer has, a usage error (2).
+    EXPECT_EQ(rc, overlay.ends_with(".avi") ? 2 : 1) << text;
     EXPECT_NE(text.find(overlay), std::string::npos) << text;
     EXPECT_FALSE(fs::exists(tracks));
   }

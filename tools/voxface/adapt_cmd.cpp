@@ -20,8 +20,6 @@ struct AdaptArgs {
 
 void RunAdapt(const AdaptArgs& a) {
   CheckOutputPath(a.output, a.audio);
-  if (std::filesystem::path(a.output).extension() != ".vxf")
-    throw voxface::Error(a.output + ": the adapted model is a .vxf file; name it NAME.vxf");
   const voxface::Model model = a.model.empty() ? voxface::Model::Default() : voxface::Model::Load(a.model);
   model.AdaptedTo(a.audio).Save(a.output);
   voxface::Log(voxface::LogLevel::kInfo, "adapt: wrote " + a.output);
@@ -33,6 +31,10 @@ RunFunction Setup(CLI::App* app) {
       ->required();
   app->add_option("--model", a->model, "Model to adapt (default: the embedded GRID speaker-1 model)");
   app->add_option("-o,--output", a->output, "Adapted model to write (.vxf)")->required();
+  app->parse_complete_callback([a] {
+    if (std::filesystem::path(a->output).extension() != ".vxf")
+      throw CLI::ValidationError("--output", "'" + a->output + "': the adapted model is a .vxf file; name it NAME.vxf");
+  });
   return [a] { RunAdapt(*a); };
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "command.h"
+#include "option_flags.h"
 #include "output_check.h"
 #include "voice_flags.h"
 #include "voxface/voxface.hpp"
@@ -33,6 +34,12 @@ bool IsHeadVideo(const std::string& path) {
   std::string lower = path;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return lower.size() > 7 && lower.ends_with(".3d.mp4");
+}
+
+bool IsVideo(const std::string& path) {
+  std::string lower = path;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower.size() > 4 && lower.ends_with(".mp4");
 }
 
 // "WxH" -> {W, H}; CLI11 has already checked the form (SizeValidator).
@@ -57,6 +64,9 @@ void RunAnimate(const AnimateArgs& args) {
   voxface::AnimateOptions options = args.options;
   if (!args.transcript.empty()) options.transcript = ReadTranscript(args.transcript);
   const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
+  if (!args.transcript.empty() && !model.phonetic())
+    throw voxface::UsageError("--transcript: " + (args.model.empty() ? std::string("the default model") : args.model) +
+                              " has no phonetic stream to align (train --phonetic)");
   const voxface::Animator animator(model, options);
   const voxface::Motion motion = animator.AnimateFile(args.input);
   const auto [width, height] = ParseSize(args.size);
@@ -110,11 +120,14 @@ RunFunction Setup(CLI::App* app) {
                 "--soft (the default): the posterior-weighted trajectory (Voice Puppetry); --hard: eq. 3 "
                 "through the Viterbi state path, as TR-98-20 synthesises");
   app->add_option("--velocity-weight", args->options.velocity_weight,
-                  "Hold each frame's velocity this much more to its state's (eq. 3's velocity term)")
-      ->capture_default_str();
+                  "Hold each frame's velocity this much more to its state's (eq. 3's velocity term), (0, 1000]")
+      ->capture_default_str()
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::velocity_weight,
+                         voxface::CheckAnimateOptions));
   app->add_option("--gain", args->options.gain,
-                  "Scale of the motion about the rest face (1 = as learned, 2 = twice as large)")
-      ->capture_default_str();
+                  "Scale of the motion about the rest face (1 = as learned, 2 = twice as large), (0, 10]")
+      ->capture_default_str()
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::gain, voxface::CheckAnimateOptions));
   AddVoiceFlags(app, &args->options);
   app->add_option("--transcript", args->transcript,
                   "What the speech says (a text file): the phonetic stream aligns the audio to its words "
@@ -122,12 +135,27 @@ RunFunction Setup(CLI::App* app) {
   app->add_flag("--running-normalization", args->options.running_normalization,
                 "Normalise each frame's features by the audio so far (5 s memory), as live input must be, "
                 "instead of by the whole recording's");
-  // A turn without a 3D head to turn is a command-line mistake, reported with the others.
+  // A flag that would change nothing is a command-line mistake, reported with the others: a turn
+  // without a 3D head to turn, a picture or size without a video to draw.
   app->parse_complete_callback([args] {
-    bool head = args->view == "3d";
-    for (const std::string& out : args->outputs) head = head || IsHeadVideo(out);
+    bool head = args->view == "3d", video = false;
+    for (const std::string& out : args->outputs) {
+      try {
+        voxface::FindExporter(out);  // a name no exporter writes is a typo on the line
+      } catch (const voxface::Error& e) {
+        throw CLI::ValidationError("--output", e.what());
+      }
+      head = head || IsHeadVideo(out);
+      video = video || IsVideo(out);
+    }
     if (args->yaw != 0 && !head)
       throw CLI::ValidationError("--yaw", "turns the 3D head, so it needs --view 3d (or an OUT.3d.mp4 output)");
+    if (args->view != "2d" && !video)
+      throw CLI::ValidationError("--view", "chooses the picture of the .mp4 outputs, and no -o OUT.mp4 is given");
+    if (!args->size.empty() && !video)
+      throw CLI::ValidationError("--size", "sizes the .mp4 outputs, and no -o OUT.mp4 is given");
+    if (!args->transcript.empty() && !args->options.phonetic)
+      throw CLI::ValidationError("--transcript", "aligns the phonetic stream, which --no-phonetic leaves out");
   });
   return [args] { RunAnimate(*args); };
 }

@@ -26,7 +26,8 @@ std::vector<CommandSpec>& Commands();
 // Thrown by a command that has already reported its failure in its own format (lipsync
 // --machineReadable's JSON "failure" line): main exits 1 without printing a second line.
 struct AlreadyReported : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit AlreadyReported(const std::string& what, int status_ = 1) : std::runtime_error(what), status(status_) {}
+  int status;  // the exit status: 1 the work failed, 2 a usage error
 };
 
 struct CommandRegistrar {

@@ -12,7 +12,7 @@ namespace {
 
 struct Figure8Flags {
   voxface::Figure8Options options;
-  std::string out = "out/figure8";
+  std::string out = "figure8";  // in the current folder; `make demo` gives out/figure8
 };
 
 RunFunction Setup(CLI::App* app) {

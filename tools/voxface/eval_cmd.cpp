@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "command.h"
+#include "option_flags.h"
 #include "output_check.h"
 #include "voice_flags.h"
 #include "voxface/train.hpp"
@@ -27,14 +28,6 @@ struct EvalArgs {
 };
 
 void RunEval(EvalArgs& a) {
-  if (!a.tracks.empty() && a.tracks.size() != a.videos.size())
-    throw voxface::Error(fmt::format(
-        "--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
-        a.tracks.size(), a.videos.size()));
-  if (!a.transcripts.empty() && a.transcripts.size() != a.videos.size())
-    throw voxface::Error(fmt::format(
-        "--transcripts: {} files for {} videos; give one per video, in order ('-' for none)",
-        a.transcripts.size(), a.videos.size()));
   CheckOutputPath(a.report, a.videos);
   const voxface::Model model = voxface::Model::Load(a.model);
   a.options.baselines = !a.no_baselines;
@@ -57,7 +50,9 @@ RunFunction Setup(CLI::App* app) {
                   "What each video says, a text file per video in order ('-' for none): a model with the "
                   "phonetic stream is scored with the words aligned (animate --transcript)");
   app->add_flag("--no-baselines", a->no_baselines,
-                "Skip vocal_conventional and ridge (they re-track the model's training clips)");
+                "Skip the four rows that re-train on the model's training clips (vocal_conventional, "
+                "vocal_conventional_random, ridge, vocal_discriminative), which must then be where training found "
+                "them");
   app->add_flag("--soft,!--hard", a->options.soft,
                 "Score the vocal rows with the posterior-weighted trajectory (--soft, animate's default) "
                 "or through the Viterbi path (--hard)");
@@ -66,10 +61,24 @@ RunFunction Setup(CLI::App* app) {
                 "does (every row scores the warped audio)");
   app->add_option("--phonetic-weight", a->options.phonetic_weight,
                   "The phonetic stream's weight in the vocal rows (animate --phonetic-weight)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::phonetic_weight,
+                         voxface::CheckAnimateOptions))
       ->capture_default_str();
   app->add_option("--velocity-weight", a->options.velocity_weight,
-                  "Eq. 3's velocity term weighted by this (animate --velocity-weight)")->capture_default_str();
+                  "Eq. 3's velocity term weighted by this (animate --velocity-weight)")
+      ->capture_default_str()
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::velocity_weight,
+                         voxface::CheckAnimateOptions));
+  app->parse_complete_callback([a] {
+    if (!a->tracks.empty() && a->tracks.size() != a->videos.size())
+      throw CLI::ValidationError("--tracks", fmt::format("{} files for {} videos; give one per video, in order "
+                                                         "('-' to track that video)",
+                                                         a->tracks.size(), a->videos.size()));
+    if (!a->transcripts.empty() && a->transcripts.size() != a->videos.size())
+      throw CLI::ValidationError("--transcripts", fmt::format("{} files for {} videos; give one per video, in "
+                                                              "order ('-' for none)",
+                                                              a->transcripts.size(), a->videos.size()));
+  });
   return [a] { RunEval(*a); };
 }
 

@@ -29,6 +29,22 @@ std::vector<std::string> Arguments(int argc, char** argv) {
   return args;
 }
 
+// The subcommand the line names: the first word that is not a flag (the global flags take no
+// value), or "" when there is none.
+std::string CommandWord(const std::vector<std::string>& args) {
+  for (std::size_t i = 1; i < args.size(); ++i)
+    if (args[i].empty() || args[i][0] != '-') return args[i];
+  return "";
+}
+
+// One line, the usage-error status of the shell convention (2), and where to read more: the
+// subcommand's own help when there is one (README "Exit status"); 1 stays for the work's failures.
+int UsageError(const std::string& command, const std::string& message) {
+  const std::string help = command.empty() ? "voxface --help" : "voxface " + command + " --help";
+  std::fprintf(stderr, "voxface: usage error: %s (see %s)\n", message.c_str(), help.c_str());
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,13 +63,36 @@ int main(int argc, char** argv) {
   std::vector<CommandSpec> specs = Commands();
   std::sort(specs.begin(), specs.end(), [](auto& a, auto& b) { return a.name < b.name; });
   std::map<CLI::App*, RunFunction> runs;
+  std::vector<std::string> names;
   for (const CommandSpec& spec : specs) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.summary);
+    // -q and -v anywhere on the line: a flag the subcommand does not know falls through to here
+    // (lipsync's own -q, Rhubarb's, is found first).
+    sub->fallthrough();
     runs[sub] = spec.setup(sub);
+    names.push_back(spec.name);
   }
 
+  std::vector<std::string> args = Arguments(argc, argv);
+  const std::string command = CommandWord(args);
+  // `voxface help [COMMAND]`, as git and cargo have it; an unknown word is named as such, not as
+  // a missing subcommand.
+  if (command == "help") {
+    const std::string topic = CommandWord(std::vector<std::string>(args.begin() + 1, args.end()));
+    if (topic.empty()) {
+      std::fputs(app.help().c_str(), stdout);
+      return 0;
+    }
+    if (std::find(names.begin(), names.end(), topic) == names.end())
+      return UsageError("", "unknown command '" + topic + "' (commands: " + CLI::detail::join(names, ", ") + ")");
+    std::fputs(app.get_subcommand(topic)->help().c_str(), stdout);
+    return 0;
+  }
+  if (!command.empty() && std::find(names.begin(), names.end(), command) == names.end())
+    return UsageError("", "unknown command '" + command + "' (commands: " + CLI::detail::join(names, ", ") +
+                              "; voxface help COMMAND)");
+
   try {
-    std::vector<std::string> args = Arguments(argc, argv);
     args.erase(args.begin());
     std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
     app.parse(args);
@@ -64,18 +103,18 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // A command-line mistake: one line, and the usage-error status of the shell convention (2),
-    // as the README says ("Robustness"); 1 stays for failures of the work itself.
-    std::fprintf(stderr, "voxface: usage error: %s (see voxface --help)\n", e.what());
-    return 2;
+    return UsageError(command, e.what());
   }
   voxface::SetLogLevel(quiet ? voxface::LogLevel::kQuiet
                              : verbose ? voxface::LogLevel::kDebug : voxface::LogLevel::kInfo);
   try {
     for (auto& [sub, run] : runs)
       if (sub->parsed() && run) run();
-  } catch (const AlreadyReported&) {
-    return 1;
+  } catch (const AlreadyReported& e) {
+    return e.status;
+  } catch (const voxface::UsageError& e) {
+    // A mistake the library's own checks caught (an option only the model can judge).
+    return UsageError(command, e.what());
   } catch (const std::exception& e) {
     // The library's errors arrive as voxface::Error with their context chained in one line.
     std::fprintf(stderr, "voxface: error: %s\n", e.what());

@@ -34,14 +34,23 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("-o,--output", args->output, "Tracks to write: .csv or .json")->required();
   AddOptionFlags<voxface::TrackOptions>(app, voxface::TrackOptions::Describe(), args->given);
   app->add_option("--overlay", args->overlay, "Also write the video with the points drawn (MP4)");
-  return [args] {
-    // The outputs' formats before the work, so a typo costs nothing.
-    voxface::Tracks::CheckOutputPath(args->output);
-    CheckOutputPath(args->output, {args->video});
-    if (!args->overlay.empty()) {
-      voxface::CheckOverlayPath(args->overlay);
-      CheckOutputPath(args->overlay, {args->video, args->output});
+  app->parse_complete_callback([args] {
+    CheckGivenOptions<voxface::TrackOptions>(*args->given, voxface::TrackOptions::Describe());
+    // The outputs' formats with the other flags, so a typo costs nothing.
+    try {
+      voxface::Tracks::CheckOutputPath(args->output);
+    } catch (const voxface::Error& e) {
+      throw CLI::ValidationError("--output", e.what());
     }
+    try {
+      if (!args->overlay.empty()) voxface::CheckOverlayPath(args->overlay);
+    } catch (const voxface::Error& e) {
+      throw CLI::ValidationError("--overlay", e.what());
+    }
+  });
+  return [args] {
+    CheckOutputPath(args->output, {args->video});
+    if (!args->overlay.empty()) CheckOutputPath(args->overlay, {args->video, args->output});
     RunTrack(*args);
   };
 }

@@ -4,6 +4,7 @@
 // (voxface::Train; docs/train-eval.md). Every training flag comes from
 // voxface::TrainOptions::Describe() (docs/options.md).
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,12 +32,7 @@ void RunTrain(const TrainArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   voxface::TrainOptions options;
   ApplyOptions(*a.given, &options);
-  options.Validate();
   CheckOutputPath(a.output, a.videos);
-  if (!a.tracks.empty() && a.tracks.size() != a.videos.size())
-    throw voxface::Error(fmt::format(
-        "--tracks: {} files for {} videos; give one per video, in order ('-' to track that video)",
-        a.tracks.size(), a.videos.size()));
   std::vector<voxface::ClipInput> clips;
   for (size_t i = 0; i < a.videos.size(); ++i)
     clips.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
@@ -71,6 +67,16 @@ RunFunction Setup(CLI::App* app) {
                   "Tracks file per video, in order (OpenFace or points CSV; '-' = track it)");
   app->add_option("-o,--output", a->output, "Model file to write (.vxf)")->required();
   AddOptionFlags<voxface::TrainOptions>(app, voxface::TrainOptions::Describe(), a->given);
+  app->parse_complete_callback([a] {
+    CheckGivenOptions<voxface::TrainOptions>(*a->given, voxface::TrainOptions::Describe());
+    if (!a->tracks.empty() && a->tracks.size() != a->videos.size())
+      throw CLI::ValidationError("--tracks", fmt::format("{} files for {} videos; give one per video, in order "
+                                                         "('-' to track that video)",
+                                                         a->tracks.size(), a->videos.size()));
+    // A model is a .vxf file whatever it is named; a .json name would read as tracks or points.
+    if (std::filesystem::path(a->output).extension() != ".vxf")
+      throw CLI::ValidationError("--output", "'" + a->output + "': the model is a .vxf file; name it NAME.vxf");
+  });
   return [a] { RunTrain(*a); };
 }
 

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "option_flags.h"
 #include "voxface/voxface.hpp"
 
 namespace vox::cli {
@@ -17,7 +18,7 @@ inline void AddVoiceFlags(CLI::App* app, voxface::AnimateOptions* options) {
   app->add_option("--warp", options->warp,
                   "Scale every frequency of the voice by this before analysis (vocal-tract-length "
                   "normalisation; below 1 for a higher voice than the model's speaker)")
-      ->check(CLI::Range(0.8, 1.25))
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::warp, voxface::CheckAnimateOptions))
       ->capture_default_str();
   app->add_flag("--adapt", options->adapt,
                 "Choose the warp from the input's first minute: its pitch against the model's speaker's (VTLN)")
@@ -28,8 +29,10 @@ inline void AddVoiceFlags(CLI::App* app, voxface::AnimateOptions* options) {
   app->add_option("--phonetic-weight", options->phonetic_weight,
                   "The phonetic stream's weight against the acoustic features (0-1; the stream exponent of "
                   "multi-stream HMMs)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::phonetic_weight,
+                         voxface::CheckAnimateOptions))
+      ->capture_default_str()
+      ->excludes("--no-phonetic");
 }
 
 // The text of a transcript file (animate --transcript, lipsync --dialogFile), for the phonetic

@@ -18,9 +18,9 @@
 namespace vox::track {
 
 void LandmarkModelOptions::Validate() const {
-  if (subpixel < 1 || subpixel > 256) Fail("dlib tracker: sub-pixel factor {} not in [1, 256]", subpixel);
+  if (subpixel < 1 || subpixel > 256) FailOption("dlib tracker: sub-pixel factor {} not in [1, 256]", subpixel);
   if (detector_upsample < 0 || detector_upsample > 3)
-    Fail("dlib tracker: detector upsampling {} not in [0, 3]", detector_upsample);
+    FailOption("dlib tracker: detector upsampling {} not in [0, 3]", detector_upsample);
 }
 
 struct LandmarkModel::Impl {

@@ -16,13 +16,13 @@
 namespace vox::track {
 
 void LandmarkTrackOptions::Validate() const {
-  if (verify_interval < 1) Fail("dlib tracker: verify interval must be at least 1 frame");
-  if (!(verify_iou > 0 && verify_iou < 1)) Fail("dlib tracker: verify IoU must be in (0, 1)");
-  if (!(max_shape_residual > 0) || !(cut_threshold > 0)) Fail("dlib tracker: thresholds must be positive");
-  if (!(box_gain > 0 && box_gain <= 1)) Fail("dlib tracker: box gain must be in (0, 1]");
-  if (threads < 1 || threads > 64) Fail("dlib tracker: threads {} not in [1, 64]", threads);
+  if (verify_interval < 1) FailOption("dlib tracker: verify interval must be at least 1 frame");
+  if (!(verify_iou > 0 && verify_iou < 1)) FailOption("dlib tracker: verify IoU must be in (0, 1)");
+  if (!(max_shape_residual > 0) || !(cut_threshold > 0)) FailOption("dlib tracker: thresholds must be positive");
+  if (!(box_gain > 0 && box_gain <= 1)) FailOption("dlib tracker: box gain must be in (0, 1]");
+  if (threads < 1 || threads > 64) FailOption("dlib tracker: threads {} not in [1, 64]", threads);
   if (chunk_frames < 25 || chunk_frames > 100000)
-    Fail("dlib tracker: chunk of {} frames not in [25, 100000]", chunk_frames);
+    FailOption("dlib tracker: chunk of {} frames not in [25, 100000]", chunk_frames);
 }
 
 namespace {

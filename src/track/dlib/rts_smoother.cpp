@@ -11,14 +11,14 @@
 namespace vox::track {
 
 void SmootherOptions::Validate() const {
-  if (measurement_sd_iod.empty() || accel_sd_iod.empty()) Fail("smoother: no candidate noise levels");
+  if (measurement_sd_iod.empty() || accel_sd_iod.empty()) FailOption("smoother: no candidate noise levels");
   for (double v : measurement_sd_iod)
-    if (!(v > 0)) Fail("smoother: measurement noise levels must be positive");
+    if (!(v > 0)) FailOption("smoother: measurement noise levels must be positive");
   for (double v : accel_sd_iod)
-    if (!(v > 0)) Fail("smoother: acceleration noise levels must be positive");
-  if (!(rigid_accel_sd_iod > 0)) Fail("smoother: the rigid acceleration noise must be positive");
-  if (robust_iterations < 0 || robust_iterations > 10) Fail("smoother: robust iterations not in [0, 10]");
-  if (!(huber_k > 0) || !(confidence_k > 0)) Fail("smoother: huber_k and confidence_k must be positive");
+    if (!(v > 0)) FailOption("smoother: acceleration noise levels must be positive");
+  if (!(rigid_accel_sd_iod > 0)) FailOption("smoother: the rigid acceleration noise must be positive");
+  if (robust_iterations < 0 || robust_iterations > 10) FailOption("smoother: robust iterations not in [0, 10]");
+  if (!(huber_k > 0) || !(confidence_k > 0)) FailOption("smoother: huber_k and confidence_k must be positive");
 }
 
 double SmoothSeries(const double* z, const double* w, int n, const SeriesModel& m, double* out,

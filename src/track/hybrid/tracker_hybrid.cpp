@@ -17,7 +17,7 @@
 namespace vox::track {
 
 void HybridOptions::Validate() const {
-  if (!(prior_sd_iod > 0) || !(prior_sd_iod < 1)) Fail("hybrid tracker: prior s.d. must be in (0, 1) IOD");
+  if (!(prior_sd_iod > 0) || !(prior_sd_iod < 1)) FailOption("hybrid tracker: prior s.d. must be in (0, 1) IOD");
 }
 
 namespace {
@@ -78,6 +78,7 @@ void RegisterHybridTracker(TrackerRegistry& registry) {
   b.summary = "the mesh on the 68 points pulled toward dlib's fits";
   b.options = HybridOptions{};
   b.fields = BackendFields(HybridFields());
+  b.reads = {"mesh", "dlib"};  // the mesh runs on dlib's fits (HybridBackend)
   b.validate = [](const TrackVideoOptions& o) { o.Get<HybridOptions>().Validate(); };
   b.make = [](const TrackVideoOptions& o) -> std::unique_ptr<Tracker> {
     return std::make_unique<HybridBackend>(o);

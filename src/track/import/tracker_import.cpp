@@ -35,7 +35,7 @@ void RegisterImportTracker(TrackerRegistry& registry) {
   b.options = ImportBackendOptions{};
   b.check_choice = [](const TrackVideoOptions& o) {
     if (o.tracker == "import" && o.Get<ImportBackendOptions>().file.empty())
-      Fail("the import tracker needs a tracks file");
+      FailOption("the import tracker needs a tracks file");
   };
   b.make = [](const TrackVideoOptions& o) -> std::unique_ptr<Tracker> {
     const ImportBackendOptions& io = o.Get<ImportBackendOptions>();

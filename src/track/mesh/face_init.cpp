@@ -30,6 +30,10 @@ std::string FindCascade(const std::string& file, const InitOptions& o) {
        file, o.cascade_dir.empty() ? "/usr/share/opencv4/haarcascades" : o.cascade_dir);
 }
 
+void CheckCascades(const InitOptions& o) {
+  for (const char* file : {"haarcascade_frontalface_default.xml", "haarcascade_eye.xml"}) FindCascade(file, o);
+}
+
 namespace {
 
 // The largest |x| or |y| an --init point may have, in pixels (see ParseInitPoints).

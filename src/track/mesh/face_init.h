@@ -54,5 +54,8 @@ std::vector<cv::Point2d> PlaceInitPoints(const std::vector<std::optional<cv::Poi
 
 // Where a cascade file is, or a vox::Error saying opencv-data is missing.
 std::string FindCascade(const std::string& file, const InitOptions& options);
+// Throws (FindCascade's message) unless the cascades face detection needs are there: checked
+// before the frames are searched, so a wrong --cascades is not reported as "no face found".
+void CheckCascades(const InitOptions& options);
 
 }  // namespace vox::track

@@ -15,18 +15,18 @@
 namespace vox::track {
 
 void TrackOptions::Validate() const {
-  if (patch_radius < 3 || patch_radius > 20) Fail("track: patch radius {} not in [3, 20]", patch_radius);
+  if (patch_radius < 3 || patch_radius > 20) FailOption("track: patch radius {} not in [3, 20]", patch_radius);
   if (lip_patch_radius < 3 || lip_patch_radius > 20)
-    Fail("track: lip patch radius {} not in [3, 20]", lip_patch_radius);
-  if (pyramid_levels < 1 || pyramid_levels > 6) Fail("track: pyramid levels {} not in [1, 6]", pyramid_levels);
-  if (iterations < 1) Fail("track: iterations must be at least 1");
-  if (passes < 1 || passes > 20) Fail("track: --passes {} not in [1, 20]", passes);
+    FailOption("track: lip patch radius {} not in [3, 20]", lip_patch_radius);
+  if (pyramid_levels < 1 || pyramid_levels > 6) FailOption("track: pyramid levels {} not in [1, 6]", pyramid_levels);
+  if (iterations < 1) FailOption("track: iterations must be at least 1");
+  if (passes < 1 || passes > 20) FailOption("track: --passes {} not in [1, 20]", passes);
   if (!(intensity_sigma > 0) || !(spring_weight >= 0) || !(initial_spring_sd > 0) ||
       !(min_spring_sd > 0) || !(residual_clip > 0) || !(texture_half > 0) || !(step_tolerance > 0) ||
       !(lip_residual_clip > 0) || !(lip_intensity_sigma > 0) || !(lip_texture_half > 0))
-    Fail("track: scales and tolerances must be positive");
-  if (!(ncc_zero < ncc_full)) Fail("track: ncc_zero must be below ncc_full");
-  if (!(lip_ncc_zero < lip_ncc_full)) Fail("track: lip_ncc_zero must be below lip_ncc_full");
+    FailOption("track: scales and tolerances must be positive");
+  if (!(ncc_zero < ncc_full)) FailOption("track: ncc_zero must be below ncc_full");
+  if (!(lip_ncc_zero < lip_ncc_full)) FailOption("track: lip_ncc_zero must be below lip_ncc_full");
 }
 
 namespace {

@@ -20,6 +20,7 @@ StartPoints Initialise(FrameSource& src, const MeshOptions& o) {
   const FaceTemplate& face = DefaultFaceTemplate();
   if (!o.init_points.empty()) return {0, PointsFromJson(o.init_points, gray, face, o.init)};
   return WithContext(src.name() + ": initialising on frame 0", [&] {
+    CheckCascades(o.init);
     for (int t = 0;; ++t) {
       try {
         return StartPoints{t, DetectFacePoints(gray, face, o.init)};
@@ -97,7 +98,7 @@ void RegisterMeshTracker(TrackerRegistry& registry) {
   b.validate = [](const TrackVideoOptions& o) { o.Get<MeshOptions>().track.Validate(); };
   b.check_choice = [](const TrackVideoOptions& o) {
     if (!o.Get<MeshOptions>().init_points.empty() && o.tracker != "mesh")
-      Fail("--init points.json places the mesh tracker's template; the {} tracker finds the face itself",
+      FailOption("--init points.json places the mesh tracker's template; the {} tracker finds the face itself",
            o.tracker);
   };
   b.make = [](const TrackVideoOptions& o) -> std::unique_ptr<Tracker> {
