@@ -53,9 +53,11 @@ class VOXFACE_API TrackOptions {
   // Throws UsageError naming the key for an unknown key or a value of the wrong type.
   void Set(const std::string& key, const std::string& value);
   std::string Get(const std::string& key) const;
-  // Throws UsageError naming the first value out of range, or an option Set for a tracker that
-  // `tracker` does not run (it would be ignored); Track() checks the same.
+  // Throws UsageError naming the first value out of range; Track() checks the same.
   void Validate() const;
+  // The options Set that `tracker` does not read (an option of another tracker), one sentence
+  // each naming the flag: they change nothing, and `voxface` refuses them.
+  std::vector<std::string> IgnoredOptions() const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }
@@ -121,9 +123,10 @@ class VOXFACE_API TrainOptions {
   static const std::vector<OptionInfo>& Describe();
   void Set(const std::string& key, const std::string& value);
   std::string Get(const std::string& key) const;
-  // Throws UsageError naming the first invalid option (e.g. 1 state) or an option Set for a
-  // tracker that `tracker` does not run, so a long run fails at once.
+  // Throws UsageError naming the first invalid option (e.g. 1 state), so a long run fails at once.
   void Validate() const;
+  // As TrackOptions::IgnoredOptions, for the tracking options training runs.
+  std::vector<std::string> IgnoredOptions() const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }

@@ -28,10 +28,11 @@ void TrackOptions::Set(const std::string& key, const std::string& value) {
 }
 
 void TrackOptions::Validate() const {
-  detail::Guard([&] {
-    impl_->options.Validate();
-    vox::track::CheckGivenOptions(impl_->options, impl_->given);
-  });
+  detail::Guard([&] { impl_->options.Validate(); });
+}
+
+std::vector<std::string> TrackOptions::IgnoredOptions() const {
+  return detail::Guard([&] { return vox::track::IgnoredOptions(impl_->options, impl_->given); });
 }
 
 std::string TrackOptions::Get(const std::string& key) const {
@@ -62,10 +63,11 @@ std::string TrainOptions::Get(const std::string& key) const {
 }
 
 void TrainOptions::Validate() const {
-  detail::Guard([&] {
-    impl_->options.Validate();
-    vox::track::CheckGivenOptions(impl_->options.clips.track, impl_->given);
-  });
+  detail::Guard([&] { impl_->options.Validate(); });
+}
+
+std::vector<std::string> TrainOptions::IgnoredOptions() const {
+  return detail::Guard([&] { return vox::track::IgnoredOptions(impl_->options.clips.track, impl_->given); });
 }
 
 }  // namespace voxface

@@ -39,9 +39,11 @@ struct VoicingOptions {
   double silence_energy = -std::numeric_limits<double>::infinity();
   double silence_margin = 2.3;
   // An utterance with no range (min_range_db) is speech only if it is louder than a quiet room:
-  // more than this far above digital silence (6.9: 30 dB, about -52 dBFS; GRID's room tone reads
-  // 6.5 above it, a -60 dBFS hiss 5.1, a sustained vowel at -20 dBFS 14). A steady hiss or hum
-  // alone has no speech in it, and read as all voiced before. Unknown silence_energy: voiced.
+  // more than this far above digital silence. 6.9 is about -53 dBFS (0 dB: a full-scale sine's
+  // RMS); measured through the default pipeline, white noise at -79 / -64 / -56 / -44 dBFS reads
+  // 1.2 / 4.4 / 6.2 / 9.0 above digital silence (the natural log of power: 2.3 per 10 dB) and the
+  // 10th percentile of a GRID clip (its room tone) 8.3. A steady hiss or hum alone has no speech
+  // in it, and read as all voiced before. Unknown silence_energy: voiced.
   double steady_margin = 6.9;
   void Validate() const;  // throws vox::OptionError
 };

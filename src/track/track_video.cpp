@@ -35,19 +35,22 @@ void TrackVideoOptions::Validate() const {
     if (&b != chosen && b.check_choice) b.check_choice(*this);
 }
 
-void CheckGivenOptions(const TrackVideoOptions& options, const std::vector<std::string>& given) {
+std::vector<std::string> IgnoredOptions(const TrackVideoOptions& options, const std::vector<std::string>& given) {
+  std::vector<std::string> ignored;
   const TrackerRegistry& registry = TrackerBackends();
   const TrackerBackend* chosen = registry.Find(options.tracker);
-  if (chosen == nullptr) return;  // Validate names the unknown tracker
+  if (chosen == nullptr) return ignored;  // Validate names the unknown tracker
   for (const std::string& key : given)
     for (const TrackerBackend& owner : registry.backends()) {
       const auto* field = FindOptionField(owner.fields, key);
       if (field == nullptr || owner.name == chosen->name) continue;
       if (std::find(chosen->reads.begin(), chosen->reads.end(), owner.name) != chosen->reads.end()) continue;
       const std::string name = field->flag.empty() ? "'" + key + "'" : field->flag;
-      FailOption("{} is an option of the {} tracker, which --tracker {} does not run (give --tracker {})", name,
-                 owner.name, options.tracker, owner.name);
+      ignored.push_back(fmt::format("{} is an option of the {} tracker, which --tracker {} does not run (give "
+                                    "--tracker {})",
+                                    name, owner.name, options.tracker, owner.name));
     }
+  return ignored;
 }
 
 Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options) {

@@ -47,9 +47,10 @@ struct TrackVideoOptions {
   std::vector<std::any> backends_;  // in registration order
 };
 
-// Refuses (vox::OptionError) an option the user gave, by key, that belongs to a backend the
-// chosen tracker neither is nor reads (`--lip-channel` with dlib): it would be silently ignored.
-void CheckGivenOptions(const TrackVideoOptions& options, const std::vector<std::string>& given);
+// Of the options given (by key), those that belong to a backend the chosen tracker neither is
+// nor reads (`--lip-channel` with dlib), each as a sentence naming its flag and its tracker:
+// they would be ignored, which the CLI refuses.
+std::vector<std::string> IgnoredOptions(const TrackVideoOptions& options, const std::vector<std::string>& given);
 
 // Tracks `path` with options.tracker. Errors name the video: OpenVideo's (missing, corrupt, no
 // video stream), "no frames", no face found, a missing landmark model (install libdlib-data).

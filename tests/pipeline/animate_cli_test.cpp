@@ -88,8 +88,11 @@ TEST_F(AnimateCli, ErrorsAreOneLineAndLeaveNoFile) {
   EXPECT_EQ(Cli((dir / "short.wav").string() + Model() + " -o " + out.string(), &err), 1);
   EXPECT_NE(err.find("shorter than one frame"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(Cli((dir / "speech.wav").string() + Model() + " -o " + (dir / "x.txt").string(), &err), 1);
-  EXPECT_NE(err.find("unknown output format '.txt'"), std::string::npos) << err;
+  // An output name no writer has is a mistake on the command line (exit 2), found before the work.
+  EXPECT_EQ(Cli((dir / "speech.wav").string() + Model() + " -o " + (dir / "x.txt").string(), &err), 2);
+  EXPECT_NE(err.find("usage error: --output: " + (dir / "x.txt").string() + ": unknown output format '.txt'"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(Cli((dir / "speech.wav").string() + " --model " + (dir / "none.vxf").string() + " -o " +
                     out.string(), &err), 1);
   EXPECT_NE(err.find("none.vxf"), std::string::npos) << err;
@@ -156,7 +159,7 @@ TEST_F(AnimateCli, RepeatedOutputsEqualSeparateRuns) {
   EXPECT_EQ(Cli(in + " -o " + (dir / "twice.json").string() + " -o " + (dir / "twice.json").string(), &err), 1);
   EXPECT_NE(err.find("given twice"), std::string::npos) << err;
   // A bad format anywhere in the list: nothing is written, not even the outputs before it.
-  EXPECT_EQ(Cli(in + " -o " + (dir / "first.json").string() + " -o " + (dir / "x.txt").string(), &err), 1);
+  EXPECT_EQ(Cli(in + " -o " + (dir / "first.json").string() + " -o " + (dir / "x.txt").string(), &err), 2);
   EXPECT_FALSE(fs::exists(dir / "first.json"));
   EXPECT_EQ(Cli(in + " -o " + (dir / "x.csv").string() + " --yaw 5", &err), 2) << "a turn needs a head";
 }

@@ -92,8 +92,8 @@ TEST(TrainCli, ClipWithoutAudioFailsWithOneLineNamingIt) {
 TEST(TrainCli, TracksCountMustMatchVideos) {
   const auto [rc, out] = Shell(std::string(VOX_CLI_PATH) + " train a.mpg b.mpg --tracks a.csv -o " +
                                (TrainDir() / "x.vxf").string());
-  EXPECT_EQ(rc, 1) << out;
-  EXPECT_NE(out.find("--tracks: 1 files for 2 videos"), std::string::npos) << out;
+  EXPECT_EQ(rc, 2) << out;  // a mistake on the command line, found before any clip is read
+  EXPECT_NE(out.find("usage error: --tracks: 1 files for 2 videos"), std::string::npos) << out;
 }
 
 // Synthetic clips without video: enough for the stages before the reference frame is read.

@@ -126,8 +126,10 @@ TEST(TrackCliShared, EveryBackendWritesItsPointSet) {
   if (clip.empty()) GTEST_SKIP() << "../shared not present";
   for (const auto& [tracker, points] : {std::pair{"mesh", 26}, {"dlib", 68}, {"hybrid", 68}}) {
     const fs::path out = Dir() / (std::string(tracker) + ".csv");
+    // --passes is the mesh's (hybrid runs the mesh too); dlib would refuse it as changing nothing.
+    const std::string passes = std::string(tracker) == "dlib" ? "" : " --passes 1";
     const auto [rc, log] = Shell(std::string(VOX_CLI_PATH) + " -q track " + clip + " --tracker " + tracker +
-                                 " --passes 1 -o " + out.string());
+                                 passes + " -o " + out.string());
     ASSERT_EQ(rc, 0) << log;
     std::ifstream in(out);
     std::string header;

@@ -99,6 +99,9 @@ void CheckGivenOptions(const GivenOptions& given, const std::vector<voxface::Opt
     }
     throw CLI::ValidationError(e.what());
   }
+  // An option the chosen tracker does not run would change nothing: refused, not ignored.
+  const std::vector<std::string> ignored = all.IgnoredOptions();
+  if (!ignored.empty()) throw CLI::ValidationError(ignored.front());  // it starts with the flag
 }
 
 // A check for one field of an options struct, for flags not made from a table: `value` is the
