@@ -26,8 +26,12 @@ std::string FindCascade(const std::string& file, const InitOptions& o) {
   }
   for (const auto& d : dirs)
     if (std::filesystem::exists(d / file)) return (d / file).string();
-  Fail("cascade {} not found in {}: install opencv-data, or give the face points with --init points.json",
-       file, o.cascade_dir.empty() ? "/usr/share/opencv4/haarcascades" : o.cascade_dir);
+  if (!o.cascade_dir.empty())
+    Fail("cascade {} not found in {} (--cascades){}", file, o.cascade_dir,
+         std::filesystem::is_directory(o.cascade_dir) ? "" : ": no such folder");
+  Fail("cascade {} not found in /usr/share/opencv4/haarcascades: install opencv-data, or give the face points "
+       "with --init points.json",
+       file);
 }
 
 void CheckCascades(const InitOptions& o) {
