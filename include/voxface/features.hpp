@@ -46,5 +46,8 @@ VOXFACE_API FeatureTable ExtractFeatures(const std::string& path, const FeatureO
 // The same written as OUT.csv or OUT.json (replaced only once complete).
 VOXFACE_API void WriteFeatures(const std::string& path, const std::string& output,
                                const FeatureOptions& options = {});
+// The same, reporting the audio read ("analysing", in seconds).
+VOXFACE_API void WriteFeatures(const std::string& path, const std::string& output, const FeatureOptions& options,
+                               const ProgressCallback& progress);
 
 }  // namespace voxface

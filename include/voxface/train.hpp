@@ -100,8 +100,13 @@ class VOXFACE_API Tracks {
 // Tracks the face in `video` (anything FFmpeg decodes). Throws Error naming the video when it
 // is missing or corrupt, holds no face, or the landmark model is not installed.
 VOXFACE_API Tracks Track(const std::string& video, const TrackOptions& options = {});
+// The same, reporting the frames as they are tracked ("tracking"; a backend that reads the video
+// again reports "tracking, pass 2" and so on).
+VOXFACE_API Tracks Track(const std::string& video, const TrackOptions& options, const ProgressCallback& progress);
 // The video with the tracked points and mesh drawn (confidence as colour), its sound kept (MP4).
 VOXFACE_API void WriteTrackOverlay(const std::string& video, const Tracks& tracks, const std::string& path);
+VOXFACE_API void WriteTrackOverlay(const std::string& video, const Tracks& tracks, const std::string& path,
+                                   const ProgressCallback& progress);
 // Throws Error unless `path` is a name WriteTrackOverlay writes (.mp4).
 VOXFACE_API void CheckOverlayPath(const std::string& path);
 
@@ -213,6 +218,10 @@ class VOXFACE_API Evaluation {
 // TR-98-20 §3.1's reconstruction table of `model` on held-out clips (docs/train-eval.md).
 VOXFACE_API Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips,
                                 const EvaluateOptions& options = {});
+// The same, reporting the clips as they are loaded ("loading test clips", then for the baselines
+// "loading training clips"; tracking a clip is most of the time).
+VOXFACE_API Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips,
+                                const EvaluateOptions& options, const ProgressCallback& progress);
 
 // TR-98-20 Figure 4: entropic vs conventional HMM on a noisy figure-eight, and three trajectory
 // syntheses. Writes DIR/report.json and DIR/figure8.png; returns the report as JSON text.

@@ -55,6 +55,22 @@ VOXFACE_API LogLevel GetLogLevel();
 // the current one: an application's messages then share the library's stream.
 VOXFACE_API void Log(LogLevel level, const std::string& message);
 
+// How far a long call has got, for a progress bar: the calls that take a ProgressCallback
+// (Animator::AnimateFile, ExportContext::progress; Track, WriteTrackOverlay, Train and Evaluate
+// in train.hpp; WriteFeatures in features.hpp) go through stages, "analysing speech.wav",
+// "recognising phones", "synthesising", "writing speech.mp4", each reporting `done` of `total`
+// units from 0 up to total as it goes. Reports come often (every block of frames), on the
+// calling thread or, one at a time, from the library's worker threads: a callback returns
+// quickly and throttles its own drawing. Throwing from it abandons the call with that exception
+// (outputs are not left half-written).
+struct Progress {
+  std::string stage;  // what is being done, for showing ("writing speech.mp4")
+  std::string unit;   // what `done` counts: "frames" (of the motion or the video), "clips"
+  int64_t done = 0;
+  int64_t total = 0;  // 0 when the stage cannot know it in advance (audio without a length)
+};
+using ProgressCallback = std::function<void(const Progress& progress)>;
+
 // A frame rate as an exact ratio (25/1, 30000/1001).
 struct FrameRate {
   int64_t num = 25;
@@ -254,6 +270,9 @@ class VOXFACE_API Animator {
 
   // Any file the library decodes: WAV, FLAC, Ogg, MP3, a video's sound track.
   Motion AnimateFile(const std::string& path) const;
+  // The same, reporting each stage as it goes (analysis, the phone decode, synthesis, in frames
+  // of the motion).
+  Motion AnimateFile(const std::string& path, const ProgressCallback& progress) const;
   // `count` float samples at `sample_rate` Hz, `channels` interleaved (downmixed and resampled to
   // the model's analysis rate). `name` is used in error messages.
   Motion Animate(const float* samples, std::size_t count, int sample_rate, int channels = 1,
@@ -289,6 +308,9 @@ struct ExportContext {
   std::string extended_shapes = "GHX";
   double dat_frame_rate = 24;
   bool dat_use_preston_blair = false;
+  // Told how far the writing has got, for formats that take long (the MP4 preview, frame by
+  // frame); empty: not told.
+  ProgressCallback progress{};
 };
 
 // What a format reads besides the motion's points: the registry records it, so callers can

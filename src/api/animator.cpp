@@ -51,6 +51,13 @@ Motion Animator::AnimateFile(const std::string& path) const {
   });
 }
 
+Motion Animator::AnimateFile(const std::string& path, const ProgressCallback& progress) const {
+  return detail::Guard([&] {
+    auto source = vox::audio::OpenAudio(path, impl_->animator.open_options());
+    return detail::WrapMotion(impl_->animator.Run(*source, detail::Reporter(progress)), impl_->model);
+  });
+}
+
 Motion Animator::Animate(const float* samples, std::size_t count, int sample_rate, int channels,
                          const std::string& name) const {
   return impl_->Animate(samples, count, sample_rate, channels, name);

@@ -26,6 +26,7 @@ vox::exporting::ExportRequest Request(const Motion& motion, const ExportContext&
   r.settings.extended_shapes = context.extended_shapes;
   r.settings.dat_frame_rate = context.dat_frame_rate;
   r.settings.dat_use_preston_blair = context.dat_use_preston_blair;
+  r.progress = detail::Reporter(context.progress);
   const Motion::Impl* impl = &motion.impl();
   r.controls = [impl](unsigned parts) -> const vox::controls::Controls& { return impl->Controls(parts); };
   return r;

@@ -77,6 +77,11 @@ FeatureTable ExtractFeatures(const std::string& path, const FeatureOptions& opti
 }
 
 void WriteFeatures(const std::string& path, const std::string& output, const FeatureOptions& options) {
+  WriteFeatures(path, output, options, {});
+}
+
+void WriteFeatures(const std::string& path, const std::string& output, const FeatureOptions& options,
+                   const ProgressCallback& progress) {
   detail::Guard([&] {
     const vox::features::FeaturePipelineOptions p = Internal(options);
     // The format from the name before any work, so a typo costs nothing.
@@ -85,7 +90,7 @@ void WriteFeatures(const std::string& path, const std::string& output, const Fea
     vox::AtomicFile file(output);
     vox::features::FeatureWriter writer(&file.stream(), format, p.analysis_rate ? "analysis" : p.fps.ToString(),
                                      source->sample_rate());
-    vox::features::ExtractFeatures(*source, p, &writer);
+    vox::features::ExtractFeatures(*source, p, &writer, detail::Reporter(progress));
     file.Commit();
   });
 }

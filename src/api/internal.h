@@ -5,15 +5,18 @@
 // Nothing here is installed, and it carries no compatibility promise beyond one build.
 #pragma once
 
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "controls/controls.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 #include "voxface/voxface.hpp"
@@ -63,6 +66,15 @@ auto Guard(Body&& body) -> decltype(body()) {
 
 // The motion of `model`, its controls (controls/controls.h) computed when first asked for.
 Motion WrapMotion(vox::runtime::Animation animation, const Model& model);
+
+// The public callback as the stages' reporter (one that reports nothing for an empty callback).
+// Inline: libvoxface_train needs it too, and src/api's own functions are not exported to it.
+inline vox::ProgressReporter Reporter(const ProgressCallback& callback) {
+  if (!callback) return {};
+  return vox::ProgressReporter([callback](std::string_view stage, std::string_view unit, int64_t done, int64_t total) {
+    callback(Progress{std::string(stage), std::string(unit), done, total});
+  });
+}
 
 }  // namespace detail
 }  // namespace voxface

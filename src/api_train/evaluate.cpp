@@ -24,6 +24,11 @@ void Evaluation::Save(const std::string& path) const {
 }
 
 Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips, const EvaluateOptions& options) {
+  return Evaluate(model, clips, options, {});
+}
+
+Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips, const EvaluateOptions& options,
+                    const ProgressCallback& progress) {
   return detail::Guard([&] {
     const vox::model::VoxfaceModel& m = model.impl().model;
     vox::pipeline::EvaluateOptions o;
@@ -33,6 +38,7 @@ Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips, con
     o.animate.trajectory.velocity_weight = options.velocity_weight;
     o.animate.adapt = options.adapt;
     o.animate.phonetic_weight = options.phonetic_weight;
+    o.progress = detail::Reporter(progress);
     std::vector<vox::pipeline::ClipInput> inputs;
     for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks, c.transcript});
     auto impl = std::make_unique<Evaluation::Impl>();

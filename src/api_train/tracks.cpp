@@ -80,18 +80,25 @@ void CheckOverlayPath(const std::string& path) {
   detail::Guard([&] { vox::ChooseFormat(path, {".mp4"}); });
 }
 
-Tracks Track(const std::string& video, const TrackOptions& options) {
+Tracks Track(const std::string& video, const TrackOptions& options) { return Track(video, options, {}); }
+
+Tracks Track(const std::string& video, const TrackOptions& options, const ProgressCallback& progress) {
   return detail::Guard([&] {
     const vox::track::TrackVideoOptions& o = options.impl().options;
     o.Validate();
     auto impl = std::make_unique<Tracks::Impl>();
-    impl->tracks = vox::track::TrackVideo(video, o);
+    impl->tracks = vox::track::TrackVideo(video, o, detail::Reporter(progress));
     return Tracks(std::move(impl));
   });
 }
 
 void WriteTrackOverlay(const std::string& video, const Tracks& tracks, const std::string& path) {
-  detail::Guard([&] { vox::preview::WriteTrackOverlay(video, tracks.impl().tracks, path); });
+  WriteTrackOverlay(video, tracks, path, {});
+}
+
+void WriteTrackOverlay(const std::string& video, const Tracks& tracks, const std::string& path,
+                       const ProgressCallback& progress) {
+  detail::Guard([&] { vox::preview::WriteTrackOverlay(video, tracks.impl().tracks, path, detail::Reporter(progress)); });
 }
 
 }  // namespace voxface

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -48,6 +49,10 @@ class AudioSource {
   // resampler overshoot on clipped audio) are clamped to +-1; DC is kept. A file resampled
   // from rate r with n frames yields round(n * target_rate / r) samples (within a sample).
   virtual std::size_t Read(float* out, std::size_t max_samples) = 0;
+  // How many samples Read gives in all, where the file's header says (its frame count resampled,
+  // so within a sample or two): for progress reports, never for bounds. -1 when not known (raw
+  // PCM on stdin, a container without a length). By default -1 (decode_pipeline.cpp).
+  virtual std::int64_t length() const;
 };
 
 // Opens any supported input: WAV/FLAC/Ogg/MP3 (libsndfile), the audio track of a video or other

@@ -11,6 +11,7 @@
 namespace vox::audio {
 
 long long FrameDecoder::frames() const { return -1; }
+std::int64_t AudioSource::length() const { return -1; }
 namespace {
 
 class DecodedSource final : public AudioSource {
@@ -28,6 +29,11 @@ class DecodedSource final : public AudioSource {
   int source_rate() const override { return decoder_->rate(); }
   int source_channels() const override { return decoder_->channels(); }
   const std::string& name() const override { return name_; }
+  std::int64_t length() const override {
+    const long long frames = decoder_->frames();
+    if (frames < 0) return -1;
+    return static_cast<std::int64_t>(std::llround(static_cast<double>(frames) * target_rate_ / decoder_->rate()));
+  }
 
   std::size_t Read(float* out, std::size_t max_samples) override {
     std::size_t written = 0;

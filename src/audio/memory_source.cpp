@@ -15,6 +15,7 @@ class MemoryDecoder final : public FrameDecoder {
       : samples_(samples), frames_(frames), rate_(rate), channels_(channels) {}
   int rate() const override { return rate_; }
   int channels() const override { return channels_; }
+  long long frames() const override { return static_cast<long long>(frames_); }
   std::size_t ReadFrames(float* interleaved, std::size_t max_frames) override {
     const std::size_t n = std::min(max_frames, frames_ - next_);
     const std::size_t c = static_cast<std::size_t>(channels_);

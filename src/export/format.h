@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "controls/controls.h"
+#include "core/progress.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 
@@ -52,6 +53,8 @@ struct ExportRequest {
   std::string audio_path;                       // the input as given ("" or "-": none on disk)
   ExportSettings settings;
   std::function<const controls::Controls&(unsigned parts)> controls;
+  // Told how far Write has got, by the formats that take long (the MP4 preview, per frame).
+  ProgressReporter progress;
 };
 
 class Format {

@@ -137,7 +137,8 @@ void FeaturePipeline::Finish(FrameSink* sink) {
   sink->End();
 }
 
-void ExtractFeatures(audio::AudioSource& source, const FeaturePipelineOptions& options, FrameSink* sink) {
+void ExtractFeatures(audio::AudioSource& source, const FeaturePipelineOptions& options, FrameSink* sink,
+                     const ProgressReporter& progress) {
   std::unique_ptr<NormalizingSink> normalizing;
   if (options.normalize) {
     normalizing = std::make_unique<NormalizingSink>(options.normalization, sink);
@@ -145,9 +146,18 @@ void ExtractFeatures(audio::AudioSource& source, const FeaturePipelineOptions& o
   }
   FeaturePipeline pipeline(options, source.sample_rate(), source.name());
   std::vector<float> block(1 << 14);  // 1 s at 16 kHz: few calls, small buffer
-  while (const std::size_t n = source.Read(block.data(), block.size()))
+  const int rate = source.sample_rate();
+  const int64_t length = source.length();
+  const int64_t total = length > 0 ? (length + rate - 1) / rate : 0;  // whole seconds, rounded up
+  int64_t read = 0;
+  progress.Report(kExtractStage, "s", 0, total);
+  while (const std::size_t n = source.Read(block.data(), block.size())) {
     pipeline.Push(block.data(), n, sink);
+    read += static_cast<int64_t>(n);
+    progress.Report(kExtractStage, "s", read / rate, total);
+  }
   pipeline.Finish(sink);
+  progress.Report(kExtractStage, "s", (read + rate - 1) / rate, (read + rate - 1) / rate);
 }
 
 }  // namespace vox::features

@@ -12,9 +12,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "audio/audio_source.h"
+#include "core/progress.h"
 #include "features/deltas.h"
 #include "features/feature_set.h"
 #include "features/frame_sink.h"
@@ -90,7 +92,10 @@ class FeaturePipeline {
 };
 
 // Reads `source` to the end in blocks through a FeaturePipeline into `sink` (wrapped in a
-// NormalizingSink when options.normalize).
-void ExtractFeatures(audio::AudioSource& source, const FeaturePipelineOptions& options, FrameSink* sink);
+// NormalizingSink when options.normalize). `progress` hears kExtractStage in seconds of audio
+// read (of its length, when the source knows it).
+void ExtractFeatures(audio::AudioSource& source, const FeaturePipelineOptions& options, FrameSink* sink,
+                     const ProgressReporter& progress = {});
+inline constexpr std::string_view kExtractStage = "analysing";
 
 }  // namespace vox::features

@@ -9,11 +9,12 @@
 namespace vox::features {
 
 void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePipelineOptions& fo,
-                    const std::string& name, FeatureTable* table, const std::string& transcript) {
+                    const std::string& name, FeatureTable* table, const std::string& transcript,
+                    const ProgressReporter& progress) {
   if (!fo.phonetic) return;
   if (rate != phonetic::kSampleRate)
     Fail("{}: the phonetic stream needs {} Hz audio, not {} Hz", name, phonetic::kSampleRate, rate);
-  const Eigen::MatrixXd p = phonetic::PhoneClassFeatures(samples, fo.fps, table->values.rows(), name, {transcript});
+  const Eigen::MatrixXd p = phonetic::PhoneClassFeatures(samples, fo.fps, table->values.rows(), name, {transcript}, progress);
   Eigen::MatrixXd joined(table->values.rows(), table->values.cols() + p.cols());
   joined << table->values, p;
   table->values = std::move(joined);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "features/feature_pipeline.h"
+#include "core/progress.h"
 #include "features/frame_sink.h"
 
 namespace vox::features {
@@ -16,8 +17,10 @@ namespace vox::features {
 // decoder's 16 kHz) appended to `table`, one row per existing row at fo.fps, its ph_ columns
 // after the others. Without: nothing.
 // `transcript`: what the speech says, when known (phonetic::Transcript; empty: unknown).
+// `progress`: the phone decode's stages (phonetic::kPhoneStage) in the table's rows.
 void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePipelineOptions& fo,
-                    const std::string& name, FeatureTable* table, const std::string& transcript = "");
+                    const std::string& name, FeatureTable* table, const std::string& transcript = "",
+                    const ProgressReporter& progress = {});
 
 // The number of leading columns that are not the phonetic stream's (the ones normalisation
 // scales).

@@ -234,7 +234,7 @@ bool DecodeUtterance(ps_decoder_t* ps, const int16* pcm, std::size_t count, cons
 // would not fit in memory, and pocketsphinx's batch CMN then follows a recording's changes. The
 // cuts depend on the energy alone, so the utterances are known before any is decoded.
 void LoopPosteriors(const std::vector<int16>& pcm, const std::vector<double>& energy, const std::string& name,
-                    std::size_t decoders, Eigen::MatrixXd& post) {
+                    std::size_t decoders, const ProgressReporter& progress, Eigen::MatrixXd& post) {
   const Eigen::Index frames = post.rows();
   std::vector<std::pair<Eigen::Index, Eigen::Index>> spans;
   for (Eigen::Index start = 0; start < frames;) {
@@ -251,11 +251,15 @@ void LoopPosteriors(const std::vector<int16>& pcm, const std::vector<double>& en
   // Each utterance by a decoder of its own: pocketsphinx carries state from one utterance to the
   // next (its noise estimate, its CMN's start), so the posteriors would depend on which utterance
   // came before on the same decoder. Fresh, every utterance is decoded as a training clip is.
+  // Frames decoded so far, in whatever order the workers finish their utterances.
+  std::atomic<int64_t> decoded{0};
+  progress.Report(kPhoneStage, "frames", 0, frames);
   auto decode = [&](std::size_t k) {
     const auto [start, end] = spans[k];
     const std::size_t first = static_cast<std::size_t>(start) * kShift;
     const std::size_t count = end == frames ? pcm.size() - first : static_cast<std::size_t>(end - start) * kShift;
     DecodeUtterance(MakeDecoder(name).get(), pcm.data() + first, count, name, post.middleRows(start, end - start));
+    progress.Report(kPhoneStage, "frames", decoded += end - start, frames);
   };
   // Independent utterances, so each core takes the next (each writes its own rows): the same
   // posteriors whatever the number of cores.
@@ -285,7 +289,8 @@ void LoopPosteriors(const std::vector<int16>& pcm, const std::vector<double>& en
 }  // namespace
 
 Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
-                                const Transcript& transcript, std::size_t decoders) {
+                                const Transcript& transcript, std::size_t decoders,
+                                const ProgressReporter& progress) {
   const auto frames = static_cast<Eigen::Index>(samples.size() / kShift);
   Eigen::MatrixXd post = Eigen::MatrixXd::Zero(frames, kClasses);
   if (frames == 0) return post;
@@ -317,22 +322,33 @@ Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::st
       const auto aligner = MakeDecoder(name);
       SetGrammar(aligner.get(), grammar, name);
       Eigen::MatrixXd aligned(frames, kClasses);
-      if (DecodeUtterance(aligner.get(), pcm.data(), pcm.size(), name, aligned)) {
-        LoopPosteriors(pcm, energy, name, decoders, post);
+      // One utterance (kMaxAlignedSeconds at most): decoded in one call, which says nothing as it goes.
+      progress.Report(kAlignStage, "frames", 0, frames);
+      const bool found = DecodeUtterance(aligner.get(), pcm.data(), pcm.size(), name, aligned);
+      progress.Report(kAlignStage, "frames", frames, frames);
+      if (found) {
+        LoopPosteriors(pcm, energy, name, decoders, progress, post);
         return kTranscriptWeight * aligned + (1.0 - kTranscriptWeight) * post;
       }
       LogInfo("{}: the transcript's words found no path through the audio: the phonetic stream uses the "
               "free phone loop", name);
     }
   }
-  LoopPosteriors(pcm, energy, name, decoders, post);
+  LoopPosteriors(pcm, energy, name, decoders, progress, post);
   return post;
 }
 
 Eigen::MatrixXd PhoneClassFeatures(const std::vector<float>& samples, Rational fps, Eigen::Index frames,
-                                   const std::string& name, const Transcript& transcript) {
+                                   const std::string& name, const Transcript& transcript,
+                                   const ProgressReporter& progress) {
   if (frames < 0 || fps.value() <= 0) Fail("{}: phonetic features need a frame rate and count", name);
-  const Eigen::MatrixXd post = FramePosteriors(samples, name, transcript);
+  // The decoder's 10 ms frames told as the caller's `frames`, the unit of the rest of its work.
+  ProgressReporter in_frames;
+  if (progress)
+    in_frames = ProgressReporter([&](std::string_view stage, std::string_view unit, int64_t done, int64_t total) {
+      progress.Report(stage, unit, total > 0 ? done * frames / total : 0, frames);
+    });
+  const Eigen::MatrixXd post = FramePosteriors(samples, name, transcript, 0, in_frames);
   Eigen::MatrixXd out(frames, kClasses);
   // pocketsphinx's frame i spans [i 10 ms, i 10 ms + 25.6 ms): centred 12.8 ms in.
   const double step = 0.010, centre = 0.0128, half = 0.5 / fps.value();

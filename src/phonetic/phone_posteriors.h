@@ -10,10 +10,12 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/progress.h"
 #include "core/rational.h"
 #include "phonetic/alignment.h"
 
@@ -48,16 +50,24 @@ const std::vector<std::string>& Phones();
 // audio, or the input is longer than kMaxAlignedSeconds, the phone loop is used (and logged).
 // `name` names the input in errors. A long input's utterances are decoded on up to `decoders`
 // cores at once (0: one per core, at most 8); the posteriors are the same for any number.
+// `progress` hears kPhoneStage in 10 ms frames as each utterance is decoded (kAlignStage before,
+// 0 and then all frames, when a transcript is aligned).
 Eigen::MatrixXd FramePosteriors(const std::vector<float>& samples, const std::string& name,
-                                const Transcript& transcript = {}, std::size_t decoders = 0);
+                                const Transcript& transcript = {}, std::size_t decoders = 0,
+                                const ProgressReporter& progress = {});
+
+// The stages FramePosteriors reports.
+inline constexpr std::string_view kPhoneStage = "recognising phones", kAlignStage = "aligning the transcript";
 
 // The longest input aligned to a transcript in one piece: the alignment cannot be cut at pauses
 // without knowing which words fall on which side.
 inline constexpr double kMaxAlignedSeconds = 300.0;
 
 // `frames` rows at `fps` (frame k centred at k / fps s): the 10 ms posteriors inside each frame's
-// interval averaged, floored and logged.
+// interval averaged, floored and logged. `progress` hears FramePosteriors' stages in those
+// `frames`.
 Eigen::MatrixXd PhoneClassFeatures(const std::vector<float>& samples, Rational fps, Eigen::Index frames,
-                                   const std::string& name, const Transcript& transcript = {});
+                                   const std::string& name, const Transcript& transcript = {},
+                                   const ProgressReporter& progress = {});
 
 }  // namespace vox::phonetic

@@ -209,14 +209,17 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
   if (options.baselines || m.provenance.contains("options"))
     clip_options = OptionsFromProvenance(m.provenance).clips;
   clip_options.features = animator.feature_options();
-  auto progress = [](const char* what) {
-    return [what](size_t i, size_t n, const ClipData& c) {
+  auto progress = [&options](const char* what, std::size_t count) {
+    options.progress.Report(fmt::format("loading {} clips", what), "clips", 0, static_cast<int64_t>(count));
+    return [what, &options](size_t i, size_t n, const ClipData& c) {
       LogInfo("eval: {} clip {}/{} {}: {} frames", what, i + 1, n, c.name, c.frames());
+      options.progress.Report(fmt::format("loading {} clips", what), "clips", static_cast<int64_t>(i + 1),
+                              static_cast<int64_t>(n));
     };
   };
   ClipDataOptions test_options = clip_options;
   test_options.augment = "none";  // the test clips are scored as they are
-  std::vector<ClipData> test_clips = LoadClips(test, test_options, progress("test"));
+  std::vector<ClipData> test_clips = LoadClips(test, test_options, progress("test", test.size()));
   // A warp (animate --warp, --adapt, or one `voxface adapt` stored): the test clips' features are
   // the ones animate would compute, for every row alike (it is the front end, not a row's).
   if (options.animate.adapt || options.animate.warp != 1.0 || runtime::StoredWarp(m) != 1.0)
@@ -234,8 +237,10 @@ EvaluationReport EvaluateModelOnVideos(const model::VoxfaceModel& m, const std::
       });
     }
   std::vector<ClipData> train_clips;
-  if (options.baselines)
-    train_clips = LoadClips(ClipsFromProvenance(m.provenance), clip_options, progress("training"));
+  if (options.baselines) {
+    const std::vector<ClipInput> training = ClipsFromProvenance(m.provenance);
+    train_clips = LoadClips(training, clip_options, progress("training", training.size()));
+  }
   return EvaluateModel(m, test_clips, train_clips, options);
 }
 

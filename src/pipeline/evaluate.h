@@ -45,6 +45,9 @@ struct EvaluateOptions {
   // false: only the rows that need no training clips (state_sequence, vocal, action_units), for
   // a model whose training clips are not at hand; true adds the three baselines.
   bool baselines = true;
+  // Told each clip as it is loaded (EvaluateModelOnVideos): "loading test clips", then "loading
+  // training clips" for the baselines.
+  ProgressReporter progress;
   void Validate() const;  // throws vox::Error
 };
 

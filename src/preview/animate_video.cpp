@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "core/error.h"
@@ -42,13 +43,15 @@ void VideoView::Validate() const {
 }
 
 void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
-                         audio::AudioSource& audio, const std::filesystem::path& path, const VideoView& view) {
+                         audio::AudioSource& audio, const std::filesystem::path& path, const VideoView& view,
+                         const ProgressReporter& progress) {
   MonoFrames frames(audio);
-  WriteAnimationVideo(model, a, frames, path, view);
+  WriteAnimationVideo(model, a, frames, path, view, progress);
 }
 
 void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& a,
-                         audio::FrameDecoder& audio, const std::filesystem::path& path, const VideoView& view) {
+                         audio::FrameDecoder& audio, const std::filesystem::path& path, const VideoView& view,
+                         const ProgressReporter& progress) {
   const std::unique_ptr<FrameRenderer> pictures = MakeFrameRenderer(model, a, view, path.string());
   if (a.frames() == 0) Fail("{}: no frames to render", path.string());
   const int rate = audio.rate();
@@ -74,10 +77,13 @@ void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animat
     }
     return true;
   };
+  const std::string stage = "writing " + path.filename().string();
+  progress.Report(stage, "frames", 0, a.frames());
   for (int t = 0; t < a.frames(); ++t) {
     writer.WriteFrame(pictures->Render(t));
     // The audio of frame t's interval, so the muxer never buffers far ahead of the video.
     write_audio_until(static_cast<int64_t>(t + 1) * rate * a.frame_rate.den / a.frame_rate.num);
+    progress.Report(stage, "frames", t + 1, a.frames());
   }
   write_audio_until(INT64_MAX);
   // The analysis copy was resampled from these very frames, which gives round(n x its rate / the

@@ -8,6 +8,7 @@
 
 #include "audio/audio_source.h"
 #include "audio/frame_decoder.h"
+#include "core/progress.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 
@@ -39,14 +40,15 @@ struct VideoView {
 // the audio's duration differs from what was animated (by more than one analysis sample), it has
 // more than render::kMaxAudioChannels (8) channels (open it with that limit to get those mixed to
 // mono), the 3D head cannot be fitted to the model's points (head::FitHead), or encoding fails;
-// no file is left then.
+// no file is left then. `progress` hears "writing NAME" in frames as each is encoded (the slow
+// part of animate: a minute of 25 fps speech is 1500 pictures to draw and compress).
 void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& animation,
                          audio::FrameDecoder& audio, const std::filesystem::path& path,
-                         const VideoView& view = {});
+                         const VideoView& view = {}, const ProgressReporter& progress = {});
 
 // The same for a mono stream (audio in memory, or the analysis copy), muxed at its rate.
 void WriteAnimationVideo(const model::VoxfaceModel& model, const runtime::Animation& animation,
                          audio::AudioSource& audio, const std::filesystem::path& path,
-                         const VideoView& view = {});
+                         const VideoView& view = {}, const ProgressReporter& progress = {});
 
 }  // namespace vox::preview

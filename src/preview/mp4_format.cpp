@@ -37,7 +37,7 @@ class Mp4Format final : public exporting::Format {
     view.width = r.settings.width;
     view.height = r.settings.height;
     view.Validate();
-    WriteAnimationVideo(*r.model, *r.animation, *native, path, view);
+    WriteAnimationVideo(*r.model, *r.animation, *native, path, view, r.progress);
   }
 };
 

@@ -1,6 +1,8 @@
 #include "preview/track_overlay.h"
 
+#include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -14,7 +16,8 @@
 
 namespace vox::preview {
 
-void WriteTrackOverlay(const std::string& video_path, const track::Tracks& tr, const std::string& out) {
+void WriteTrackOverlay(const std::string& video_path, const track::Tracks& tr, const std::string& out,
+                       const ProgressReporter& progress) {
   WithContext("writing overlay " + out, [&] {
     ChooseFormat(out, {".mp4"});  // the writer makes MP4 whatever the name says
     auto reader = video::OpenVideo(video_path);
@@ -43,6 +46,8 @@ void WriteTrackOverlay(const std::string& video_path, const track::Tracks& tr, c
     mo.draw_labels = false;  // 26 or 68 names over a 120-px face hide the features being checked
     video::VideoFrame frame;
     cv::Mat canvas;
+    const std::string stage = "writing " + std::filesystem::path(out).filename().string();
+    progress.Report(stage, "frames", 0, tr.frames());
     for (int t = 0; reader->Next(&frame) && t < tr.frames(); ++t) {
       for (int k = 0; k < tr.points(); ++k) {
         pts[k] = cv::Point2f(static_cast<float>(tr.x(t, k)), static_cast<float>(tr.y(t, k)));
@@ -52,6 +57,7 @@ void WriteTrackOverlay(const std::string& video_path, const track::Tracks& tr, c
                          cv::BORDER_REPLICATE);
       render::DrawMeshOverlay({pts, conf, tr.edges, {}}, mo, &canvas);
       writer.WriteFrame(canvas);
+      progress.Report(stage, "frames", t + 1, tr.frames());
     }
     writer.Finish();
   });

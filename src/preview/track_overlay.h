@@ -5,11 +5,14 @@
 
 #include <string>
 
+#include "core/progress.h"
 #include "track/tracks.h"
 
 namespace vox::preview {
 
 // Writes `out` (MP4, H.264) from `video` re-decoded; frames beyond the tracks are dropped.
-void WriteTrackOverlay(const std::string& video, const track::Tracks& tracks, const std::string& out);
+// `progress` hears "writing NAME" in frames, of the tracks' count.
+void WriteTrackOverlay(const std::string& video, const track::Tracks& tracks, const std::string& out,
+                       const ProgressReporter& progress = {});
 
 }  // namespace vox::preview

@@ -132,7 +132,8 @@ struct Animator::Extracted {
   int64_t samples = 0;     // input samples read
 };
 
-Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_factor) const {
+Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_factor,
+                                      const ProgressReporter& progress) const {
   const int rate = whole.sample_rate();
   const Warp warp = warp_factor == 1.0 ? Warp{rate, rate} : Warp::Of(warp_factor, rate);
   // The phonetic stream decodes the whole utterance at once (a lattice over all of it), from the
@@ -175,9 +176,19 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
   features::FeaturePipeline pipeline(fo, rate, source.name());
   std::vector<float> block(1 << 14);
   int64_t pushed = 0;
+  // In the motion's frames, as every stage reports: the input's samples read so far (the warp
+  // reads them at its own pace) against its length, when the source knows it.
+  const int64_t length = source.length();
+  const int64_t total = length > 0 ? features::NumVideoFrames(length, rate, model_.frame_rate) : 0;
+  const auto frames_read = [&] {
+    const int64_t read = warped ? warped->input_samples() : pushed;
+    return read * model_.frame_rate.num / (static_cast<int64_t>(rate) * model_.frame_rate.den);
+  };
+  progress.Report(kAnalyseStage, "frames", 0, total);
   while (const std::size_t n = input->Read(block.data(), block.size())) {
     pipeline.Push(block.data(), n, sink);
     pushed += static_cast<int64_t>(n);
+    progress.Report(kAnalyseStage, "frames", frames_read(), total);
   }
   out.samples = warped ? warped->input_samples() : pushed;
   if (out.samples < OneFrame(rate))
@@ -185,7 +196,8 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
          static_cast<double>(out.samples) / rate,
          static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num, model_.fps());
   pipeline.Finish(sink);
-  features::AppendPhonetic(held, rate, features_, source.name(), &out.table, options_.transcript);
+  progress.Report(kAnalyseStage, "frames", out.table.values.rows(), out.table.values.rows());
+  features::AppendPhonetic(held, rate, features_, source.name(), &out.table, options_.transcript, progress);
   if (out.table.columns != model_.feature_columns)
     Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
          source.name(), out.table.columns.size(), model_.feature_columns.size());
@@ -213,7 +225,7 @@ double Animator::ChooseWarp(const std::vector<float>& samples, const std::string
   return f0 > 0 ? PitchWarp(f0, reference) : 1.0;
 }
 
-Animator::Extracted Animator::Analyse(audio::AudioSource& source) const {
+Animator::Extracted Animator::Analyse(audio::AudioSource& source, const ProgressReporter& progress) const {
   const int rate = source.sample_rate();
   if (rate != open_options().target_rate)
     Fail("{}: audio at {} Hz, the model's features are computed at {} Hz", source.name(), rate,
@@ -243,22 +255,26 @@ Animator::Extracted Animator::Analyse(audio::AudioSource& source) const {
     replay = std::make_unique<ReplaySource>(std::move(head), source);
     input = replay.get();
   }
-  return Extract(*input, warp);
+  return Extract(*input, warp, progress);
 }
 
 Eigen::MatrixXd Animator::Features(audio::AudioSource& source) const { return Analyse(source).table.values; }
 
-Animation Animator::Run(audio::AudioSource& source) const {
-  Extracted x = Analyse(source);
+Animation Animator::Run(audio::AudioSource& source, const ProgressReporter& progress) const {
+  Extracted x = Analyse(source, progress);
   AnimateScratch scratch;
   Eigen::VectorXd energy;
+  const int64_t frames = x.table.values.rows();
   Animation a = WithContext(source.name(), [&] {
-    // The columns are the model's (checked by Extract).
+    // The columns are the model's (checked by Extract). The recursions and the trajectory solve
+    // are whole-utterance passes with nothing to count inside: told as they start and end.
+    progress.Report(kSynthesiseStage, "frames", 0, frames);
     energy = x.energy.size() ? x.energy : EnergyColumn(x.table.values);
     Emissions(x.table.values, scratch);
     x.table.values.resize(0, 0);  // the features are spent: decode from log_b alone
     return Decode(scratch);
   });
+  progress.Report(kSynthesiseStage, "frames", frames, frames);
   a.energy = std::move(energy);
   a.silence_energy = silence_energy_;
   a.samples = x.samples;

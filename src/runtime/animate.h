@@ -11,10 +11,12 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/progress.h"
 #include "core/rational.h"
 #include "audio/audio_source.h"
 #include "features/feature_pipeline.h"
@@ -75,6 +77,9 @@ struct AnimateOptions {
 // (each vocal state's Gaussian marginalised to the acoustic features, exact) when the options
 // leave the stream out. For scoring a model's rows on the features that Animator computes.
 model::VoxfaceModel ModelFor(const model::VoxfaceModel& model, const AnimateOptions& options);
+
+// The stages Animator::Run reports besides the phone decode's.
+inline constexpr std::string_view kAnalyseStage = "analysing", kSynthesiseStage = "synthesising";
 
 // The running normalisation's memory: 5 s, a few sentences (running_normalizer.h).
 inline constexpr double kRunningMemorySeconds = 5.0;
@@ -147,8 +152,10 @@ class Animator {
   audio::OpenAudioOptions open_options() const { return {}; }
 
   // Reads `source` to the end. Throws vox::Error naming the source when it is shorter than one
-  // video frame, or when its sample rate or feature columns differ from the model's.
-  Animation Run(audio::AudioSource& source) const;
+  // video frame, or when its sample rate or feature columns differ from the model's. `progress`
+  // hears kAnalyseStage, the phone decode (phonetic::kPhoneStage) and kSynthesiseStage, each in
+  // the motion's frames (the analysis's total 0 when the source does not know its length).
+  Animation Run(audio::AudioSource& source, const ProgressReporter& progress = {}) const;
   // The model's features of `source` as Run analyses them (T x D, the warp or the adaptation
   // applied): for scoring other paths on the same front end (eval --adapt).
   Eigen::MatrixXd Features(audio::AudioSource& source) const;
@@ -171,9 +178,9 @@ class Animator {
   int64_t OneFrame(int rate) const;
   // The model's features of `source` under `warp` on the input's frame grid, with the raw log
   // energy when they are normalised; throws naming the source when it is shorter than a frame.
-  Extracted Extract(audio::AudioSource& source, double warp) const;
+  Extracted Extract(audio::AudioSource& source, double warp, const ProgressReporter& progress) const;
   // Extract under the warp the options and the model give (chosen from the input with adapt).
-  Extracted Analyse(audio::AudioSource& source) const;
+  Extracted Analyse(audio::AudioSource& source, const ProgressReporter& progress = {}) const;
   model::VoxfaceModel model_;
   AnimateOptions options_;
   features::FeaturePipelineOptions features_;

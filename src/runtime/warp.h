@@ -74,6 +74,7 @@ class ReplaySource : public audio::AudioSource {
   int source_channels() const override { return rest_.source_channels(); }
   const std::string& name() const override { return rest_.name(); }
   std::size_t Read(float* out, std::size_t max_samples) override;
+  std::int64_t length() const override { return rest_.length(); }  // the head came from `rest`
 
  private:
   std::vector<float> head_;

@@ -33,8 +33,8 @@ void TrackVideoOptions::Validate() const {
     if (&b != chosen && b.check_choice) b.check_choice(*this);
 }
 
-Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options) {
-  return MakeTracker(options)->Track(path);
+Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options, const ProgressReporter& progress) {
+  return MakeTracker(options)->Track(path, progress);
 }
 
 }  // namespace vox::track

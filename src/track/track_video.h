@@ -8,6 +8,7 @@
 #include <typeinfo>
 #include <vector>
 
+#include "core/progress.h"
 #include "track/tracks.h"
 
 namespace vox::track {
@@ -49,6 +50,7 @@ struct TrackVideoOptions {
 
 // Tracks `path` with options.tracker. Errors name the video: OpenVideo's (missing, corrupt, no
 // video stream), "no frames", no face found, a missing landmark model (install libdlib-data).
-Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options);
+// `progress` hears the frames as they are tracked (Tracker::Track).
+Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options, const ProgressReporter& progress = {});
 
 }  // namespace vox::track

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "track/frame_source.h"
 #include "track/tracks.h"
 
@@ -25,6 +26,10 @@ class Tracker {
   virtual const char* name() const = 0;
   // Tracks every frame of the video; errors name it. By default: Track(VideoFileSource(video)).
   virtual Tracks Track(const std::string& video) const;
+  // The same, `progress` hearing "tracking" in frames as the tracker reads them (a pass of the
+  // video each, "tracking, pass 2" for a backend that reads it again). By default the frames of
+  // Track(VideoFileSource(video)) are counted; a backend without frames overrides it.
+  virtual Tracks Track(const std::string& video, const ProgressReporter& progress) const;
   // Tracks every frame of `frames` (from its start; it may be rewound). The import backend has
   // no frames to track and throws vox::Error.
   virtual Tracks Track(FrameSource& frames) const = 0;

@@ -19,6 +19,8 @@ class ImportBackend : public Tracker {
     const double fps = video::OpenVideo(video)->info().fps.value();
     return WithContext("tracks " + file_.string(), [&] { return ReadTracksFile(file_, fps); });
   }
+  // A file to read, no frames to count.
+  Tracks Track(const std::string& video, const ProgressReporter&) const override { return Track(video); }
   Tracks Track(FrameSource& frames) const override {
     Fail("{}: the import tracker reads a tracks file for a video, not frames", frames.name());
   }
