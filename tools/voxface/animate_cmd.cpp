@@ -14,6 +14,7 @@
 
 #include "command.h"
 #include "output_check.h"
+#include "progress.h"
 #include "voice_flags.h"
 #include "voxface/voxface.hpp"
 
@@ -58,12 +59,14 @@ void RunAnimate(const AnimateArgs& args) {
   if (!args.transcript.empty()) options.transcript = ReadTranscript(args.transcript);
   const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
   const voxface::Animator animator(model, options);
-  const voxface::Motion motion = animator.AnimateFile(args.input);
+  ProgressDisplay progress;  // the analysis's and every output's (docs/animate.md "Progress")
+  const voxface::Motion motion = animator.AnimateFile(args.input, progress.callback());
   const auto [width, height] = ParseSize(args.size);
   for (std::size_t i = 0; i < args.outputs.size(); ++i) {
     voxface::ExportContext context{&model, args.input, args.view, 0, width, height};
     if (IsHeadVideo(args.outputs[i])) context.view = "3d";
     if (context.view == "3d") context.yaw_degrees = args.yaw;
+    context.progress = progress.callback();
     exporters[i]->Write(motion, context, args.outputs[i]);
   }
 }

@@ -11,6 +11,7 @@
 
 #include "command.h"
 #include "output_check.h"
+#include "progress.h"
 #include "voice_flags.h"
 #include "voxface/train.hpp"
 
@@ -42,7 +43,9 @@ void RunEval(EvalArgs& a) {
   for (size_t i = 0; i < a.videos.size(); ++i)
     clips.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i],
                      a.transcripts.empty() || a.transcripts[i] == "-" ? "" : ReadTranscript(a.transcripts[i])});
-  const voxface::Evaluation report = voxface::Evaluate(model, clips, a.options);
+  ProgressDisplay progress;  // the clips loaded
+  const voxface::Evaluation report = voxface::Evaluate(model, clips, a.options, progress.callback());
+  progress.Close();
   if (!a.report.empty()) report.Save(a.report);
   std::fputs(report.table().c_str(), stdout);
 }

@@ -8,6 +8,7 @@
 
 #include "command.h"
 #include "output_check.h"
+#include "progress.h"
 #include "voxface/features.hpp"
 
 namespace vox::cli {
@@ -22,7 +23,8 @@ struct FeaturesArgs {
 
 void RunFeatures(FeaturesArgs& args) {
   CheckOutputPath(args.output, {args.input});
-  voxface::WriteFeatures(args.input, args.output, args.options);
+  ProgressDisplay progress;  // the audio read
+  voxface::WriteFeatures(args.input, args.output, args.options, progress.callback());
 }
 
 RunFunction Setup(CLI::App* app) {

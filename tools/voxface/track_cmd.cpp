@@ -8,6 +8,7 @@
 #include "command.h"
 #include "option_flags.h"
 #include "output_check.h"
+#include "progress.h"
 #include "voxface/train.hpp"
 
 namespace vox::cli {
@@ -23,9 +24,10 @@ struct TrackArgs {
 void RunTrack(const TrackArgs& a) {
   voxface::TrackOptions options;
   ApplyOptions(*a.given, &options);
-  const voxface::Tracks tracks = voxface::Track(a.video, options);
+  ProgressDisplay progress;  // the frames tracked, then the overlay's written
+  const voxface::Tracks tracks = voxface::Track(a.video, options, progress.callback());
   tracks.Save(a.output);
-  if (!a.overlay.empty()) voxface::WriteTrackOverlay(a.video, tracks, a.overlay);
+  if (!a.overlay.empty()) voxface::WriteTrackOverlay(a.video, tracks, a.overlay, progress.callback());
 }
 
 RunFunction Setup(CLI::App* app) {

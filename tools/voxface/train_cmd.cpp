@@ -13,6 +13,7 @@
 #include "command.h"
 #include "option_flags.h"
 #include "output_check.h"
+#include "progress.h"
 #include "voxface/train.hpp"
 
 namespace vox::cli {
@@ -42,7 +43,9 @@ void RunTrain(const TrainArgs& a) {
     clips.push_back({a.videos[i], a.tracks.empty() || a.tracks[i] == "-" ? "" : a.tracks[i]});
 
   voxface::TrainProgress progress;
+  ProgressDisplay display;  // the clips loaded (tracking them is most of the time)
   progress.on_clip = [&](const voxface::ClipProgress& c) {
+    display.Update({"loading clips", "clips", c.index + 1, c.count});
     Info(fmt::format("train: clip {}/{} {}: {} frames, mean point confidence {:.2f}", c.index + 1, c.count,
                      c.name, c.frames, c.mean_confidence));
     if (c.index + 1 == c.count)
