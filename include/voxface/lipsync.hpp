@@ -41,13 +41,16 @@ VOXFACE_API void WriteLipsyncFile(const Motion& motion, const std::string& sound
 class VOXFACE_API LipsyncEvents {
  public:
   explicit LipsyncEvents(std::ostream& out);
+  // `console_level` is Rhubarb's --consoleLevel, one of the level names below (case as
+  // Rhubarb's, any): Log() writes the entries at or above it. Throws Error for another name.
+  LipsyncEvents(std::ostream& out, const std::string& console_level);
   ~LipsyncEvents();
   void Start(const std::string& input_file);
   void Progress(double fraction);  // in [0, 1]; written when its whole percent rises
   void Success();
   void Failure(const std::string& reason);
-  // Rhubarb's levels: "Trace", "Debug", "Info", "Warn", "Error", "Fatal"; below Error filtered
-  // out, as Rhubarb's default --consoleLevel does.
+  // Rhubarb's levels: "Trace", "Debug", "Info", "Warn", "Error", "Fatal"; below the console level
+  // (Error unless given, as Rhubarb's default --consoleLevel) filtered out.
   void Log(const std::string& level, const std::string& message);
 
  private:

@@ -4,6 +4,9 @@
 // rules, restricted to --extendedShapes, in Rhubarb's own bytes.
 #include "voxface/lipsync.hpp"
 
+#include <optional>
+#include <utility>
+
 #include "api/internal.h"
 #include "core/file_format.h"
 #include "export/registry.h"
@@ -72,21 +75,36 @@ struct LipsyncEvents::Impl {
   vox::exporting::RhubarbEventWriter writer;
 };
 
+namespace {
+
+// Rhubarb's level names, in its order, compared as its EnumConverter does (case-insensitively).
+std::optional<vox::exporting::RhubarbLogLevel> ParseLevel(const std::string& name) {
+  using L = vox::exporting::RhubarbLogLevel;
+  static constexpr std::pair<const char*, L> kLevels[] = {{"trace", L::kTrace}, {"debug", L::kDebug},
+                                                          {"info", L::kInfo},   {"warn", L::kWarn},
+                                                          {"error", L::kError}, {"fatal", L::kFatal}};
+  for (const auto& [n, l] : kLevels)
+    if (vox::ToLower(name) == n) return l;
+  return std::nullopt;
+}
+
+}  // namespace
+
 LipsyncEvents::LipsyncEvents(std::ostream& out) : impl_(std::make_unique<Impl>(Impl{vox::exporting::RhubarbEventWriter(out)})) {}
+LipsyncEvents::LipsyncEvents(std::ostream& out, const std::string& console_level)
+    : impl_(detail::Guard([&] {
+        const auto level = ParseLevel(console_level);
+        if (!level)
+          vox::Fail("{} is not a valid Level value (use Trace, Debug, Info, Warn, Error or Fatal).", console_level);
+        return std::make_unique<Impl>(Impl{vox::exporting::RhubarbEventWriter(out, *level)});
+      })) {}
 LipsyncEvents::~LipsyncEvents() = default;
 void LipsyncEvents::Start(const std::string& input_file) { impl_->writer.Start(input_file); }
 void LipsyncEvents::Progress(double fraction) { impl_->writer.Progress(fraction); }
 void LipsyncEvents::Success() { impl_->writer.Success(); }
 void LipsyncEvents::Failure(const std::string& reason) { impl_->writer.Failure(reason); }
 void LipsyncEvents::Log(const std::string& level, const std::string& message) {
-  using L = vox::exporting::RhubarbLogLevel;
-  const L l = level == "Trace" ? L::kTrace
-              : level == "Debug" ? L::kDebug
-              : level == "Info"  ? L::kInfo
-              : level == "Warn"  ? L::kWarn
-              : level == "Fatal" ? L::kFatal
-                                 : L::kError;
-  impl_->writer.Log(l, message);
+  impl_->writer.Log(ParseLevel(level).value_or(vox::exporting::RhubarbLogLevel::kError), message);
 }
 
 }  // namespace voxface

@@ -3,6 +3,8 @@
 // voxface named `rhubarb` taking Rhubarb's own arguments.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -11,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/speech_audio_util.h"
 #include "common/shell_util.h"
 
 namespace vox {
@@ -18,36 +21,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 16-bit mono WAV of these samples.
-fs::path Wav(const std::string& name, const std::vector<int16_t>& s) {
-  const fs::path path = testutil::ScratchDir("voxface_lipsync_cli") / name;
-  const int rate = 16000, n = static_cast<int>(s.size());
-  std::ofstream f(path, std::ios::binary);
-  auto u32 = [&](uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
-  auto u16 = [&](uint16_t v) { f.write(reinterpret_cast<const char*>(&v), 2); };
-  f.write("RIFF", 4), u32(36 + 2 * n), f.write("WAVEfmt ", 8), u32(16), u16(1), u16(1), u32(rate), u32(2 * rate);
-  u16(2), u16(16), f.write("data", 4), u32(2 * n);
-  f.write(reinterpret_cast<const char*>(s.data()), 2 * n);
-  return path;
-}
-
-// 0.5 s quiet, 1.5 s of a 150 Hz buzz with harmonics, 0.5 s quiet.
-fs::path SpeechWav() {
-  const int rate = 16000, n = rate * 5 / 2;
-  std::vector<int16_t> s(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) / rate;
-    double v = 0;
-    for (int h = 1; h <= 6; ++h) v += 0.25 / h * std::sin(2 * M_PI * 150 * h * t) * (1 + 0.5 * std::sin(2 * M_PI * 4 * t));
-    if (t < 0.5 || t > 2.0) v *= 0.01;
-    s[static_cast<std::size_t>(i)] = static_cast<int16_t>(std::lround(v * 12000));
-  }
-  return Wav("speech.wav", s);
-}
-
+// 2.5 s of speech-like audio in the test's own folder (the folders differ under ctest -j).
+fs::path SpeechWav() { return testutil::WriteWav(testutil::TestDir() / "speech.wav", testutil::Buzz(2.5)); }
 
 std::pair<int, std::string> Lipsync(const std::string& args) {
   return testutil::Shell(std::string(VOX_CLI_PATH) + " lipsync " + args);
+}
+
+// The same, stderr alone (in a subshell: Shell() adds its own 2>&1 after the command).
+std::pair<int, std::string> LipsyncStderr(const std::string& args) {
+  return testutil::Shell(std::string("(") + VOX_CLI_PATH + " lipsync " + args + " >/dev/null)");
 }
 
 // Digital silence, and a hiss one LSB deep, are Rhubarb's X throughout (issue 23: they read as
@@ -55,8 +38,10 @@ std::pair<int, std::string> Lipsync(const std::string& args) {
 TEST(LipsyncCli, DigitalSilenceIsX) {
   std::vector<int16_t> zeros(32000, 0), lsb(32000);
   for (std::size_t i = 0; i < lsb.size(); ++i) lsb[i] = static_cast<int16_t>((i * 7919) % 3) - 1;
-  for (const fs::path& wav : {Wav("zeros.wav", zeros), Wav("lsb.wav", lsb)}) {
-    const auto [rc, out] = Lipsync(wav.string());
+  const fs::path dir = testutil::TestDir();
+  for (const fs::path& wav : {testutil::WriteWav(dir / "zeros.wav", zeros), testutil::WriteWav(dir / "lsb.wav", lsb)}) {
+    // The cues alone: stdout (stderr has Rhubarb's "Generating lip sync data" lines).
+    const auto [rc, out] = testutil::Shell(std::string("(") + VOX_CLI_PATH + " lipsync " + wav.string() + " 2>/dev/null)");
     ASSERT_EQ(rc, 0) << out;
     EXPECT_EQ(out, "0.00\tX\n2.00\tX\n") << wav;
   }
@@ -101,7 +86,7 @@ TEST(LipsyncCli, BadInputFailsInOneLineAndWritesNothing) {
   // A wrong option value is a command-line mistake: exit 2, as every voxface usage error.
   auto [rc, text] = Lipsync("-q --extendedShapes Q -o " + out.string() + " " + wav.string());
   EXPECT_EQ(rc, 2);
-  EXPECT_NE(text.find("Q is not a valid Shape value."), std::string::npos) << text;
+  EXPECT_NE(text.find("usage error: --extendedShapes: Q is not a valid Shape value."), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(out));
   std::tie(rc, text) = Lipsync("-q -o " + out.string() + " /no/such.wav");
   EXPECT_EQ(rc, 1);
@@ -129,6 +114,70 @@ TEST(LipsyncCli, MachineReadableLinesAreAllJson) {
     EXPECT_EQ(types.back(), input == wav.string() ? "success" : "failure");
     EXPECT_EQ(rc, input == wav.string() ? 0 : 1);
   }
+}
+
+// Every command-line mistake is one JSON failure event under --machineReadable (Rhubarb's
+// status 1), and voxface's usage error naming the flag (status 2) without it.
+TEST(LipsyncCli, UsageErrorsNameTheFlagOrAreJson) {
+  const fs::path wav = SpeechWav();
+  // The flags, voxface's usage error, and the JSON event's reason: the parser's mistakes are an
+  // "Invalid command line", the values Rhubarb checks once its sinks are up are in its own words.
+  const std::vector<std::array<std::string, 3>> cases{
+      {"--extendedShapes Q", "--extendedShapes: Q is not a valid Shape value.", "Q is not a valid Shape value."},
+      {"-f dat --datFrameRate 10", "--datFrameRate: Frame rate must be between 24 and 100 fps.",
+       "Frame rate must be between 24 and 100 fps."},
+      {"--threads 0", "--threads: Thread count must be 1 or higher.", "Thread count must be 1 or higher."},
+      {"--datFrameRate fast", "--datFrameRate: 'fast' is not a number",
+       "Invalid command line: --datFrameRate: 'fast' is not a number."},
+      {"--frob", "The following arguments were not expected: --frob",
+       "Invalid command line: The following arguments were not expected: --frob."},
+      {"-f yaml", "--exportFormat: yaml is not a valid ExportFormat value",
+       "Invalid command line: --exportFormat: yaml is not a valid ExportFormat value"},
+      {"--logLevel Loud", "--logLevel: Loud is not a valid Level value",
+       "Invalid command line: --logLevel: Loud is not a valid Level value"},
+      {"-r sphinx", "--recognizer: sphinx is not a valid RecognizerType value",
+       "Invalid command line: --recognizer: sphinx is not a valid RecognizerType value"},
+  };
+  for (const auto& [args, usage, reason] : cases) {
+    auto [rc, text] = LipsyncStderr(args + " " + wav.string());
+    EXPECT_EQ(rc, 2) << args;
+    EXPECT_EQ(testutil::CountLines(text), 1) << text;
+    EXPECT_NE(text.find("voxface: usage error: " + usage), std::string::npos) << text;
+    std::tie(rc, text) = LipsyncStderr("--machineReadable " + args + " " + wav.string());
+    EXPECT_EQ(rc, 1) << args;
+    ASSERT_EQ(testutil::CountLines(text), 1) << text;
+    const nlohmann::json event = nlohmann::json::parse(text);
+    EXPECT_EQ(event["type"], "failure");
+    EXPECT_EQ(event["reason"].get<std::string>().rfind(reason, 0), 0u) << text;
+  }
+}
+
+// Rhubarb's progress events come as the work goes, not only at 0 and 1; --logFile keeps the
+// same entries as the link's (rhubarb_link_test.cpp); --version answers as Rhubarb's.
+TEST(LipsyncCli, ProgressEventsLogFileAndVersion) {
+  const fs::path dir = testutil::TestDir();
+  const fs::path wav = testutil::WriteWav(dir / "long.wav", testutil::Buzz(8));
+  const fs::path events = dir / "events.txt", log = dir / "log.txt";
+  ASSERT_EQ(testutil::Shell(std::string("(") + VOX_CLI_PATH + " lipsync --machineReadable --logFile " + log.string() +
+                            " --logLevel Info " + wav.string() + " >/dev/null 2>" + events.string() + ")")
+                .first,
+            0);
+  std::istringstream lines(testutil::ReadFile(events));
+  std::vector<double> progress;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j["type"] == "progress") progress.push_back(j["value"]);
+  }
+  ASSERT_GE(progress.size(), 5u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_EQ(progress.back(), 1.0);
+  EXPECT_GE(std::count_if(progress.begin(), progress.end(), [](double v) { return v > 0 && v < 1; }), 3);
+  const std::string text = testutil::ReadFile(log);
+  EXPECT_NE(text.find("] 1 [Info] Application startup. Input file: " + wav.string() + "."), std::string::npos) << text;
+  EXPECT_NE(text.find("] 1 [Info] Application terminating normally.\n"), std::string::npos) << text;
+  const auto [rc, version] = Lipsync("--version");
+  EXPECT_EQ(rc, 0);
+  EXPECT_EQ(version.rfind("\nRhubarb Lip Sync version 1.14.0\nvoxface ", 0), 0u) << version;
 }
 
 TEST(LipsyncCli, ALinkNamedRhubarbTakesRhubarbsArguments) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.h"
+#include "rhubarb_link.h"
 #include "voxface/voxface.hpp"
 
 namespace vox::cli {
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   using namespace vox::cli;
   // An interrupted run leaves no "OUT.tmp-PID" behind.
   voxface::RemoveTemporariesOnSignals();
+  if (const std::optional<int> status = RunAsRhubarb(argc, argv)) return *status;  // a `rhubarb` link
   const std::string version = voxface::Version();
   CLI::App app{"voxface " + version + ": voice-driven facial animation (Brand & Shan, TR-98-20)"};
   app.require_subcommand(1);
