@@ -16,7 +16,9 @@ namespace {
 class CountedFrames final : public FrameSource {
  public:
   CountedFrames(VideoFileSource& inner, const ProgressReporter& progress)
-      : inner_(inner), progress_(progress), total_(std::max<int64_t>(inner.info().frame_count, 0)) {}
+      : inner_(inner), progress_(progress), total_(std::max<int64_t>(inner.info().frame_count, 0)) {
+    progress_.Report("tracking", "frames", 0, total_);  // the stage starts with the tracker
+  }
   double fps() const override { return inner_.fps(); }
   const std::string& name() const override { return inner_.name(); }
   void Rewind() override {
@@ -28,9 +30,10 @@ class CountedFrames final : public FrameSource {
   bool Next(cv::Mat* gray, cv::Mat* bgr, double* time_s) override {
     const bool more = inner_.Next(gray, bgr, time_s);
     if (more) ++read_;
-    // A count past the header's is the header's mistake: the total grows with it.
-    progress_.Report(pass_ == 1 ? "tracking" : fmt::format("tracking, pass {}", pass_), "frames", read_,
-                     more ? std::max(total_, read_) : read_);
+    // A count past the header's is the header's mistake: the total grows with it. Without a
+    // count in the header the total is told (as the frames read) only at the end of the pass.
+    const int64_t total = !more ? read_ : total_ > 0 ? std::max(total_, read_) : 0;
+    progress_.Report(pass_ == 1 ? "tracking" : fmt::format("tracking, pass {}", pass_), "frames", read_, total);
     return more;
   }
 

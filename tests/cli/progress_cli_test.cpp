@@ -57,10 +57,10 @@ TEST(ProgressCli, BarUnderAPseudoTerminal) {
       EXPECT_EQ(m[3], m[4]) << line;
       EXPECT_TRUE(std::regex_search(m[5].str(), std::regex(R"(^done in \d+:\d\d  )"))) << line;
       finished.insert(stage);
-    } else if (stage == "writing minute.mp4" && std::stoi(m[3]) > 0) {
-      // On the way: the time so far and what remains at the rate so far.
-      EXPECT_TRUE(std::regex_search(m[5].str(), std::regex(R"(^\d+:\d\d ETA \d+:\d\d  \d)"))) << line;
-      eta = true;
+    } else {
+      // On the way: the time so far and what remains at the rate so far (once there is a rate).
+      EXPECT_TRUE(std::regex_search(m[5].str(), std::regex(R"(^\d+:\d\d ETA (\d+:\d\d|--:--)  (\d|--))"))) << line;
+      eta = eta || (stage == "writing minute.mp4" && std::regex_search(m[5].str(), std::regex(R"(ETA \d+:\d\d  \d)")));
     }
   }
   // A minute at the default model's 25 fps is 1500 frames through every stage.

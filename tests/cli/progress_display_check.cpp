@@ -106,10 +106,11 @@ TEST(ProgressDisplay, PlainLinesEveryTenSeconds) {
     EXPECT_TRUE(std::regex_match(l, line)) << l;
     lines.push_back(l);
   }
-  // At 2 s (when anything shows), then 12, 22, 32, 42, 52, and the end.
-  ASSERT_EQ(lines.size(), 7u) << h.text;
-  EXPECT_EQ(lines[0], "voxface: writing a.mp4: 50/1500 frames (3%), 0:02 elapsed, 25.0 frames/s, ETA 0:58");
-  EXPECT_EQ(lines[6], "voxface: writing a.mp4: 1500/1500 frames (100%) in 1:00, 25.0 frames/s");
+  // Each 10 s of the stage, and its end.
+  ASSERT_EQ(lines.size(), 6u) << h.text;
+  EXPECT_EQ(lines[0], "voxface: writing a.mp4: 250/1500 frames (16%), 0:10 elapsed, 25.0 frames/s, ETA 0:50");
+  EXPECT_EQ(lines[4], "voxface: writing a.mp4: 1250/1500 frames (83%), 0:50 elapsed, 25.0 frames/s, ETA 0:10");
+  EXPECT_EQ(lines[5], "voxface: writing a.mp4: 1500/1500 frames (100%) in 1:00, 25.0 frames/s");
   EXPECT_EQ(h.text.find('\r'), std::string::npos);
 }
 
@@ -117,9 +118,25 @@ TEST(ProgressDisplay, UnknownTotalShowsACount) {
   Harness h(ProgressStyle::kLines, milliseconds(0));
   h.At(0, "analysing", 0, 0);
   h.At(12, "analysing", 300, 0);
-  EXPECT_EQ(h.text,
-            "voxface: analysing: 0 frames, 0:00 elapsed, -- frames/s\n"
-            "voxface: analysing: 300 frames, 0:12 elapsed, 25.0 frames/s\n");
+  EXPECT_EQ(h.text, "voxface: analysing: 300 frames, 0:12 elapsed, 25.0 frames/s\n");
+}
+
+TEST(ProgressDisplay, AStageDoneWithinTenSecondsPrintsNoLine) {
+  Harness h(ProgressStyle::kLines);
+  for (int t = 0; t <= 30; ++t) h.At(t, "loading the model", t, 100);  // 30 s in one stage
+  const std::string before = h.text;
+  for (int i = 0; i <= 90; ++i) h.At(30 + i * 0.1, "tracking", i, 90);  // then 9 s of frames
+  EXPECT_EQ(h.text, before) << "the 9 s stage said nothing";
+  EXPECT_EQ(std::count(before.begin(), before.end(), '\n'), 3) << before;  // at 10, 20 and 30 s
+}
+
+TEST(ProgressDisplay, NoRateFromTheFirstMoments) {
+  Harness h(ProgressStyle::kBar, milliseconds(0));
+  h.At(0, "tracking", 0, 100);
+  h.At(0.001, "tracking", 1, 100);  // a frame in a millisecond is no rate to go by
+  EXPECT_NE(h.text.rfind("ETA --:--  --/s"), std::string::npos) << h.text;
+  h.At(1, "tracking", 10, 100);
+  EXPECT_NE(h.text.rfind("ETA 0:09  10.0/s"), std::string::npos) << h.text;
 }
 
 TEST(ProgressDisplay, NoneShowsNothing) {

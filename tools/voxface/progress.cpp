@@ -20,6 +20,7 @@ using std::chrono::steady_clock;
 constexpr std::chrono::milliseconds kRedraw{100};
 constexpr int kMinBar = 10, kMaxBar = 30;  // the bar's width in columns, within what the line leaves
 constexpr std::size_t kStageWidth = 18;   // the stage's name, padded or cut, so bars line up
+constexpr double kMeasured = 0.5;          // seconds of a stage before its rate and ETA show
 
 double Seconds(steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -94,7 +95,6 @@ ProgressDisplay::ProgressDisplay(Settings settings)
 ProgressDisplay::ProgressDisplay(Settings settings, Output output, Clock clock)
     : settings_(std::move(settings)), output_(std::move(output)), clock_(std::move(clock)) {
   begin_ = clock_();
-  last_line_ = begin_ - settings_.every;  // the first line as soon as `after` has passed
 }
 
 ProgressDisplay::~ProgressDisplay() {
@@ -128,7 +128,7 @@ void ProgressDisplay::Update(const voxface::Progress& p) {
     // A new stage: the last one's bar stays on its own line as it last stood.
     if (bar_open_) output_("\n");
     bar_open_ = false;
-    stage_ = Stage{p.stage, p.unit, 0, 0, now, now, -1, false, false};
+    stage_ = Stage{p.stage, p.unit, 0, 0, now, now, now, -1, false, false};
   }
   if (stage_.finished) return;
   // Worker threads may report out of order: the display never goes back.
@@ -145,9 +145,10 @@ void ProgressDisplay::Update(const voxface::Progress& p) {
       stage_.last_mark = mark;
       Draw(complete);
     }
-  } else if (complete ? stage_.shown : now - last_line_ >= settings_.every && moved) {
-    // Lines: one each `every`, when the work has moved, and one when a stage that printed ends.
-    last_line_ = now;
+  } else if (complete ? stage_.shown : now - stage_.last_line >= settings_.every && moved) {
+    // Lines: one each `every` of a stage (none for a stage shorter than that), when the work has
+    // moved, and one when a stage that printed ends.
+    stage_.last_line = now;
     stage_.last_mark = mark;
     PrintLine(complete);
   }
@@ -173,7 +174,10 @@ void ProgressDisplay::PrintLine(bool final) {
 std::string ProgressDisplay::Describe(bool final, bool with_bar) const {
   const Stage& s = stage_;
   const double elapsed = Seconds(clock_() - s.start);
-  const double rate = elapsed > 0 ? static_cast<double>(s.done) / elapsed : 0;
+  // A rate from the first moments of a stage is noise (a frame in a microsecond): shown from
+  // kMeasured on, and at the end.
+  const bool measured = elapsed >= kMeasured || (final && elapsed > 0);
+  const double rate = measured ? static_cast<double>(s.done) / elapsed : 0;
   const bool known = s.total > 0;
   const int percent = known ? static_cast<int>(s.done * 100 / s.total) : 0;
   // The count padded to the total's digits, so the bar keeps its width as the count grows.

@@ -1,9 +1,10 @@
 // Progress on stderr for the CLI's long work (a minute of audio to .mp4, a video to track, a
 // corpus to train on), from the library's reports (voxface::ProgressCallback): a bar redrawn in
-// place when stderr is a terminal, a plain line every 10 s otherwise (a log stays short), and
-// nothing with -q. Nothing shows for work done within 2 s. Each stage ("analysing",
-// "recognising phones", "writing speech.mp4") gets its own bar: frames done of the total, the
-// time the stage has taken, its rate and the time it still needs (ETA).
+// place when stderr is a terminal, otherwise a plain line every 10 s of a stage (a log stays
+// short: a stage done within 10 s prints none), and nothing with -q. Nothing shows for work done
+// within 2 s. Each stage ("analysing", "recognising phones", "writing speech.mp4") gets its own
+// bar: frames done of the total, the time the stage has taken, its rate and the time it still
+// needs (ETA).
 //
 //   ProgressDisplay progress;                       // the style from -q and isatty(stderr)
 //   animator.AnimateFile(path, progress.callback());
@@ -68,7 +69,7 @@ class ProgressDisplay {
   struct Stage {
     std::string name, unit;
     int64_t done = 0, total = 0;
-    std::chrono::steady_clock::time_point start, last_draw;
+    std::chrono::steady_clock::time_point start, last_draw, last_line;
     int64_t last_mark = -1;  // the percent (or, of an unknown total, the count) last shown
     bool shown = false, finished = false;
   };
@@ -80,7 +81,7 @@ class ProgressDisplay {
   Settings settings_;
   Output output_;
   Clock clock_;
-  std::chrono::steady_clock::time_point begin_, last_line_;
+  std::chrono::steady_clock::time_point begin_;
   Stage stage_;
   bool bar_open_ = false;  // a bar is drawn on the current line
   bool owns_log_ = false;
