@@ -108,33 +108,44 @@ void RunLipsync(const LipsyncArgs& a) {
 RunFunction Setup(CLI::App* app) {
   auto a = std::make_shared<LipsyncArgs>();
   RhubarbJob& job = a->job;
-  app->add_option("input", job.input, "Speech audio (WAV, Ogg, FLAC, MP3, a video's sound, ...)");
-  app->add_option("-o,--output", job.output, "Output file (default: standard output); written whole or not at all");
+  app->add_option("input", job.input, "Speech audio (WAV, Ogg, FLAC, MP3, a video's sound, ...)")->type_name("FILE");
+  app->add_option("-o,--output", job.output, "Output file (default: standard output); written whole or not at all")
+      ->type_name("FILE");
   app->add_option("-f,--exportFormat", a->format, "tsv, xml, json or dat (Moho / OpenToonz switch data)")
+      ->type_name("FORMAT")
       ->capture_default_str();
   app->add_option("--extendedShapes", job.options.extended_shapes,
                   "Extended shapes to use besides A-F: any of G, H, X (\"\" = the basic six)")
+      ->type_name("SHAPES")
       ->capture_default_str();
-  app->add_option("--datFrameRate", a->dat_frame_rate, "Frame rate of DAT output, 24-100")->capture_default_str();
+  app->add_option("--datFrameRate", a->dat_frame_rate, "Frame rate of DAT output, 24-100")
+      ->type_name("NUMBER")
+      ->capture_default_str();
   app->add_flag("--datUsePrestonBlair", job.options.dat_use_preston_blair,
                 "DAT: Preston Blair names (MBP, etc, E, AI, O, U, FV, L, rest) instead of letters");
   app->add_flag("-q,--quiet", job.quiet, "Only log entries at --consoleLevel and above on stderr (no progress)");
   app->add_flag("--machineReadable", job.machine_readable,
                 "Every stderr line a JSON event, Rhubarb's: start, progress, success, failure, log");
   app->add_option("--consoleLevel", a->console_level,
-                  "Least level of the log entries on stderr: Trace, Debug, Info, Warn, Error (the default), Fatal");
-  app->add_option("--logFile", job.log_file, "Also write the log entries to this file, as they come");
-  app->add_option("--logLevel", a->log_level, "Least level of the log file's entries (default Debug)");
+                  "Least level of the log entries on stderr: Trace, Debug, Info, Warn, Error (the default), Fatal")
+      ->type_name("LEVEL");
+  app->add_option("--logFile", job.log_file, "Also write the log entries to this file, as they come")->type_name("FILE");
+  app->add_option("--logLevel", a->log_level, "Least level of the log file's entries (default Debug)")->type_name("LEVEL");
   app->add_option("-d,--dialogFile", job.dialog,
                   "What the speech says (a text file, as Rhubarb's): the phonetic stream aligns the audio to its "
-                  "words (an empty file: no dialog)");
-  app->add_option("-r,--recognizer", a->recognizer, "pocketSphinx or phonetic: checked, as Rhubarb does; voxface hears the voice itself")
+                  "words (an empty file: no dialog)")
+      ->type_name("FILE");
+  app->add_option("-r,--recognizer", a->recognizer,
+                  "pocketSphinx or phonetic: checked, as Rhubarb does; voxface hears the voice itself")
+      ->type_name("NAME")
       ->capture_default_str();
-  app->add_option("--threads", a->threads, "Checked (1 or more), as Rhubarb does; voxface sizes its own threads");
+  app->add_option("--threads", a->threads, "Checked (1 or more), as Rhubarb does; voxface sizes its own threads")
+      ->type_name("NUMBER");
   app->set_version_flag("--version", "\nRhubarb Lip Sync version 1.14.0\nvoxface " + voxface::Version() +
                                          ": Rhubarb Lip Sync 1.14's command line, mouth cues from voice-driven "
                                          "facial motion\n");
-  app->add_option("--model", job.model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
+  app->add_option("--model", job.model, "Model from voxface train (default: the embedded GRID speaker-1 model)")
+      ->type_name("FILE");
   AddVoiceFlags(app, &job.animate);
   app->allow_extras();
   // Rhubarb's option values are checked once parsed: a wrong one is a usage error (exit 2), or
