@@ -53,8 +53,8 @@ std::vector<std::string> IgnoredOptions(const TrackVideoOptions& options, const 
   return ignored;
 }
 
-Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options) {
-  return MakeTracker(options)->Track(path);
+Tracks TrackVideo(const std::string& path, const TrackVideoOptions& options, const ProgressReporter& progress) {
+  return MakeTracker(options)->Track(path, progress);
 }
 
 }  // namespace vox::track

@@ -9,6 +9,7 @@
 #include "command.h"
 #include "option_flags.h"
 #include "output_check.h"
+#include "progress.h"
 #include "voxface/features.hpp"
 
 namespace vox::cli {
@@ -23,7 +24,8 @@ struct FeaturesArgs {
 
 void RunFeatures(FeaturesArgs& args) {
   CheckOutputPath(args.output, {args.input});
-  voxface::WriteFeatures(args.input, args.output, args.options);
+  ProgressDisplay progress;  // the audio read
+  voxface::WriteFeatures(args.input, args.output, args.options, progress.callback());
 }
 
 RunFunction Setup(CLI::App* app) {

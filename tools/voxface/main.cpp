@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "command.h"
+#include "rhubarb_link.h"
 #include "voxface/voxface.hpp"
 
 namespace vox::cli {
@@ -16,18 +19,6 @@ std::vector<CommandSpec>& Commands() {
 }  // namespace vox::cli
 
 namespace {
-
-// Run as `rhubarb` (a link to voxface under Rhubarb Lip Sync's name), the arguments are
-// Rhubarb's: they go to `voxface lipsync`, so a plugin that shells out to rhubarb works unchanged.
-std::vector<std::string> Arguments(int argc, char** argv) {
-  std::vector<std::string> args(argv, argv + argc);
-  const std::string self = args.empty() ? "" : args[0].substr(args[0].find_last_of('/') + 1);
-  if (self == "rhubarb" || self == "rhubarb.exe") {
-    const bool version = argc > 1 && args[1] == "--version";
-    if (!version) args.insert(args.begin() + 1, "lipsync");
-  }
-  return args;
-}
 
 // The subcommand the line names: the first word that is not a flag (the global flags take no
 // value), or "" when there is none.
@@ -51,6 +42,7 @@ int main(int argc, char** argv) {
   using namespace vox::cli;
   // An interrupted run leaves no "OUT.tmp-PID" behind.
   voxface::RemoveTemporariesOnSignals();
+  if (const std::optional<int> status = RunAsRhubarb(argc, argv)) return *status;  // a `rhubarb` link
   const std::string version = voxface::Version();
   CLI::App app{"voxface " + version + ": voice-driven facial animation (Brand & Shan, TR-98-20)"};
   app.require_subcommand(1);
@@ -73,7 +65,7 @@ int main(int argc, char** argv) {
     names.push_back(spec.name);
   }
 
-  std::vector<std::string> args = Arguments(argc, argv);
+  std::vector<std::string> args(argv, argv + argc);
   const std::string command = CommandWord(args);
   // `voxface help [COMMAND]`, as git and cargo have it; an unknown word is named as such, not as
   // a missing subcommand.
