@@ -129,14 +129,19 @@ TEST(LipsyncCli, UsageErrorsNameTheFlagOrAreJson) {
       {"--threads 0", "--threads: Thread count must be 1 or higher.", "Thread count must be 1 or higher."},
       {"--datFrameRate fast", "--datFrameRate: 'fast' is not a number",
        "Invalid command line: --datFrameRate: 'fast' is not a number."},
-      {"--frob", "The following arguments were not expected: --frob",
-       "Invalid command line: The following arguments were not expected: --frob."},
+      {"--frob", "The following argument was not expected: --frob",
+       "Invalid command line: The following argument was not expected: --frob."},
       {"-f yaml", "--exportFormat: yaml is not a valid ExportFormat value",
        "Invalid command line: --exportFormat: yaml is not a valid ExportFormat value"},
       {"--logLevel Loud", "--logLevel: Loud is not a valid Level value",
        "Invalid command line: --logLevel: Loud is not a valid Level value"},
       {"-r sphinx", "--recognizer: sphinx is not a valid RecognizerType value",
        "Invalid command line: --recognizer: sphinx is not a valid RecognizerType value"},
+      // voxface's own flags, checked by the parser itself (main's parse-error handler).
+      {"--warp 2", "--warp: animate: warp 2 is outside [0.8, 1.25]",
+       "Invalid command line: --warp: animate: warp 2 is outside [0.8, 1.25]"},
+      {"--phonetic-weight 0.5 --no-phonetic", "--no-phonetic excludes --phonetic-weight",
+       "Invalid command line: --no-phonetic excludes --phonetic-weight"},
   };
   for (const auto& [args, usage, reason] : cases) {
     auto [rc, text] = LipsyncStderr(args + " " + wav.string());

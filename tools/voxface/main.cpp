@@ -2,6 +2,7 @@
 // main() only dispatches to the registered subcommands and turns any error chain into one line.
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "command.h"
 #include "rhubarb_link.h"
+#include "voxface/lipsync.hpp"
 #include "voxface/voxface.hpp"
 
 namespace vox::cli {
@@ -84,6 +86,9 @@ int main(int argc, char** argv) {
     return UsageError("", "unknown command '" + command + "' (commands: " + CLI::detail::join(names, ", ") +
                               "; voxface help COMMAND)");
 
+  // Before parsing, which consumes `args`.
+  const bool machine_readable =
+      command == "lipsync" && std::find(args.begin(), args.end(), "--machineReadable") != args.end();
   try {
     args.erase(args.begin());
     std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
@@ -95,6 +100,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // `lipsync --machineReadable` keeps every stderr line JSON, its usage errors too (Rhubarb's
+    // failure event and status; the lipsync command reports those it finds itself the same way).
+    if (machine_readable) {
+      voxface::LipsyncEvents(std::cerr).Failure(InvalidCommandLine(e.what()));
+      return 1;
+    }
     return UsageError(command, e.what());
   }
   voxface::SetLogLevel(quiet ? voxface::LogLevel::kQuiet
