@@ -12,6 +12,13 @@
 # so on a machine busy with other work a 20 ms input can be stalled past 1 s; long runs on a
 # shared machine use TIMEOUT=5, and every input slower than 1 s (a slow-unit artifact) is replayed
 # afterwards: one that is still slower than 1 s alone fails the run like a timeout.
+# Two floors make a target that fuzzes nothing fail instead of passing: at least MIN_EXECS_PER_S
+# (default 5) inputs per second of its run (at 60 s: 300), or RUNS when that is smaller, for one
+# that dies at start-up or stalls; and at least MIN_COVERAGE (default 100) code edges covered at
+# the end, for one whose prefilter rejects every input before the parser (a few edges). Measured
+# at 40-60 s: 22-66 executions a second for the slowest targets on a machine loaded four deep,
+# 170-1300 on CI's two cores; 305 edges for the smallest parser (fuzz_audio_raw), 6347 for the
+# largest.
 set -uo pipefail
 build=${1:?usage: fuzz/run.sh BUILD SECONDS [TARGET...]}
 seconds=${2:?usage: fuzz/run.sh BUILD SECONDS [TARGET...]}
@@ -47,11 +54,15 @@ export -f run_one
 for t in "${targets[@]}"; do
   [ -x "$build/fuzz/$t" ] || { echo "fuzz-run: $build/fuzz/$t not built (make fuzz)"; exit 2; }
 done
+min_rate=${MIN_EXECS_PER_S:-5}
+min_cov=${MIN_COVERAGE:-100}
+min_execs=$((min_rate * seconds))
+[ -n "${RUNS:-}" ] && [ "$RUNS" -lt "$min_execs" ] && min_execs=$RUNS
 start=$SECONDS
 printf '%s\n' "${targets[@]}" | xargs -P 2 -I{} bash -c 'run_one "$@"' _ {} "$seconds" "$root" "$build"
 
 failed=0
-printf '%-22s %12s %9s %7s  %s\n' target executions exec/s seconds problems
+printf '%-22s %12s %9s %7s %6s  %s\n' target executions exec/s seconds edges problems
 for t in "${targets[@]}"; do
   work="$build/fuzz-run/$t"
   read -r rc took <"$work/status"
@@ -72,11 +83,21 @@ for t in "${targets[@]}"; do
       notes+=("slow only under load (replays in $ms ms): $a")
     fi
   done
+  # libFuzzer's last status line ("#N DONE cov: C ft: ..."): the edges covered at the end.
+  cov=$(sed -n 's/^#[0-9]*[[:space:]]*DONE[[:space:]]*cov: \([0-9]*\).*/\1/p' "$work/log" | tail -1)
+  if [ "${execs:-0}" -lt "$min_execs" ]; then
+    problems=$((problems + 1))
+    notes+=("${execs:-no} executions: under the minimum of $min_execs ($min_rate a second of $seconds s; MIN_EXECS_PER_S)")
+  fi
+  if [ "${cov:-0}" -lt "$min_cov" ]; then
+    problems=$((problems + 1))
+    notes+=("${cov:-no} edges covered: under the minimum of $min_cov (MIN_COVERAGE): does it reject every input?")
+  fi
   verdict=$([ "$rc" -eq 0 ] && [ "$problems" -eq 0 ] && echo ok || echo "FAILED (rc $rc; see $work/log)")
   [ "$verdict" = ok ] || failed=1
-  printf '%-22s %12s %9s %7s  %s %s\n' "$t" "${execs:-?}" "${rate:-?}" "$took" "$problems" "$verdict"
+  printf '%-22s %12s %9s %7s %6s  %s %s\n' "$t" "${execs:-?}" "${rate:-?}" "$took" "${cov:-?}" "$problems" "$verdict"
   for a in "$work"/artifacts/*; do [ -e "$a" ] && [[ "$a" != */slow-unit-* ]] && echo "    $a"; done
   for n in "${notes[@]}"; do echo "    $n"; done
 done
-echo "fuzz-run: ${#targets[@]} targets, $seconds s each, $((SECONDS - start)) s wall"
+echo "fuzz-run: ${#targets[@]} targets, $seconds s each (floors: $min_execs executions, $min_cov edges), $((SECONDS - start)) s wall"
 exit $failed

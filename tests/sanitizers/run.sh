@@ -61,8 +61,22 @@ export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/ubsan.supp:log_path=$logs/ubsan"
 export TSAN_OPTIONS="suppressions=$here/tsan.supp:second_deadlock_stack=1:log_path=$logs/tsan"
 
+# TSan runs only what its list names, so every entry must name at least one test of this build:
+# a renamed or removed test would leave its entry matching nothing and the run passing without
+# it; --no-tests=error covers an empty selection as a whole. (ASan's list only trims, and names
+# tests this configuration does not build, such as the Python ones.)
+if [ "$mode" = tsan ]; then
+  stale=""
+  while read -r re; do
+    if (cd "$build" && ctest -N -R "$re") | grep -q '^Total Tests: 0$'; then stale="$stale $re"; fi
+  done <<EOF_ENTRIES
+$(entries "$list" | awk '{print $NF}')
+EOF_ENTRIES
+  [ -z "$stale" ] || { echo "run.sh: $list: no test of $build matches:$stale" >&2; exit 1; }
+fi
+
 status=0
-(cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900 $select "$regex") || status=$?
+(cd "$build" && ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900 $select "$regex") || status=$?
 
 if [ "$mode" = asan ]; then
   echo "test-sanitize: trimmed under ASan (tests/sanitizers/asan_trimmed.txt, each with its reason):"
