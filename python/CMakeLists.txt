@@ -48,10 +48,28 @@ endforeach()
 add_custom_target(voxface_python ALL DEPENDS ${copied} _voxface _voxface_track)
 
 if(VOX_BUILD_TESTS)
-  # pytest from the source tree on the built package; tests that need ../shared say "shared" in
-  # their name and skip without it; VOXFACE_CLI is the CLI they compare numbers with.
-  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/tests
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VOXFACE_CLI=$<TARGET_FILE:voxface>;VOX_SHARED_DIR=${VOX_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
+  # One CTest test per pytest case (python.FILE.CASE; a parametrised case runs all its parameters),
+  # so that a case pytest skips (no espeak-ng, no ../shared) shows as skipped in CTest's summary
+  # rather than inside one passing test. The cases are the module-level `def test_*` of each file,
+  # read here; a new file or case re-runs cmake. pytest -q ends a run whose every case was
+  # skipped with "N skipped in ..." on a line of its own ("1 passed, 1 skipped" otherwise), the
+  # skip regex below. VOXFACE_CLI is the CLI they compare numbers with.
+  file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  set(py_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VOXFACE_CLI=$<TARGET_FILE:voxface>;VOX_SHARED_DIR=${VOX_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
+  foreach(f IN LISTS py_tests)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+    get_filename_component(stem ${f} NAME_WE)
+    file(STRINGS ${f} cases REGEX "^def test_[A-Za-z0-9_]+\\(")
+    if(NOT cases)
+      message(FATAL_ERROR "${f}: no test cases (module-level def test_...)")
+    endif()
+    foreach(line IN LISTS cases)
+      string(REGEX REPLACE "^def (test_[A-Za-z0-9_]+)\\(.*" "\\1" case "${line}")
+      add_test(NAME python.${stem}.${case}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${f}::${case}
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      set_tests_properties(python.${stem}.${case} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT "${py_env}"
+        SKIP_REGULAR_EXPRESSION "\n[0-9]+ skipped in [0-9.]+s")
+    endforeach()
+  endforeach()
 endif()
