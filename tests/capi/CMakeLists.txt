@@ -10,8 +10,12 @@ if(VOX_FUZZ)
   # compiled into libvoxface) and libstdc++ under it: the C program is linked as C++ there.
   set_target_properties(vox_capi_test PROPERTIES LINKER_LANGUAGE CXX)
 endif()
-add_test(NAME CApi COMMAND vox_capi_test ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(CApi PROPERTIES LABELS capi TIMEOUT 120)
+# Three cases, three tests: the two that need another program (espeak-ng, the ffmpeg CLI) exit
+# 77 without it, which CTest counts as skipped, not passed.
+add_test(NAME CApi COMMAND vox_capi_test ${CMAKE_CURRENT_BINARY_DIR} core)
+add_test(NAME CApiSpokenFile COMMAND vox_capi_test ${CMAKE_CURRENT_BINARY_DIR} spoken)
+add_test(NAME CApiLogCallback COMMAND vox_capi_test ${CMAKE_CURRENT_BINARY_DIR} log-callback)
+set_tests_properties(CApi CApiSpokenFile CApiLogCallback PROPERTIES LABELS capi TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # voxface.h in C89 mode: a compile-only object, part of the test's build.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/c89_header.c "#include \"voxface/voxface.h\"\nint vox_c89_check(void) { return vf_version() != 0; }\n")

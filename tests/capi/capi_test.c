@@ -1,7 +1,9 @@
 /* The C API (include/voxface/voxface.h) from a C program, compiled as C: the default model, a
- * synthetic buffer, a WAV written here (and one spoken by espeak-ng when it is installed), and
- * the bad inputs a C caller can pass. Usage: vox_capi_test WORK_DIR. The comparison with the C++
- * API is in tests/api/capi_match_test.cpp (it needs a C++ compiler). */
+ * synthetic buffer, a WAV written here, and the bad inputs a C caller can pass (case "core"); a
+ * file spoken by espeak-ng ("spoken") and the log callback on an AAC file the ffmpeg CLI writes
+ * ("log-callback"), each its own CTest test that exits 77 (skipped) when its tool is missing.
+ * Usage: vox_capi_test WORK_DIR core|spoken|log-callback. The comparison with the C++ API is in
+ * tests/api/capi_match_test.cpp (it needs a C++ compiler). */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -84,14 +86,76 @@ static double MaxDiff(const vf_motion* a, const vf_motion* b) {
   return d;
 }
 
+/* The file's bytes, NUL-terminated (NULL when unreadable); *size gets their count. */
+static char* ReadAll(const char* path, long* size) {
+  FILE* f = fopen(path, "rb");
+  char* bytes;
+  long n;
+  if (f == NULL) return NULL;
+  fseek(f, 0, SEEK_END);
+  n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  bytes = (char*)malloc((size_t)n + 1);
+  if (bytes != NULL && fread(bytes, 1, (size_t)n, f) != (size_t)n) n = -1;
+  fclose(f);
+  if (bytes == NULL || n < 0) return free(bytes), (char*)NULL;
+  bytes[n] = '\0';
+  *size = n;
+  return bytes;
+}
+
+/* A saved motion JSON read back with no JSON library (the layout of docs/api.md's motion file:
+ * one {"frame": t, "time": ..., "state": ..., "confidence": ..., "points": {"NAME": [x, y], ...}}
+ * per frame) against the motion's own arrays, to the printed precision (3 decimals for points, 6
+ * for times, 6 significant digits for confidences). Returns the frames read. */
+static int CheckSavedJson(const char* path, const vf_model* model, const vf_motion* m) {
+  long size = 0;
+  char* text = ReadAll(path, &size);
+  const char* at = text;
+  int t, p, frames = vf_motion_frames(m), points = vf_motion_point_count(m);
+  char key[64];
+  CHECK(text != NULL && size > 0 && text[0] == '{');
+  if (text == NULL) return 0;
+  for (t = 0; t < frames; ++t) {
+    double time, conf;
+    int state;
+    sprintf(key, "{\"frame\": %d, ", t);
+    at = strstr(at, key);
+    CHECK(at != NULL);
+    if (at == NULL) break;
+    CHECK(sscanf(at + strlen(key), "\"time\": %lf, \"state\": %d, \"confidence\": %lf", &time, &state, &conf) == 3);
+    CHECK(fabs(time - t / 25.0) <= 5e-7 && state == vf_motion_states(m)[t]);
+    CHECK(fabs(conf - vf_motion_confidence(m)[t]) <= 5e-6 * fabs(vf_motion_confidence(m)[t]) + 1e-12);
+    for (p = 0; p < points; ++p) {
+      double x = NAN, y = NAN;
+      char name[96];
+      /* The model's names in its order, each once per frame: "NAME": [x, y]. */
+      sprintf(name, "\"%.80s\": [", vf_model_point_name(model, p));
+      at = strstr(at, name);
+      CHECK(at != NULL);
+      if (at == NULL) break;
+      at += strlen(name);
+      CHECK(sscanf(at, "%lf, %lf]", &x, &y) == 2);
+      CHECK(fabs(x - vf_motion_points(m)[(t * points + p) * 2]) <= 5e-4 + 1e-9);
+      CHECK(fabs(y - vf_motion_points(m)[(t * points + p) * 2 + 1]) <= 5e-4 + 1e-9);
+    }
+    if (at == NULL) break;
+  }
+  sprintf(key, "{\"frame\": %d, ", frames);
+  CHECK(strstr(text, key) == NULL); /* no frame past the motion's */
+  free(text);
+  return t;
+}
+
 static int log_lines = 0;
 static void OnLog(int level, const char* message, void* user) {
   /* One line naming the file and what was skipped; count only those. */
   if (level == 1 && strstr(message, "capi_damaged.aac: skipped") != NULL) *(int*)user += 1;
 }
 
-int main(int argc, char** argv) {
-  char wav[1024], bad[1024], json[1024], spoken[1024], command[2200];
+/* Everything that needs no other program. */
+static void Core(const char* dir) {
+  char wav[1024], bad[1024], json[1024];
   vf_model* model = NULL;
   vf_motion *a = NULL, *b = NULL, *m = NULL;
   vf_animate_options options;
@@ -100,11 +164,9 @@ int main(int argc, char** argv) {
   float* stereo;
   int64_t num = 0, den = 0;
   FILE* f;
-  if (argc != 2) return fprintf(stderr, "usage: %s WORK_DIR\n", argv[0]), 2;
-  sprintf(wav, "%.900s/capi_stereo.wav", argv[1]);
-  sprintf(bad, "%.900s/capi_corrupt.wav", argv[1]);
-  sprintf(json, "%.900s/capi_motion.JSON", argv[1]);
-  sprintf(spoken, "%.900s/capi_spoken.wav", argv[1]);
+  sprintf(wav, "%.900s/capi_stereo.wav", dir);
+  sprintf(bad, "%.900s/capi_corrupt.wav", dir);
+  sprintf(json, "%.900s/capi_motion.JSON", dir);
 
   CHECK(strcmp(vf_version(), "0.1.0") == 0);
   CHECK(vf_model_load_default(&model) == VF_OK);
@@ -146,11 +208,21 @@ int main(int argc, char** argv) {
   options.warp = 0.5;
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_INVALID_ARGUMENT && m == NULL);
   CHECK(strstr(vf_last_error(), "warp") != NULL);
-  options.warp = 1;
-  options.adapt = 1;
-  CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK);
-  CHECK(m != NULL && vf_motion_frames(m) == vf_motion_frames(a));
-  vf_motion_free(m);
+  /* --adapt chooses the warp from the input's pitch: for this 220 Hz tone, twice the default
+     speaker's, the lowest, 0.84 (as vf_model_adapt below finds from the same tone), so the motion
+     is the one with that warp given, and not the unwarped one (a tone barely moves the face, so
+     by little). */
+  {
+    vf_motion* warped = NULL;
+    options.warp = 0.84;
+    CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &warped) == VF_OK);
+    options.warp = 1;
+    options.adapt = 1;
+    CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK);
+    CHECK(m != NULL && warped != NULL && MaxDiff(m, warped) == 0 && MaxDiff(m, a) > 0);
+    vf_motion_free(m);
+    vf_motion_free(warped);
+  }
   /* The phonetic stream of the default model: left out, the motion changes and keeps its frames;
      a transcript is accepted (a tone: its words find no path, and the loop is used). */
   vf_animate_options_init(&options);
@@ -162,7 +234,7 @@ int main(int argc, char** argv) {
   options.phonetic = 1;
   options.transcript = "bin blue at f two now";
   CHECK(vf_animate_samples(model, mono, 16000, 16000, 1, &options, &m) == VF_OK);
-  CHECK(m != NULL && vf_motion_frames(m) == vf_motion_frames(a));
+  CHECK(m != NULL && MaxDiff(a, m) == 0); /* no path for the words: the phone loop's motion */
   vf_motion_free(m);
   options.size = offsetof(vf_animate_options, gain) + sizeof(double);
   options.warp = 0.5; /* beyond this caller's struct: not read */
@@ -189,21 +261,8 @@ int main(int argc, char** argv) {
 
   /* Saving by extension (case-insensitive), and an unknown one naming the known formats. */
   CHECK(vf_motion_save(a, json) == VF_OK);
-  CHECK((f = fopen(json, "rb")) != NULL && fgetc(f) == '{');
-  if (f != NULL) fclose(f);
+  CHECK(CheckSavedJson(json, model, a) == vf_motion_frames(a));
   CHECK(vf_motion_save(a, "out.xyz") == VF_ERROR && strstr(vf_last_error(), ".json") != NULL);
-
-  /* espeak-ng speech, when the machine has it (scripts/install-deps installs it). */
-  if (system("command -v espeak-ng >/dev/null 2>&1") == 0) {
-    sprintf(command, "espeak-ng -w '%s' 'Place blue at F two now.'", spoken);
-    CHECK(system(command) == 0);
-    CHECK(vf_animate_file(model, spoken, NULL, &m) == VF_OK);
-    if (m != NULL) CheckMotion(m, vf_motion_frames(m) / 25.0, 68);
-    vf_motion_free(m);
-    m = NULL;
-  } else {
-    printf("espeak-ng not installed: the spoken-file case is skipped\n");
-  }
 
   /* Bad input: each a status, a message naming the culprit, and no object. */
   vf_model_free(model);
@@ -230,33 +289,6 @@ int main(int argc, char** argv) {
   CHECK(vf_motion_frames(NULL) == -1 && vf_motion_points(NULL) == NULL && vf_motion_save(NULL, json) != VF_OK);
   CHECK(vf_motion_save(a, NULL) == VF_INVALID_ARGUMENT && vf_set_log_level(7) == VF_INVALID_ARGUMENT);
 
-  /* The log callback receives the library's messages: an AAC file with damaged packets makes
-   * the decoder report the ones it skipped. Needs the ffmpeg CLI to write the file. */
-  if (system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-    long off;
-    sprintf(spoken, "%.900s/capi_damaged.aac", argv[1]);
-    sprintf(command, "ffmpeg -v error -y -f lavfi -i sine=frequency=220:duration=1 -ar 16000 -c:a aac '%s'", spoken);
-    CHECK(system(command) == 0);
-    f = fopen(spoken, "r+b");
-    CHECK(f != NULL);
-    /* Inverted bytes every 500: FFmpeg's AAC decoder rejects those packets and goes on (other
-     * damage can make it fail outright with EPERM, which the library reports as an error). */
-    for (off = 2000; f != NULL && off < 6000; off += 500) {
-      int c;
-      fseek(f, off, SEEK_SET);
-      c = fgetc(f);
-      fseek(f, off, SEEK_SET);
-      fputc(c ^ 0xff, f);
-    }
-    if (f != NULL) fclose(f);
-    vf_set_log_callback(OnLog, &log_lines);
-    CHECK(vf_animate_file(model, spoken, NULL, &m) == VF_OK);
-    vf_set_log_callback(NULL, NULL);
-    CHECK(log_lines >= 1);
-  } else {
-    printf("ffmpeg not installed: the log callback case is skipped\n");
-  }
-
   vf_motion_free(m);
   vf_motion_free(a);
   vf_motion_free(b);
@@ -265,7 +297,107 @@ int main(int argc, char** argv) {
   vf_motion_free(NULL);
   free(mono);
   free(stereo);
-  if (failures > 0) return fprintf(stderr, "%d check(s) failed\n", failures), 1;
-  printf("capi: all checks passed\n");
+}
+
+/* The length a 16-bit PCM WAV's header gives (its "fmt " and "data" chunks), in seconds; -1 when
+ * the file is not one. */
+static double WavSeconds(const char* path) {
+  long size = 0, at = 12;
+  unsigned char* b = (unsigned char*)ReadAll(path, &size);
+  double rate = 0, frame_bytes = 0, seconds = -1;
+  while (b != NULL && at + 8 <= size) {
+    unsigned long n = b[at + 4] | (unsigned long)b[at + 5] << 8 | (unsigned long)b[at + 6] << 16 | (unsigned long)b[at + 7] << 24;
+    if (memcmp(b + at, "fmt ", 4) == 0 && at + 24 <= size) {
+      rate = b[at + 12] | (unsigned long)b[at + 13] << 8 | (unsigned long)b[at + 14] << 16;
+      frame_bytes = b[at + 20] | b[at + 21] << 8; /* block align: channels x bytes a sample */
+    } else if (memcmp(b + at, "data", 4) == 0 && rate > 0 && frame_bytes > 0) {
+      if (n > (unsigned long)(size - at - 8)) n = (unsigned long)(size - at - 8); /* a streamed header */
+      seconds = n / frame_bytes / rate;
+      break;
+    }
+    at += 8 + (long)n + (long)(n & 1);
+  }
+  free(b);
+  return seconds;
+}
+
+/* espeak-ng speech: a real voice at 22.05 kHz through the file path. */
+static int Spoken(const char* dir) {
+  char spoken[1024], command[2200];
+  vf_model* model = NULL;
+  vf_motion* m = NULL;
+  double seconds;
+  if (system("command -v espeak-ng >/dev/null 2>&1") != 0)
+    return printf("espeak-ng not installed (scripts/install-deps installs it): skipped\n"), 77;
+  sprintf(spoken, "%.900s/capi_spoken.wav", dir);
+  sprintf(command, "espeak-ng -w '%s' 'Place blue at F two now.'", spoken);
+  CHECK(system(command) == 0);
+  seconds = WavSeconds(spoken);
+  CHECK(seconds > 1 && seconds < 5);
+  CHECK(vf_model_load_default(&model) == VF_OK);
+  CHECK(vf_animate_file(model, spoken, NULL, &m) == VF_OK);
+  if (m != NULL) {
+    const double* p = vf_motion_points(m);
+    double lo = 1e9, hi = -1e9;
+    int t, k = vf_motion_point_count(m), lip = 0;
+    CheckMotion(m, seconds, 68);
+    while (lip < k && strcmp(vf_model_point_name(model, lip), "lip_inner_lower_mid") != 0) ++lip;
+    CHECK(lip < k);
+    /* Speech moves the mouth: the inner lower lip's y travels more than a pixel. */
+    for (t = 0; lip < k && t < vf_motion_frames(m); ++t) {
+      lo = fmin(lo, p[(t * k + lip) * 2 + 1]);
+      hi = fmax(hi, p[(t * k + lip) * 2 + 1]);
+    }
+    CHECK(hi - lo > 1);
+  }
+  vf_motion_free(m);
+  vf_model_free(model);
   return 0;
+}
+
+/* The log callback receives the library's messages: an AAC file with damaged packets makes the
+ * decoder report the ones it skipped. Needs the ffmpeg CLI to write the file. */
+static int LogCallback(const char* dir) {
+  char spoken[1024], command[2200];
+  vf_model* model = NULL;
+  vf_motion* m = NULL;
+  FILE* f;
+  long off;
+  if (system("command -v ffmpeg >/dev/null 2>&1") != 0)
+    return printf("ffmpeg not installed (scripts/install-deps installs it): skipped\n"), 77;
+  CHECK(vf_model_load_default(&model) == VF_OK);
+  sprintf(spoken, "%.900s/capi_damaged.aac", dir);
+  sprintf(command, "ffmpeg -v error -y -f lavfi -i sine=frequency=220:duration=1 -ar 16000 -c:a aac '%s'", spoken);
+  CHECK(system(command) == 0);
+  f = fopen(spoken, "r+b");
+  CHECK(f != NULL);
+  /* Inverted bytes every 500: FFmpeg's AAC decoder rejects those packets and goes on (other
+   * damage can make it fail outright with EPERM, which the library reports as an error). */
+  for (off = 2000; f != NULL && off < 6000; off += 500) {
+    int c;
+    fseek(f, off, SEEK_SET);
+    c = fgetc(f);
+    fseek(f, off, SEEK_SET);
+    fputc(c ^ 0xff, f);
+  }
+  if (f != NULL) fclose(f);
+  vf_set_log_callback(OnLog, &log_lines);
+  CHECK(vf_animate_file(model, spoken, NULL, &m) == VF_OK);
+  vf_set_log_callback(NULL, NULL);
+  CHECK(log_lines >= 1);
+  vf_motion_free(m);
+  vf_model_free(model);
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  int rc = 0;
+  if (argc != 3) return fprintf(stderr, "usage: %s WORK_DIR core|spoken|log-callback\n", argv[0]), 2;
+  if (strcmp(argv[2], "core") == 0) Core(argv[1]);
+  else if (strcmp(argv[2], "spoken") == 0) rc = Spoken(argv[1]);
+  else if (strcmp(argv[2], "log-callback") == 0) rc = LogCallback(argv[1]);
+  else return fprintf(stderr, "%s: unknown case '%s'\n", argv[0], argv[2]), 2;
+  if (failures > 0) return fprintf(stderr, "%d check(s) failed\n", failures), 1;
+  if (rc == 0) printf("capi %s: all checks passed\n", argv[2]);
+  return rc;
 }
