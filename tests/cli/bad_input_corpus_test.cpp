@@ -1,10 +1,12 @@
 // The bad-input corpus (issue 14 point 3), data-driven from bad_inputs.tsv: each case makes its
 // inputs, runs the real CLI, and asserts the exit status, one error line naming the file and
-// the problem (a regex), no output file and no temporary left behind.
+// the problem (a regex), no output file and no temporary left behind, and every input as it was
+// (byte for byte: a failed run, one refused for writing onto its input included, changes none).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -40,6 +42,14 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
+// Every file under `dir` with its bytes.
+std::map<fs::path, std::string> Snapshot(const fs::path& dir) {
+  std::map<fs::path, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[e.path()] = testutil::ReadFile(e.path());
+  return files;
+}
+
 class BadInput : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, FailsCleanlyNamingTheFile) {
@@ -51,6 +61,7 @@ TEST_P(BadInput, FailsCleanlyNamingTheFile) {
     std::stringstream s(c.inputs);
     for (std::string spec; std::getline(s, spec, ',');) testutil::MakeInput(spec, dir);
   }
+  const std::map<fs::path, std::string> inputs = Snapshot(dir);
   const std::string args = Replace(c.args, "{d}", dir.string());
   // A hang is a failure too: two minutes is ample for inputs this small.
   const auto [rc, text] = testutil::Shell("timeout 120 " + std::string(VOX_CLI_PATH) + " -q " + args);
@@ -63,6 +74,11 @@ TEST_P(BadInput, FailsCleanlyNamingTheFile) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
   EXPECT_FALSE(fs::exists("/sys/voxface-corpus.json"));
+  for (const auto& [path, bytes] : inputs) {
+    EXPECT_TRUE(fs::is_regular_file(path)) << "input gone: " << path;
+    EXPECT_TRUE(testutil::ReadFile(path) == bytes) << "input changed: " << path << " (" << bytes.size() << " bytes before, "
+                                                   << (fs::is_regular_file(path) ? fs::file_size(path) : 0) << " after)";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(ReadCorpus()),

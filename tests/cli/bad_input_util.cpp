@@ -172,6 +172,8 @@ void MakeInput(const std::string& spec, const fs::path& dir) {
     Ffmpeg("-f lavfi -i color=size=17000x16:rate=25:duration=0.04 -c:v rawvideo -pix_fmt yuv420p -f nut", out);
   } else if (kind == "dir") {
     fs::create_directories(out);
+  } else if (kind == "copy") {  // copy:EARLIER:FILE — an input made before under another name
+    fs::copy_file(dir / f[1], out, fs::copy_options::overwrite_existing);
   } else {
     throw std::runtime_error("bad_inputs.tsv: unknown input kind '" + kind + "'");
   }
