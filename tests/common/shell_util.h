@@ -2,6 +2,7 @@
 // the files they write in a scratch folder.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <utility>
@@ -25,11 +27,30 @@ inline std::pair<int, std::string> Shell(const std::string& cmd) {
   return {WEXITSTATUS(rc), out};
 }
 
-// A scratch folder for one test suite under the system temp directory, created on first use.
+// A scratch folder for one test suite under the system temp directory, created on first use:
+// one per build tree (named after the CLI it tests), since two builds' suites may run at once
+// (two checkouts, a sanitizer build beside the release one) and would otherwise write the same
+// files. Within a build, CTest runs each test in its own process, several at once: a file that a
+// test writes goes under a name of its own (ThisTestsFile).
 inline std::filesystem::path ScratchDir(const std::string& suite) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / suite;
+#ifdef VOX_CLI_PATH
+  const std::string build = "-" + std::to_string(std::hash<std::string>{}(VOX_CLI_PATH) % 1000000007u);
+#else
+  const std::string build;
+#endif
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / (suite + build);
   std::filesystem::create_directories(d);
   return d;
+}
+
+// `name` prefixed with the running test's suite and name ("Head3dCli.WritesGlb.buzz.wav"): a
+// file only this test writes, whatever else CTest runs beside it.
+inline std::string ThisTestsFile(const std::string& name) {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  if (info == nullptr) return name;
+  std::string test = std::string(info->test_suite_name()) + "." + info->name() + "." + name;
+  std::replace(test.begin(), test.end(), '/', '_');  // parameterised tests: "Corpus/BadInput..."
+  return test;
 }
 
 #ifdef VOX_CLI_PATH
