@@ -6,7 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "common/shell_util.h"
 #include "model/voxface_model.h"
@@ -20,9 +24,9 @@ namespace fs = std::filesystem;
 std::pair<int, std::string> QuietCli(const std::string& args) { return testutil::Cli("-q " + args); }
 fs::path Dir() { return testutil::ScratchDir("voxface_head3d_cli"); }
 
-// 1.2 s of a vowel-like buzz with a pause, 16-bit mono.
+// 1.2 s of a vowel-like buzz with a pause, 16-bit mono; each test its own copy (CTest -j).
 fs::path Wav() {
-  const fs::path path = Dir() / "buzz.wav";
+  const fs::path path = Dir() / testutil::ThisTestsFile("buzz.wav");
   const int rate = 16000, n = 19200;
   std::ofstream f(path, std::ios::binary);
   auto u32 = [&](uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
@@ -53,20 +57,78 @@ bool NothingLeft(const fs::path& out) {
   return true;
 }
 
+// A .glb read back by its container's layout (glTF 2.0 §4.4): the 12-byte header (magic,
+// version 2, the file's length), a JSON chunk, then the BIN chunk.
+struct Head3dGlb {
+  nlohmann::json json;
+  std::string bin;
+};
+
+Head3dGlb ReadHead3dGlb(const std::string& bytes) {
+  const auto u32 = [&](std::size_t at) {
+    uint32_t v = 0;
+    if (at + 4 <= bytes.size()) std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  EXPECT_EQ(bytes.substr(0, 4), "glTF");
+  EXPECT_EQ(u32(4), 2u);
+  EXPECT_EQ(u32(8), bytes.size());
+  EXPECT_EQ(bytes.substr(16, 4), "JSON");
+  const std::size_t bin_at = 20 + u32(12);
+  EXPECT_EQ(bytes.substr(bin_at + 4, 4), std::string("BIN\0", 4));
+  EXPECT_EQ(bin_at + 8 + u32(bin_at), bytes.size());
+  return {nlohmann::json::parse(bytes.substr(20, u32(12))), bytes.substr(bin_at + 8, u32(bin_at))};
+}
+
+// RFC 4648 base64, for the .gltf's data URI.
+std::string DecodeHead3dBase64(const std::string& text) {
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  uint32_t bits = 0;
+  int have = 0;
+  for (const char c : text) {
+    if (c == '=') break;
+    bits = bits << 6 | static_cast<uint32_t>(alphabet.find(c));
+    if ((have += 6) >= 8) out += static_cast<char>(bits >> (have -= 8) & 0xff);
+  }
+  return out;
+}
+
 TEST(Head3dCli, WritesGlbGltfAndA3dVideo) {
   const fs::path wav = Wav();
-  for (const std::string ext : {".glb", ".gltf"}) {
-    const fs::path out = Dir() / ("head" + ext);
+  const fs::path glb = Dir() / testutil::ThisTestsFile("head.glb"), gltf = Dir() / testutil::ThisTestsFile("head.gltf");
+  for (const fs::path& out : {glb, gltf}) {
     fs::remove(out);
     const auto [rc, text] = QuietCli("animate " + wav.string() + " -o " + out.string());
     ASSERT_EQ(rc, 0) << text;
-    std::ifstream f(out, std::ios::binary);
-    std::string head(4, '\0');
-    f.read(head.data(), 4);
-    EXPECT_EQ(head, ext == ".glb" ? "glTF" : "{\n \"");
   }
+  // The binary form: one animation with a key per frame of the 1.2 s input (30 at 25 fps, 0 to
+  // 1.16 s), its weights one per morph target, and the model's reference face as the PNG texture.
+  const Head3dGlb g = ReadHead3dGlb(testutil::ReadFile(glb));
+  EXPECT_EQ(g.json["asset"]["version"], "2.0");
+  ASSERT_EQ(g.json["buffers"].size(), 1u);
+  EXPECT_EQ(g.json["buffers"][0]["byteLength"].get<std::size_t>(), g.bin.size());
+  const auto& accessors = g.json["accessors"];
+  const auto& sampler = g.json["animations"][0]["samplers"][0];
+  const auto& times = accessors[sampler["input"].get<std::size_t>()];
+  EXPECT_EQ(times["count"], 30);
+  EXPECT_NEAR(times["min"][0].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(times["max"][0].get<double>(), 29 / 25.0, 1e-6);
+  const auto& prim = g.json["meshes"][0]["primitives"][0];
+  EXPECT_EQ(accessors[sampler["output"].get<std::size_t>()]["count"].get<std::size_t>(), 30 * prim["targets"].size());
+  const auto& view = g.json["bufferViews"][g.json["images"][0]["bufferView"].get<std::size_t>()];
+  const std::string png = g.bin.substr(view.value("byteOffset", std::size_t{0}), view["byteLength"].get<std::size_t>());
+  const model::VoxfaceModel m = model::LoadModel(VOX_SOURCE_DIR "/models/default.vxf");
+  EXPECT_TRUE(png == std::string(m.reference_png.begin(), m.reference_png.end())) << "the texture is not the model's face";
+  // The text form: the same document, its buffer the same bytes as a data URI.
+  const nlohmann::json doc = nlohmann::json::parse(testutil::ReadFile(gltf));
+  const std::string uri = doc["buffers"][0]["uri"], prefix = "data:application/octet-stream;base64,";
+  ASSERT_EQ(uri.rfind(prefix, 0), 0u);
+  EXPECT_TRUE(DecodeHead3dBase64(uri.substr(prefix.size())) == g.bin);
+  for (const char* key : {"meshes", "accessors", "bufferViews", "animations", "nodes", "images"})
+    EXPECT_EQ(doc[key], g.json[key]) << key;
   if (!testutil::HaveFfmpeg()) GTEST_SKIP() << "ffmpeg not installed: the MP4's frames are not counted";
-  const fs::path mp4 = Dir() / "head3d.mp4";
+  const fs::path mp4 = Dir() / testutil::ThisTestsFile("head3d.mp4");
   fs::remove(mp4);
   const auto [rc, text] = QuietCli("animate " + wav.string() + " --view 3d --yaw 20 -o " + mp4.string());
   ASSERT_EQ(rc, 0) << text;
