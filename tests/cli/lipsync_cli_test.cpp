@@ -7,7 +7,10 @@
 #include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <regex>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -42,7 +45,7 @@ fs::path SpeechWav() {
     if (t < 0.5 || t > 2.0) v *= 0.01;
     s[static_cast<std::size_t>(i)] = static_cast<int16_t>(std::lround(v * 12000));
   }
-  return Wav("speech.wav", s);
+  return Wav(testutil::ThisTestsFile("speech.wav"), s);  // each test its own (CTest -j)
 }
 
 
@@ -80,19 +83,65 @@ TEST(LipsyncCli, EveryFormatHasRhubarbsLayout) {
     last = line;
   }
   EXPECT_EQ(last, "2.50\tX");
+  // The other formats carry the TSV's cues: (start, end, shape) read back from each file.
+  std::vector<std::tuple<std::string, std::string, std::string>> cues;
+  {
+    std::istringstream again(tsv);
+    std::string start, shape, next_start, next_shape;
+    again >> start >> shape;
+    while (again >> next_start >> next_shape) {
+      cues.emplace_back(start, next_start, shape);
+      std::tie(start, shape) = std::pair(next_start, next_shape);
+    }
+  }
+  ASSERT_GE(cues.size(), 3u) << tsv;
   ASSERT_EQ(Lipsync("-q -f json -o " + (dir / "o.json").string() + " " + wav.string()).first, 0);
   const nlohmann::json j = nlohmann::json::parse(testutil::ReadFile(dir / "o.json"));
   EXPECT_EQ(j["metadata"]["soundFile"], fs::absolute(wav).string());
-  EXPECT_EQ(j["mouthCues"].front()["value"], "X");
-  EXPECT_EQ(j["mouthCues"].front()["start"], 0.0);
+  EXPECT_EQ(j["metadata"]["duration"], 2.5);
+  ASSERT_EQ(j["mouthCues"].size(), cues.size());
+  for (std::size_t i = 0; i < cues.size(); ++i) {
+    const auto& [start, end, shape] = cues[i];
+    EXPECT_EQ(j["mouthCues"][i]["start"], std::stod(start)) << i;
+    EXPECT_EQ(j["mouthCues"][i]["end"], std::stod(end)) << i;
+    EXPECT_EQ(j["mouthCues"][i]["value"], shape) << i;
+  }
+  // XML with the basic six shapes only: every cue's shape among A-F, the cues contiguous from 0
+  // to the end, in Rhubarb's element layout.
   ASSERT_EQ(Lipsync("-q -f xml --extendedShapes '' -o " + (dir / "o.xml").string() + " " + wav.string()).first, 0);
   const std::string xml = testutil::ReadFile(dir / "o.xml");
-  EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<rhubarbResult>\n  <metadata>", 0), 0u);
-  EXPECT_EQ(xml.find(">X</mouthCue>"), std::string::npos) << "no X among the basic six";
+  EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<rhubarbResult>\n  <metadata>\n    <soundFile>" +
+                      fs::absolute(wav).string() + "</soundFile>\n    <duration>2.50</duration>\n  </metadata>\n",
+                      0),
+            0u)
+      << xml;
+  const std::regex element("<mouthCue start=\"([0-9.]+)\" end=\"([0-9.]+)\">([A-Z])</mouthCue>");
+  std::string expected_start = "0.00";
+  int elements = 0;
+  for (auto m = std::sregex_iterator(xml.begin(), xml.end(), element); m != std::sregex_iterator(); ++m, ++elements) {
+    EXPECT_EQ((*m)[1], expected_start);
+    EXPECT_NE(std::string("ABCDEF").find((*m)[3].str()), std::string::npos) << (*m)[0] << ": not among the basic six";
+    expected_start = (*m)[2];
+  }
+  EXPECT_GE(elements, 2);
+  EXPECT_EQ(expected_start, "2.50");
+  // DAT at 30 fps with Preston Blair's names: a line per cue at frame 1 + int(30 * start) (a cue on
+  // a frame already written left out), then the closing rest.
   ASSERT_EQ(Lipsync("-q -f dat --datFrameRate 30 --datUsePrestonBlair -o " + (dir / "o.dat").string() + " " +
                     wav.string()).first, 0);
-  const std::string dat = testutil::ReadFile(dir / "o.dat");
-  EXPECT_EQ(dat.rfind("MohoSwitch1\n1 rest\n", 0), 0u);
+  const std::map<std::string, std::string> blair = {{"A", "MBP"}, {"B", "etc"}, {"C", "E"}, {"D", "AI"}, {"E", "O"},
+                                                    {"F", "U"},   {"G", "FV"},  {"H", "L"}, {"X", "rest"}};
+  std::string dat = "MohoSwitch1\n";
+  int written = 0;
+  for (const auto& [start, end, shape] : cues) {
+    const int frame = 1 + static_cast<int>(30 * std::stod(start));
+    if (frame == written) continue;
+    dat += std::to_string(frame) + " " + blair.at(shape) + "\n";
+    written = frame;
+  }
+  const int end_frame = 1 + static_cast<int>(30 * 2.5);
+  dat += std::to_string(end_frame == written ? end_frame + 1 : end_frame) + " rest\n";
+  EXPECT_EQ(testutil::ReadFile(dir / "o.dat"), dat);
 }
 
 TEST(LipsyncCli, BadInputFailsInOneLineAndWritesNothing) {
