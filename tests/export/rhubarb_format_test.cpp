@@ -1,5 +1,9 @@
 // Rhubarb 1.14's exporters, byte for byte, against golden files that voxface did not write
-// (tests/data/rhubarb/README.md gives each file's source). Hand-written expectations follow:
+// (tests/data/rhubarb/README.md gives each file's source; make-goldens.mjs there regenerates the
+// ones from Rhubarb's analysis), on cues that do not come from the file compared: the "Hello
+// there!" cues as Rhubarb's documentation lists them, and bbaf2n's as Rhubarb itself found them
+// (bbaf2n-wasm.json). The XML is compared with what Boost.PropertyTree, the library Rhubarb's
+// XmlExporter writes it with, makes of the same tree. Hand-written expectations follow:
 //   TSV  rhubarb/src/exporters/TsvExporter.cpp — "start\tshape\n" per cue, then "end\t" plus
 //        convertToTargetShapeSet(Shape::X, targetShapeSet).
 //   XML  XmlExporter.cpp — ptree put/add, write_xml(..., xml_writer_settings(' ', 2)).
@@ -14,9 +18,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 
@@ -36,18 +46,64 @@ std::string Golden(const std::string& name) {
   return s.str();
 }
 
-// A TSV's cues: each line's shape lasts until the next line; the last line is the end.
-std::vector<MouthCue> CuesOfTsv(const std::string& tsv) {
+constexpr std::string_view kShapes = "ABCDEFGHX";
+
+MouthShape Shape(char c) { return static_cast<MouthShape>(kShapes.find(c)); }
+
+// "Hello there!" as Rhubarb's documentation (website/docs/output-formats) lists its cues.
+std::vector<MouthCue> HelloThereCues() {
+  const std::pair<double, char> starts[] = {{0.00, 'X'}, {0.14, 'C'}, {0.19, 'E'}, {0.38, 'F'},
+                                            {0.45, 'B'}, {0.52, 'C'}, {0.59, 'B'}, {0.73, 'X'}};
   std::vector<MouthCue> cues;
-  std::istringstream in(tsv);
-  double t;
-  char shape;
-  while (in >> t >> shape) {
-    if (!cues.empty()) cues.back().end = t;
-    cues.push_back({t, t, static_cast<MouthShape>(std::string("ABCDEFGHX").find(shape))});
-  }
-  cues.pop_back();
+  for (std::size_t i = 0; i < std::size(starts); ++i)
+    cues.push_back({starts[i].first, i + 1 < std::size(starts) ? starts[i + 1].first : 0.77, Shape(starts[i].second)});
   return cues;
+}
+
+// bbaf2n's cues as rhubarb-lip-sync-wasm returned them, on Rhubarb's timeline: whole
+// centiseconds, a later cue overwriting an earlier one over its range (Timeline::set; the port
+// returns a few overlapping), equal neighbours one cue, the end the clip's whole centiseconds.
+std::vector<MouthCue> RhubarbsGridCues() {
+  const nlohmann::json raw = nlohmann::json::parse(Golden("bbaf2n-wasm.json"))["mouthCues"];
+  auto cs = [](double t) {
+    const double c = t * 100;
+    return static_cast<int>(std::abs(c - std::round(c)) < 1e-6 ? std::round(c) : std::floor(c));
+  };
+  int end = 0;
+  for (const auto& c : raw) end = std::max(end, cs(c["end"].get<double>()));
+  std::string at(static_cast<std::size_t>(end), 'X');
+  for (const auto& c : raw)
+    for (int t = cs(c["start"].get<double>()); t < std::min(end, cs(c["end"].get<double>())); ++t)
+      at[static_cast<std::size_t>(t)] = c["value"].get<std::string>().at(0);
+  std::vector<MouthCue> cues;
+  for (int t = 0; t < end; ++t) {
+    if (!cues.empty() && cues.back().shape == Shape(at[static_cast<std::size_t>(t)])) {
+      cues.back().end = (t + 1) / 100.0;
+    } else {
+      cues.push_back({t / 100.0, (t + 1) / 100.0, Shape(at[static_cast<std::size_t>(t)])});
+    }
+  }
+  return cues;
+}
+
+// Rhubarb's XmlExporter with Boost.PropertyTree: the same tree, written by the same library.
+// `placeholder` is dummyShapeIfEmpty's cue for an empty animation (X, or A without X).
+std::string BoostXml(const std::vector<MouthCue>& cues, const std::string& sound, char placeholder = 'X') {
+  namespace pt = boost::property_tree;
+  pt::ptree tree;
+  const double duration = cues.empty() ? 0.0 : cues.back().end - cues.front().start;
+  tree.put("rhubarbResult.metadata.soundFile", sound);
+  tree.put("rhubarbResult.metadata.duration", fmt::format("{:.2f}", duration));
+  std::vector<MouthCue> written = cues;
+  if (written.empty()) written.push_back({0, 0, Shape(placeholder)});
+  for (const MouthCue& c : written) {
+    pt::ptree& cue = tree.add("rhubarbResult.mouthCues.mouthCue", std::string(1, kShapes[static_cast<std::size_t>(c.shape)]));
+    cue.put("<xmlattr>.start", fmt::format("{:.2f}", c.start));
+    cue.put("<xmlattr>.end", fmt::format("{:.2f}", c.end));
+  }
+  std::ostringstream out;
+  pt::write_xml(out, tree, pt::xml_writer_settings<std::string>(' ', 2));
+  return out.str();
 }
 
 std::string Write(const std::vector<MouthCue>& cues, std::string_view sound, RhubarbFormat format,
@@ -59,11 +115,11 @@ std::string Write(const std::vector<MouthCue>& cues, std::string_view sound, Rhu
 }
 
 TEST(RhubarbFormat, HelloThereAsInRhubarbsDocumentation) {
-  const std::vector<MouthCue> cues = CuesOfTsv(Golden("hello-there.tsv"));
-  ASSERT_EQ(cues.size(), 8u);
+  const std::vector<MouthCue> cues = HelloThereCues();
   const std::string sound = "C:\\Documents\\hello-there.wav";
   EXPECT_EQ(Write(cues, sound, RhubarbFormat::kTsv), Golden("hello-there.tsv"));
   EXPECT_EQ(Write(cues, sound, RhubarbFormat::kXml), Golden("hello-there.xml"));
+  EXPECT_EQ(BoostXml(cues, sound), Golden("hello-there.xml"));
   EXPECT_EQ(Write(cues, sound, RhubarbFormat::kJson), Golden("hello-there.json"));
   EXPECT_EQ(Write(cues, sound, RhubarbFormat::kDat), Golden("hello-there.dat"));
   RhubarbExportOptions pb;
@@ -72,11 +128,13 @@ TEST(RhubarbFormat, HelloThereAsInRhubarbsDocumentation) {
 }
 
 TEST(RhubarbFormat, GridClipAnalysedByRhubarb) {
-  const std::vector<MouthCue> cues = CuesOfTsv(Golden("bbaf2n.tsv"));
+  const std::vector<MouthCue> cues = RhubarbsGridCues();
   ASSERT_EQ(cues.size(), 18u);
+  EXPECT_DOUBLE_EQ(cues.back().end, 2.97);
   const std::string sound = "/home/anim/grid/bbaf2n.wav";
   EXPECT_EQ(Write(cues, sound, RhubarbFormat::kTsv), Golden("bbaf2n.tsv"));
-  EXPECT_EQ(Write(cues, sound, RhubarbFormat::kXml), Golden("bbaf2n.xml"));
+  EXPECT_EQ(Write(cues, sound, RhubarbFormat::kXml), BoostXml(cues, sound));
+  EXPECT_EQ(BoostXml(cues, sound), Golden("bbaf2n.xml"));
   EXPECT_EQ(Write(cues, sound, RhubarbFormat::kJson), Golden("bbaf2n.json"));
   EXPECT_EQ(Write(cues, sound, RhubarbFormat::kDat), Golden("bbaf2n-24fps.dat"));
   RhubarbExportOptions pb;
@@ -87,14 +145,21 @@ TEST(RhubarbFormat, GridClipAnalysedByRhubarb) {
 
 TEST(RhubarbFormat, XmlEscapesAsBoostPropertyTree) {
   const std::vector<MouthCue> cue{{0, 0.5, MouthShape::A}};
-  EXPECT_EQ(Write(cue, "/tmp/R&D <\"Tom's\">/a.wav", RhubarbFormat::kXml), Golden("escaped.xml"));
+  const std::string sound = "/tmp/R&D <\"Tom's\">/a.wav";
+  EXPECT_EQ(Write(cue, sound, RhubarbFormat::kXml), BoostXml(cue, sound));
+  EXPECT_EQ(BoostXml(cue, sound), Golden("escaped.xml"));
+  // Controls, non-ASCII and leading or trailing spaces, as Boost writes them.
+  for (const std::string name : {"  a b .wav ", "caf\xc3\xa9\t\xe2\x82\xac.wav", "'quoted' & \"double\""})
+    EXPECT_EQ(Write(cue, name, RhubarbFormat::kXml), BoostXml(cue, name)) << name;
 }
 
 TEST(RhubarbFormat, EmptyAnimation) {
-  EXPECT_EQ(Write({}, "", RhubarbFormat::kXml), Golden("empty-name.xml"));
+  EXPECT_EQ(Write({}, "", RhubarbFormat::kXml), BoostXml({}, ""));
+  EXPECT_EQ(BoostXml({}, ""), Golden("empty-name.xml"));
   RhubarbExportOptions no_x;
   no_x.target_shapes = TargetShapeSet("");
-  EXPECT_EQ(Write({}, "   ", RhubarbFormat::kXml, no_x), Golden("empty-no-x.xml"));
+  EXPECT_EQ(Write({}, "   ", RhubarbFormat::kXml, no_x), BoostXml({}, "   ", 'A'));
+  EXPECT_EQ(BoostXml({}, "   ", 'A'), Golden("empty-no-x.xml"));
   EXPECT_EQ(
       Write({}, "a.wav", RhubarbFormat::kJson, no_x),
       "{\n  \"metadata\": {\n    \"soundFile\": \"a.wav\",\n    \"duration\": 0.00\n  },\n"
