@@ -7,6 +7,9 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "api/api_test_util.h"
 #include "common/shell_util.h"
@@ -49,11 +52,47 @@ TEST(ApiExport, WritesJsonAndCsvByExtension) {
   Export(m, json.string());
   Export(m, csv.string());
   const std::string j = vox::testutil::ReadFile(json), c = vox::testutil::ReadFile(csv);
-  ASSERT_FALSE(j.empty());
-  EXPECT_EQ(j.front(), '{');
-  EXPECT_NE(j.find(m.point_names().front()), std::string::npos);
-  // One header line plus one row per frame.
-  EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), m.frames() + 1);
+  // Both files read back as their layouts say (docs/api.md), every number the motion's own to the
+  // printed precision: points 3 decimals, times 6, confidences 6 significant digits.
+  const nlohmann::json doc = nlohmann::json::parse(j);
+  EXPECT_EQ(doc["fps"].get<double>(), 25.0);
+  EXPECT_EQ(doc["point_names"].get<std::vector<std::string>>(), m.point_names());
+  ASSERT_EQ(doc["frames"].size(), static_cast<std::size_t>(m.frames()));
+  for (int t = 0; t < m.frames(); ++t) {
+    const nlohmann::json& f = doc["frames"][static_cast<std::size_t>(t)];
+    EXPECT_EQ(f["frame"].get<int>(), t);
+    EXPECT_NEAR(f["time"].get<double>(), m.time(t), 5e-7);
+    EXPECT_EQ(f["state"].get<int>(), m.state(t));
+    EXPECT_NEAR(f["confidence"].get<double>(), m.confidence(t), 5e-6 * m.confidence(t) + 1e-12);
+    ASSERT_EQ(f["points"].size(), static_cast<std::size_t>(m.point_count()));
+    for (int p = 0; p < m.point_count(); ++p) {
+      const nlohmann::json& xy = f["points"][m.point_names()[static_cast<std::size_t>(p)]];
+      EXPECT_NEAR(xy[0].get<double>(), m.x(t, p), 5e-4 + 1e-9);
+      EXPECT_NEAR(xy[1].get<double>(), m.y(t, p), 5e-4 + 1e-9);
+    }
+  }
+  std::istringstream rows(c);
+  std::string line;
+  ASSERT_TRUE(std::getline(rows, line));
+  std::string header = "frame,time,state,confidence";
+  for (const std::string& n : m.point_names()) header += "," + n + "_x," + n + "_y";
+  EXPECT_EQ(line, header);
+  for (int t = 0; t < m.frames(); ++t) {
+    ASSERT_TRUE(std::getline(rows, line)) << "row " << t;
+    std::vector<double> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+    ASSERT_EQ(cells.size(), 4u + 2u * static_cast<std::size_t>(m.point_count())) << line;
+    EXPECT_EQ(cells[0], t);
+    EXPECT_NEAR(cells[1], m.time(t), 5e-7);
+    EXPECT_EQ(cells[2], m.state(t));
+    EXPECT_NEAR(cells[3], m.confidence(t), 5e-6 * m.confidence(t) + 1e-12);
+    for (int p = 0; p < m.point_count(); ++p) {
+      EXPECT_NEAR(cells[4 + 2 * static_cast<std::size_t>(p)], m.x(t, p), 5e-4 + 1e-9);
+      EXPECT_NEAR(cells[5 + 2 * static_cast<std::size_t>(p)], m.y(t, p), 5e-4 + 1e-9);
+    }
+  }
+  EXPECT_FALSE(std::getline(rows, line)) << "a row past the frames: " << line;
   // An explicit format wins over the extension.
   const auto forced = testing::Scratch() / "motion.txt";
   Export(m, forced.string(), {}, "json");

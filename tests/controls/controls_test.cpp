@@ -4,8 +4,12 @@
 // follow their thresholds, and the files have the layouts their readers expect.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "controls/arkit.h"
 #include "controls/calibration.h"
@@ -87,7 +91,27 @@ TEST(Calibration, TheDefaultModelCarriesItsTrainingFrames) {
   old.provenance.erase("controls_calibration");
   const Calibration c = ModelCalibration(old);
   EXPECT_EQ(c.source, "hmm_states");
-  EXPECT_GT(c.At(Measure::kJaw, 99), c.At(Measure::kJaw, 1));
+  // The estimate from the facial states against what it estimates: the training frames' own
+  // percentiles, which the same model carries. Each measure's median within a quarter of the
+  // frames' 1st-99th percentile range of theirs, and every percentile inside the range of the
+  // states' mean faces' measures (computed here from the states, not through the calibration).
+  const Calibration frames = ModelCalibration(DefaultModel());
+  const model::VoxfaceModel& m = DefaultModel();
+  Eigen::MatrixXd means(m.facial.States(), m.face_space.components());
+  for (int s = 0; s < m.facial.States(); ++s)
+    means.row(s) = m.facial.outputs[static_cast<std::size_t>(s)].mean.head(m.face_space.components()).transpose();
+  const Eigen::MatrixXd states =
+      FaceMeasurer(m.face_space.point_names(), m.face_space.mean_face()).Compute(m.face_space.ToPoints(means));
+  for (int k = 0; k < kMeasureCount; ++k) {
+    const auto measure = static_cast<Measure>(k);
+    const double range = frames.At(measure, 99) - frames.At(measure, 1);
+    EXPECT_GT(range, 0) << MeasureNames()[k];
+    EXPECT_NEAR(c.At(measure, 50), frames.At(measure, 50), 0.25 * range) << MeasureNames()[k];
+    EXPECT_LE(c.At(measure, 1), c.At(measure, 50)) << MeasureNames()[k];
+    EXPECT_LE(c.At(measure, 50), c.At(measure, 99)) << MeasureNames()[k];
+    EXPECT_GE(c.At(measure, 1), states.col(k).minCoeff() - 1e-12) << MeasureNames()[k];
+    EXPECT_LE(c.At(measure, 99), states.col(k).maxCoeff() + 1e-12) << MeasureNames()[k];
+  }
 }
 
 // A model's provenance is its sender's JSON: fields of the wrong type are one vox::Error naming
@@ -207,36 +231,93 @@ TEST(Controls, VoicingSplitsSpeechFromSilence) {
   EXPECT_THROW(o.voicing.Validate(), Error);
 }
 
+// Live Link Face's CSV export as the app writes it and its readers (Unreal's importer, the Blender
+// receivers) index it: Timecode, BlendShapeCount, the 52 ARKit shapes in the app's own order (not
+// ARKit's alphabetical one), then head and eye rotations: 63 columns, BlendShapeCount 61. The
+// header below is the app's, as published Live Link Face readers spell it out in full.
+const char kLiveLinkFaceHeader[] =
+    "Timecode,BlendShapeCount,EyeBlinkLeft,EyeLookDownLeft,EyeLookInLeft,EyeLookOutLeft,EyeLookUpLeft,"
+    "EyeSquintLeft,EyeWideLeft,EyeBlinkRight,EyeLookDownRight,EyeLookInRight,EyeLookOutRight,EyeLookUpRight,"
+    "EyeSquintRight,EyeWideRight,JawForward,JawRight,JawLeft,JawOpen,MouthClose,MouthFunnel,MouthPucker,"
+    "MouthRight,MouthLeft,MouthSmileLeft,MouthSmileRight,MouthFrownLeft,MouthFrownRight,MouthDimpleLeft,"
+    "MouthDimpleRight,MouthStretchLeft,MouthStretchRight,MouthRollLower,MouthRollUpper,MouthShrugLower,"
+    "MouthShrugUpper,MouthPressLeft,MouthPressRight,MouthLowerDownLeft,MouthLowerDownRight,MouthUpperUpLeft,"
+    "MouthUpperUpRight,BrowDownLeft,BrowDownRight,BrowInnerUp,BrowOuterUpLeft,BrowOuterUpRight,CheekPuff,"
+    "CheekSquintLeft,CheekSquintRight,NoseSneerLeft,NoseSneerRight,TongueOut,HeadYaw,HeadPitch,HeadRoll,"
+    "LeftEyeYaw,LeftEyePitch,LeftEyeRoll,RightEyeYaw,RightEyePitch,RightEyeRoll";
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
 TEST(ControlsWriter, LiveLinkLayoutAndTimecodes) {
   EXPECT_EQ(exporting::LiveLinkTimecode(0, 25), "00:00:00:00.000");
   EXPECT_EQ(exporting::LiveLinkTimecode(27, 25), "00:00:01:02.000");
   EXPECT_EQ(exporting::LiveLinkTimecode(25 * 3661, 25), "01:01:01:00.000");
   EXPECT_EQ(exporting::LiveLinkTimecode(1, 30000.0 / 1001), "00:00:00:01.000");
+  // Three faces that drive different shapes: rest, the jaw open, a smile on the subject's left.
   const model::VoxfaceModel& m = DefaultModel();
-  Eigen::MatrixXd pts(3, m.face_space.mean_face().size());
-  pts.rowwise() = m.face_space.mean_face();
+  const Eigen::RowVectorXd rest = m.face_space.mean_face();
+  Eigen::MatrixXd pts(3, rest.size());
+  pts.row(0) = rest;
+  pts.row(1) = Moved(rest, "chin", 0, 15);
+  pts.row(2) = Moved(rest, "mouth_r", 0, -4);  // the image's right corner: the subject's left
   const Controls c = ComputeControls(m, pts, {}, 25);
   std::ostringstream csv;
   exporting::WriteLiveLinkCsv(c, 25, csv);
   std::istringstream in(csv.str());
   std::string header, row;
   std::getline(in, header);
-  EXPECT_EQ(header.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,EyeLookDownLeft,", 0), 0u);
-  EXPECT_NE(header.find(",JawRight,JawLeft,JawOpen,MouthClose,"), std::string::npos);
-  EXPECT_NE(header.find(",TongueOut,HeadYaw,HeadPitch,HeadRoll,LeftEyeYaw,LeftEyePitch,LeftEyeRoll,RightEyeYaw,"
-                        "RightEyePitch,RightEyeRoll"),
-            std::string::npos);
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 62);
-  std::getline(in, row);
-  EXPECT_EQ(row.rfind("00:00:00:00.000,61,", 0), 0u);
-  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 62);
+  EXPECT_EQ(header, kLiveLinkFaceHeader);
+  const std::vector<std::string> names = SplitCsv(kLiveLinkFaceHeader);
+  ASSERT_EQ(names.size(), 63u);
+  const std::vector<std::string>& arkit = ArkitNames();
+  for (int t = 0; t < 3; ++t) {
+    ASSERT_TRUE(std::getline(in, row)) << t;
+    const std::vector<std::string> cells = SplitCsv(row);
+    ASSERT_EQ(cells.size(), 63u) << row;
+    EXPECT_EQ(cells[0], "00:00:00:0" + std::to_string(t) + ".000");
+    EXPECT_EQ(cells[1], "61");
+    // Each shape's column holds the value of the ARKit shape of that name (PascalCase there,
+    // camelCase in ARKit), to the file's 6 decimals; the 9 rotations are 0 (voxface has no head
+    // pose).
+    for (std::size_t k = 2; k < 54; ++k) {
+      const std::string name = std::string(1, static_cast<char>(std::tolower(names[k][0]))) + names[k].substr(1);
+      const auto at = std::find(arkit.begin(), arkit.end(), name) - arkit.begin();
+      ASSERT_LT(at, static_cast<long>(arkit.size())) << name;
+      EXPECT_NEAR(std::stod(cells[k]), c.blendshapes(t, at), 5e-7 + 1e-12) << names[k] << " frame " << t;
+    }
+    for (std::size_t k = 54; k < 63; ++k) EXPECT_EQ(cells[k], "0.000000") << names[k];
+  }
+  EXPECT_FALSE(std::getline(in, row)) << "a row past the frames: " << row;
+  const auto col = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  const auto value = [&](int t, const std::string& n) {
+    std::string line;
+    std::istringstream again(csv.str());
+    for (int i = 0; i <= t + 1; ++i) std::getline(again, line);
+    return std::stod(SplitCsv(line)[static_cast<std::size_t>(col(n))]);
+  };
+  EXPECT_GT(value(1, "JawOpen"), value(0, "JawOpen") + 0.3);  // the chin 15 px down
+  EXPECT_GT(value(2, "MouthSmileLeft"), value(2, "MouthSmileRight"));  // the subject's left corner up
+
   std::ostringstream json;
   exporting::WriteControlsJson(c, 25, json);
   const nlohmann::json j = nlohmann::json::parse(json.str());
-  EXPECT_EQ(j["frames"].size(), 3u);
-  EXPECT_EQ(j["frames"][0]["blendshapes"].size(), 52u);
-  EXPECT_EQ(j["frames"][0]["visemes"].size(), 15u);
-  EXPECT_EQ(j["blendshape_names"][17], "jawOpen");
+  ASSERT_EQ(j["frames"].size(), 3u);
+  EXPECT_EQ(j["blendshape_names"], nlohmann::json(arkit));
+  for (int t = 0; t < 3; ++t) {
+    const nlohmann::json& f = j["frames"][static_cast<std::size_t>(t)];
+    ASSERT_EQ(f["blendshapes"].size(), 52u);
+    for (std::size_t k = 0; k < 52; ++k)
+      EXPECT_NEAR(f["blendshapes"][k].get<double>(), c.blendshapes(t, static_cast<Eigen::Index>(k)), 5e-5) << arkit[k];
+    ASSERT_EQ(f["visemes"].size(), 15u);
+    double sum = 0;
+    for (const auto& v : f["visemes"]) sum += v.get<double>();
+    EXPECT_NEAR(sum, 1, 1e-3) << "frame " << t;
+  }
 }
 
 }  // namespace

@@ -2,7 +2,11 @@
 // mirror pairs mirrored, the lip ring a closed loop of mesh edges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <map>
 #include <set>
+#include <vector>
 
 #include "core/error.h"
 #include "face/ibug68_names.h"
@@ -74,11 +78,62 @@ TEST(LandmarkVertices, LipRingIsALoopOfMeshEdgesThroughTheInnerLips) {
   for (int i = 60; i < 68; ++i) EXPECT_TRUE(on_ring.contains(Ibug68Vertices()[i])) << i;
 }
 
+// Each undirected edge of `triangles` with the number of triangles that use it.
+std::map<std::pair<int, int>, int> EdgeUses(const std::vector<std::array<int, 3>>& triangles) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+  return uses;
+}
+
 TEST(HeadTopology, OpensTheMouthAndFindsTheForeheadEdge) {
-  const HeadTopology t = OpenMouth(CanonicalFace());
-  EXPECT_EQ(t.triangles.size(), 898u - 18u);
-  EXPECT_FALSE(t.still.empty());
-  for (const int v : t.still) EXPECT_GT(CanonicalFace().vertices(v, 1), Y(0));
+  const FaceMesh& face = CanonicalFace();
+  const HeadTopology t = OpenMouth(face);
+  ASSERT_EQ(t.triangles.size(), 898u - 18u);
+  // Only the canonical triangles are kept, each once, and the 18 gone are the ones with all three
+  // corners on the inner lip ring.
+  const auto ring = InnerLipRing();
+  const std::set<int> on_ring(ring.begin(), ring.end());
+  std::set<std::array<int, 3>> kept(t.triangles.begin(), t.triangles.end());
+  EXPECT_EQ(kept.size(), t.triangles.size());
+  for (const auto& tri : face.triangles) {
+    const bool across = on_ring.contains(tri[0]) && on_ring.contains(tri[1]) && on_ring.contains(tri[2]);
+    EXPECT_NE(kept.contains(tri), across) << tri[0] << " " << tri[1] << " " << tri[2];
+  }
+  // The mouth is now a hole: every ring edge borders one triangle, and the mesh, a disc before
+  // (Euler characteristic V - E + F = 1), is an annulus (0), every vertex still in a triangle.
+  const auto before = EdgeUses(face.triangles), after = EdgeUses(t.triangles);
+  for (std::size_t k = 0; k < ring.size(); ++k) EXPECT_EQ(after.at(std::minmax(ring[k], ring[(k + 1) % ring.size()])), 1) << k;
+  std::set<int> used;
+  for (const auto& tri : t.triangles) used.insert(tri.begin(), tri.end());
+  EXPECT_EQ(static_cast<int>(used.size()), face.size());
+  EXPECT_EQ(face.size() - static_cast<long>(before.size()) + static_cast<long>(face.triangles.size()), 1);
+  EXPECT_EQ(face.size() - static_cast<long>(after.size()) + static_cast<long>(t.triangles.size()), 0);
+  // The still edge: vertices of the outer outline (edges of one triangle, off the lip ring) above
+  // both temples, among them the mesh's highest vertex, and one unbroken stretch of the outline.
+  ASSERT_FALSE(t.still.empty());
+  Eigen::Index top = 0;
+  face.vertices.col(1).maxCoeff(&top);
+  const std::set<int> still(t.still.begin(), t.still.end());
+  EXPECT_TRUE(still.contains(static_cast<int>(top)));
+  for (const int v : t.still) {
+    EXPECT_GT(face.vertices(v, 1), std::max(Y(0), Y(16))) << v;
+    EXPECT_FALSE(on_ring.contains(v)) << v;
+  }
+  std::map<int, std::vector<int>> along;  // the outline's edges between still vertices
+  for (const auto& [edge, n] : after)
+    if (n == 1 && still.contains(edge.first) && still.contains(edge.second)) {
+      along[edge.first].push_back(edge.second);
+      along[edge.second].push_back(edge.first);
+    }
+  std::set<int> reached{t.still.front()};
+  for (std::vector<int> todo{t.still.front()}; !todo.empty();) {
+    const int v = todo.back();
+    todo.pop_back();
+    for (const int w : along[v])
+      if (reached.insert(w).second) todo.push_back(w);
+  }
+  EXPECT_EQ(reached, still) << "the still vertices are not one stretch of the outline";
   FaceMesh other = CanonicalFace();
   other.triangles.resize(100);
   EXPECT_THROW(OpenMouth(other), Error);
