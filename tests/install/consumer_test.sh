@@ -45,17 +45,41 @@ for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
 done
 if grep -rq "$build" "$tmp/p/lib/cmake" "$tmp/p/lib/pkgconfig"; then fail "the package files name the build tree"; fi
 
+# The input every consumer animates, and the motion the build tree's own CLI writes for it: what
+# the installed libraries must reproduce byte for byte. Speech from espeak-ng (scripts/install-deps);
+# without it a tone from the ffmpeg CLI serves as well, the comparison being the point.
+if command -v espeak-ng >/dev/null 2>&1; then
+  espeak-ng -w "$tmp/speech.wav" "Place blue at F two now."
+elif command -v ffmpeg >/dev/null 2>&1; then
+  ffmpeg -v error -f lavfi -i sine=frequency=220:duration=1 "$tmp/speech.wav"
+else
+  fail "neither espeak-ng nor ffmpeg is installed to write a WAV (scripts/install-deps installs both)"
+fi
+"$build/bin/voxface" -q animate "$tmp/speech.wav" -o "$tmp/expected.json" || fail "the build tree's voxface animate failed"
+frames=$(grep -c '^,\?{"frame": ' "$tmp/expected.json")
+[ "$frames" -gt 10 ] || fail "the build tree's motion has $frames frames"
+same() { cmp -s "$1" "$tmp/expected.json" || fail "$2 wrote another motion than the build tree's CLI ($(wc -c <"$1") bytes, expected $(wc -c <"$tmp/expected.json"))"; }
+
 # CMake: only find_package(voxface) and the prefix.
 cmake -S "$src/tests/install/consumer" -B "$tmp/cmake-consumer" -DCMAKE_PREFIX_PATH="$tmp/p" \
   -DCMAKE_BUILD_TYPE=Release >"$tmp/consumer.log" 2>&1 || { cat "$tmp/consumer.log"; fail "consumer configure failed"; }
 cmake --build "$tmp/cmake-consumer" >>"$tmp/consumer.log" 2>&1 || { cat "$tmp/consumer.log"; fail "consumer build failed"; }
-out=$("$tmp/cmake-consumer/consumer") || fail "consumer failed: $out"
+out=$("$tmp/cmake-consumer/consumer" "$tmp/speech.wav" "$tmp/cpp.json") || fail "consumer failed: $out"
 echo "$out"
-echo "$out" | grep -q 'frames of 68 points' || fail "consumer printed '$out'"
+[ "$out" = "voxface 0.1.0: $frames frames of 68 points" ] || fail "consumer printed '$out' ($frames frames expected)"
+same "$tmp/cpp.json" "the CMake consumer"
+# The training options as the build tree's CLI lists them: the table's size, one line each.
+options=$("$build/bin/voxface" options --markdown | grep -c '^| `')
+train_options=$("$build/bin/voxface" options --markdown | sed -n '/^## Training/,$p' | grep -c '^| `')
+[ "$train_options" -gt 10 ] && [ "$train_options" -lt "$options" ] || fail "voxface options lists $train_options training options of $options"
 out=$("$tmp/cmake-consumer/train_consumer") || fail "train consumer failed: $out"
 echo "$out"
-echo "$out" | grep -q 'training options, states 30' || fail "train consumer printed '$out'"
-echo "$out" | grep -q "option 'states': 'many' is not valid" || fail "train consumer printed '$out'"
+[ "$(echo "$out" | sed -n 1p)" = "$train_options training options, states 30" ] ||
+  fail "train consumer printed '$out' ($train_options options expected)"
+case $(echo "$out" | sed -n 2p) in
+  "error: option 'states': 'many' is not valid"*) ;;
+  *) fail "train consumer printed '$out' (the bad value's error expected)" ;;
+esac
 deps=$(ldd "$tmp/cmake-consumer/consumer")
 echo "$deps" | grep -q "libvoxface.so.0 => $tmp/p/lib/" || fail "consumer does not load the installed libvoxface: $deps"
 if echo "$deps" | grep -q libopencv; then fail "the runtime pulls in OpenCV: $deps"; fi
@@ -65,23 +89,20 @@ if echo "$deps" | grep -q libvoxface_train; then fail "the runtime pulls in libv
 export PKG_CONFIG_PATH="$tmp/p/lib/pkgconfig"
 flags=$(pkg-config --cflags --libs voxface) || fail "pkg-config does not know voxface"
 libdir=$(pkg-config --variable=libdir voxface)
+# The .pc is relocatable (libdir relative to the .pc's own folder): the prefix's lib once resolved.
+[ "$(cd "$libdir" && pwd -P)" = "$(cd "$tmp/p/lib" && pwd -P)" ] || fail "pkg-config's libdir '$libdir' is not the prefix's $tmp/p/lib"
+[ "$(pkg-config --modversion voxface)" = 0.1.0 ] || fail "pkg-config gives version '$(pkg-config --modversion voxface)'"
 # shellcheck disable=SC2086 # the flags are several words
 cc -std=c99 -Wall -Wextra -pedantic -Werror -o "$tmp/c-consumer" "$src/tests/install/consumer/main.c" $flags -lm \
   -Wl,-rpath,"$libdir" || fail "C consumer build failed (flags: $flags)"
-out=$("$tmp/c-consumer") || fail "C consumer failed: $out"
+out=$("$tmp/c-consumer" "$tmp/speech.wav" "$tmp/c.json") || fail "C consumer failed: $out"
 echo "$out"
-echo "$out" | grep -q 'frames of 68 points' || fail "C consumer printed '$out'"
+[ "$out" = "voxface 0.1.0 (C): $frames frames of 68 points" ] || fail "C consumer printed '$out' ($frames frames expected)"
+same "$tmp/c.json" "the C consumer"
 
 # The installed CLI, moved: nothing points back at the build tree or the first prefix.
 mv "$tmp/p" "$tmp/moved"
-if command -v espeak-ng >/dev/null 2>&1; then
-  espeak-ng -w "$tmp/speech.wav" "Place blue at F two now."
-elif command -v ffmpeg >/dev/null 2>&1; then
-  ffmpeg -v error -f lavfi -i sine=frequency=220:duration=1 "$tmp/speech.wav"
-else
-  fail "neither espeak-ng nor ffmpeg is installed to write a WAV (scripts/install-deps installs both)"
-fi
 ldd "$tmp/moved/bin/voxface" | grep -q "libvoxface.so.0 => $tmp/moved/" || fail "bin/voxface does not find the moved libvoxface"
-(cd "$tmp" && env -u LD_LIBRARY_PATH "$tmp/moved/bin/voxface" animate speech.wav -o speech.json) || fail "moved bin/voxface animate failed"
-head -c 40 "$tmp/speech.json" | grep -q '"fps": 25' || fail "speech.json does not look like a motion"
+(cd "$tmp" && env -u LD_LIBRARY_PATH "$tmp/moved/bin/voxface" -q animate speech.wav -o speech.json) || fail "moved bin/voxface animate failed"
+same "$tmp/speech.json" "the moved CLI"
 echo "consumer_test: installed, consumed by CMake and pkg-config, relocated CLI animated speech.wav"
