@@ -1,9 +1,19 @@
 """Model.animate on files and numpy arrays: shapes, options, and arrays vs files."""
+import csv
 import subprocess
 
 import numpy as np
 import pytest
-from conftest import read_wav
+from conftest import SENTENCE, read_wav
+
+
+def high_voice(speech_wav):
+    """The sentence in espeak-ng's voice raised (pitch 90 of 99): about 150 Hz, 1.4 times the
+    default model's speaker's, beside the session's speech file."""
+    path = speech_wav.parent / "high.wav"
+    if not path.exists():
+        subprocess.run(["espeak-ng", "-p", "90", "-w", str(path), SENTENCE], check=True)
+    return path
 
 
 def test_motion_arrays(model, speech_motion):
@@ -86,13 +96,24 @@ def test_velocity_weight_changes_the_trajectory(model, speech_wav, speech_motion
 
 
 def test_save_json_and_csv(speech_motion, tmp_path):
-    speech_motion.save(tmp_path / "m.json")
-    speech_motion.save(str(tmp_path / "m.csv"))
-    speech_motion.save(tmp_path / "m.txt", "csv")
-    assert (tmp_path / "m.json").read_bytes() == speech_motion.to_json()
-    lines = (tmp_path / "m.csv").read_text().splitlines()
-    assert lines[0].startswith("frame,time,state,confidence,")
-    assert len(lines) == speech_motion.frames + 1
+    m = speech_motion
+    m.save(tmp_path / "m.json")
+    m.save(str(tmp_path / "m.csv"))
+    m.save(tmp_path / "m.txt", "csv")
+    assert (tmp_path / "m.json").read_bytes() == m.to_json()
+    # The CSV read back: its header names every point, and each row is the motion's frame to the
+    # printed precision (times 6 decimals, confidences 6 significant digits, points 3 decimals).
+    with open(tmp_path / "m.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == ["frame", "time", "state", "confidence",
+                       *[f"{n}_{c}" for n in m.point_names for c in ("x", "y")]]
+    body = np.array(rows[1:], dtype=float)
+    assert body.shape == (m.frames, 4 + 2 * len(m.point_names))
+    assert np.array_equal(body[:, 0], np.arange(m.frames))
+    assert np.abs(body[:, 1] - m.times).max() <= 5e-7 + 1e-12
+    assert np.array_equal(body[:, 2], m.states)
+    assert np.allclose(body[:, 3], m.confidence, rtol=5e-6, atol=1e-12)
+    assert np.abs(body[:, 4:] - m.points.reshape(m.frames, -1)).max() <= 0.0005 + 1e-9
     assert (tmp_path / "m.txt").read_bytes() == (tmp_path / "m.csv").read_bytes()
 
 
@@ -100,22 +121,51 @@ def test_warp_and_adapt_keep_the_frames(model, speech_wav, speech_motion):
     warped = model.animate(str(speech_wav), warp=0.88)
     assert warped.frames == speech_motion.frames
     assert not np.array_equal(warped.points, speech_motion.points)
-    adapted = model.animate(str(speech_wav), adapt=True)
-    assert adapted.frames == speech_motion.frames
+    # adapt chooses the warp from the input's pitch, as adapting the model to the same voice does
+    # (the median pitch of the speech; doubled, the recording has the same median): the motion is
+    # the one that warp gives. espeak-ng's default voice is near the model's speaker's pitch (warp
+    # 1), so a higher one, which must be warped.
+    high = high_voice(speech_wav)
+    chosen = model.adapted([str(high)] * 2).warp
+    assert 0.84 <= chosen < 0.95
+    adapted = model.animate(str(high), adapt=True)
+    assert np.array_equal(adapted.points, model.animate(str(high), warp=chosen).points)
+    assert not np.array_equal(adapted.points, model.animate(str(high)).points)
 
 
-def test_adapted_model_stores_a_warp_and_animates(model, speech_wav, speech_motion):
-    adapted = model.adapted([str(speech_wav)] * 2)
+def test_adapted_model_stores_a_warp_and_animates(model, speech_wav):
+    high = high_voice(speech_wav)
+    adapted = model.adapted([str(high)] * 2)
     assert model.warp == 1.0
-    assert 0.84 <= adapted.warp <= 1.16
-    assert "adaptation" in adapted.provenance
-    assert adapted.animate(str(speech_wav)).frames == speech_motion.frames
+    assert 0.84 <= adapted.warp < 0.95
+    record = adapted.provenance["adaptation"]
+    assert record["audio"] == [str(high)] * 2
+    assert record["warp"] == adapted.warp and record["median_f0_hz"] > record["reference_f0_hz"]
+    # The stored warp is applied to every input: as if it were given each time.
+    assert np.array_equal(adapted.animate(str(high)).points, model.animate(str(high), warp=adapted.warp).points)
 
 
 def test_the_phonetic_stream_can_be_left_out_and_given_a_transcript(model, speech_wav, speech_motion):
     without = model.animate(str(speech_wav), phonetic=False)
     assert without.frames == speech_motion.frames
     assert not np.allclose(without.points, speech_motion.points)
+    # Words with no path through the speech (espeak-ng's voice finds none, even for its own
+    # sentence) fall back to the phone loop's posteriors: the motion with no transcript.
     aligned = model.animate(str(speech_wav), transcript="place blue at F two now")
-    assert aligned.frames == speech_motion.frames
-    assert np.isfinite(aligned.points).all()
+    assert np.array_equal(aligned.points, speech_motion.points)
+
+
+def test_shared_transcript_of_a_grid_clip_changes_the_motion(model, shared_dir):
+    # GRID's own words (its align file) do align: the phonetic stream, so the motion, changes;
+    # another sentence's words find no path and give the loop's motion again.
+    clip = shared_dir / "data" / "grid-s1" / "video" / "bbaf2n.mpg"
+    if not clip.exists():
+        pytest.skip(f"{clip}: not in the shared data")
+    words = " ".join(line.split()[2] for line in (shared_dir / "data" / "grid-s1" / "align" / "bbaf2n.align")
+                     .read_text().splitlines() if line.split()[2] != "sil")
+    assert words == "bin blue at f two now"
+    loop = model.animate(clip)
+    aligned = model.animate(clip, transcript=words)
+    assert aligned.frames == loop.frames and np.isfinite(aligned.points).all()
+    assert 0.1 < np.abs(aligned.points - loop.points).max() < 20
+    assert np.array_equal(model.animate(clip, transcript="set green by seven again").points, loop.points)

@@ -1,5 +1,9 @@
-"""voxface.Model: the embedded default, loading from a file and from bytes."""
+"""voxface.Model: the embedded default, loading from a file and from bytes, its properties read
+against the .vxf file itself (parsed here from docs/model-format.md's byte layout)."""
+import json
 import pathlib
+import struct
+import zlib
 
 import pytest
 import voxface
@@ -7,14 +11,39 @@ import voxface
 DEFAULT_VXF = pathlib.Path(__file__).resolve().parents[2] / "models" / "default.vxf"
 
 
+def read_vxf(path):
+    """{section name: (type tag, payload bytes)} of a .vxf, its header and CRC-32 checked."""
+    b = pathlib.Path(path).read_bytes()
+    magic, version, count, size = struct.unpack_from("<8sIIQ", b, 0)
+    assert (magic, version, size) == (b"VOXFACE\0", 1, len(b))
+    assert zlib.crc32(b[:-4]) == struct.unpack_from("<I", b, len(b) - 4)[0]
+    sections, at = {}, 24
+    for _ in range(count):
+        (n,) = struct.unpack_from("<I", b, at)
+        name = b[at + 4:at + 4 + n].decode()
+        tag = b[at + 4 + n]
+        (length,) = struct.unpack_from("<Q", b, at + 5 + n)
+        sections[name] = (tag, b[at + 13 + n:at + 13 + n + length])
+        at += 13 + n + length
+    assert at == len(b) - 4
+    return sections
+
+
+def matrix_shape(section):
+    tag, payload = section
+    assert tag == 1  # f64 matrix: rows, cols (u64), then the values
+    return struct.unpack_from("<QQ", payload, 0)
+
+
 def test_default_model_properties(model):
+    f = read_vxf(DEFAULT_VXF)
     assert model.name == "<default>"
-    assert model.fps == 25.0
-    assert model.fps_ratio == (25, 1)
+    assert model.fps_ratio == struct.unpack("<2q", f["model.fps"][1])
+    assert model.fps == model.fps_ratio[0] / model.fps_ratio[1] == 25.0
+    assert model.point_names == f["face.points"][1].decode().split("\n")[:68]
     assert len(model.point_names) == 68
-    assert all(isinstance(n, str) and n for n in model.point_names)
-    assert model.components > 0
-    assert model.states > 1
+    assert model.components == matrix_shape(f["face.pca.basis"])[1]
+    assert model.states == matrix_shape(f["hmm.vocal.initial"])[0]
     assert "voxface.Model" in repr(model)
 
 
@@ -24,10 +53,12 @@ def test_load_without_path_is_default():
     assert a.point_names == b.point_names
 
 
-def test_provenance_is_a_dict(model):
-    p = model.provenance
-    assert isinstance(p, dict) and p
-    assert isinstance(model.provenance_json, str)
+def test_provenance_is_the_files(model):
+    tag, payload = read_vxf(DEFAULT_VXF)["provenance"]
+    assert tag == 4  # JSON text
+    recorded = json.loads(payload)
+    assert model.provenance == recorded
+    assert json.loads(model.provenance_json) == recorded
 
 
 def test_load_file_and_from_bytes_match_default(model):
