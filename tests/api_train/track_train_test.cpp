@@ -10,6 +10,8 @@
 #include <iterator>
 #include <string>
 
+#include <unistd.h>
+
 #include "voxface/train.hpp"
 
 namespace voxface {
@@ -34,6 +36,34 @@ TEST(ApiTrack, MissingVideoIsNamed) {
   EXPECT_THROW(Tracks::CheckOutputPath("t.txt"), Error);
   EXPECT_NO_THROW(Tracks::CheckOutputPath("T.CSV"));
   EXPECT_THROW(CheckOverlayPath("o.avi"), Error);
+}
+
+// A video made here: the default model's face spoken by the CLI (its MP4 output), so that the
+// library's tracker threads run without ../shared (and under TSan, tests/sanitizers/tsan_tests.txt).
+std::string AnimatedFace() {
+  const std::string dir = ::testing::TempDir(), id = std::to_string(::getpid());  // one per process (CTest -j)
+  const std::string wav = dir + "/api_track_tone." + id + ".wav", mp4 = dir + "/api_track_face." + id + ".mp4";
+  const std::string make = "ffmpeg -nostdin -loglevel error -y -f lavfi -i 'sine=frequency=140:duration=3' -af "
+                           "'volume=eval=frame:volume=0.5+0.5*sin(2*PI*1.5*t)' -ar 16000 -ac 1 '" + wav + "' && " +
+                           VOX_CLI_PATH + " -q animate '" + wav + "' -o '" + mp4 + "'";
+  EXPECT_EQ(std::system(make.c_str()), 0) << make;
+  return mp4;
+}
+
+TEST(ApiTrack, TracksAnAnimatedFaceAsTheCliDoes) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg not installed";
+  const std::string video = AnimatedFace();
+  TrackOptions options;
+  options.Set("threads", "2");
+  const Tracks tracks = Track(video, options);
+  ASSERT_EQ(tracks.frames(), 75);
+  ASSERT_EQ(tracks.point_count(), 68);
+  EXPECT_GT(tracks.confidence(40, 30), 0.5);
+  const std::string api_csv = video + ".api.csv", cli_csv = video + ".cli.csv";
+  tracks.Save(api_csv);
+  const std::string cli = std::string(VOX_CLI_PATH) + " -q track --threads 2 " + video + " -o " + cli_csv;
+  ASSERT_EQ(std::system(cli.c_str()), 0);
+  EXPECT_TRUE(ReadAll(api_csv) == ReadAll(cli_csv));
 }
 
 TEST(ApiTrackShared, TracksAreTheClisFile) {
