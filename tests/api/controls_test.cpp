@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "api/api_test_util.h"
 #include "voxface/lipsync.hpp"
@@ -66,17 +69,46 @@ TEST(ApiControls, FilesByExtension) {
   EXPECT_EQ(FindExporter("a.CONTROLS.JSON")->name(), "controls-json");
   EXPECT_EQ(FindExporter("a.csv")->name(), "csv");
   Export(m, (dir / "c.controls.csv").string());
+  // Live Link Face's layout (tests/controls checks the header in full): each shape's column,
+  // PascalCase there, holds the motion's blendshape of that name to 6 decimals, every frame.
   std::istringstream csv(vox::testutil::ReadFile(dir / "c.controls.csv"));
   std::string header, row;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,", 0), 0u);
+  std::vector<std::string> columns;
+  for (std::stringstream h(header); std::getline(h, row, ',');) columns.push_back(row);
+  ASSERT_EQ(columns.size(), 63u) << header;
+  EXPECT_EQ(columns[0], "Timecode");
+  EXPECT_EQ(columns[1], "BlendShapeCount");
+  const std::vector<std::string>& names = m.blendshape_names();
+  const std::vector<double> b = m.blendshapes();
   int rows = 0;
-  while (std::getline(csv, row)) ++rows;
+  for (; std::getline(csv, row); ++rows) {
+    std::vector<std::string> cells;
+    for (std::stringstream r(row); std::getline(r, header, ',');) cells.push_back(header);
+    ASSERT_EQ(cells.size(), 63u) << row;
+    for (std::size_t k = 2; k < 54; ++k) {
+      const std::string name = static_cast<char>(std::tolower(columns[k][0])) + columns[k].substr(1);
+      const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+      ASSERT_LT(at, names.size()) << columns[k];
+      EXPECT_NEAR(std::stod(cells[k]), b[static_cast<std::size_t>(rows) * 52 + at], 5e-7 + 1e-12) << columns[k];
+    }
+  }
   EXPECT_EQ(rows, m.frames());
+  // The motion JSON carries the cues and each frame's mouth shape, as the motion says.
   Export(m, (dir / "c.json").string());
-  const std::string json = vox::testutil::ReadFile(dir / "c.json");
-  EXPECT_NE(json.find("\"mouth_cues\": ["), std::string::npos);
-  EXPECT_NE(json.find("\"controls\": {\"mouth_shape\": "), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(vox::testutil::ReadFile(dir / "c.json"));
+  const std::vector<Motion::MouthCue> cues = m.mouth_cues();
+  ASSERT_EQ(json["mouth_cues"].size(), cues.size());
+  for (std::size_t i = 0; i < cues.size(); ++i) {
+    EXPECT_NEAR(json["mouth_cues"][i]["start"].get<double>(), cues[i].start, 0.005 + 1e-9) << i;
+    EXPECT_NEAR(json["mouth_cues"][i]["end"].get<double>(), cues[i].end, 0.005 + 1e-9) << i;
+    EXPECT_EQ(json["mouth_cues"][i]["value"], std::string(1, cues[i].shape)) << i;
+  }
+  ASSERT_EQ(json["frames"].size(), static_cast<std::size_t>(m.frames()));
+  const std::string shapes = m.mouth_shapes();
+  for (int t = 0; t < m.frames(); ++t)
+    EXPECT_EQ(json["frames"][static_cast<std::size_t>(t)]["controls"]["mouth_shape"],
+              std::string(1, shapes[static_cast<std::size_t>(t)])) << t;
 }
 
 TEST(ApiControls, PlayerPageCarriesTheInputsOwnAudio) {
@@ -135,7 +167,18 @@ TEST(ApiLipsync, RhubarbFormatsAndOptions) {
     events.Progress(0.5);
     events.Success();
   }
-  EXPECT_EQ(events_out.str().rfind("{ \"type\": \"start\", \"file\": \"speech.wav\"", 0), 0u);
+  // Rhubarb's machine-readable events, one JSON object a line: the start naming the file, the
+  // progress as a fraction, the success.
+  std::istringstream event_lines(events_out.str());
+  std::vector<nlohmann::json> events;
+  for (std::string e; std::getline(event_lines, e);) events.push_back(nlohmann::json::parse(e));
+  ASSERT_GE(events.size(), 3u) << events_out.str();
+  EXPECT_EQ(events.front()["type"], "start");
+  EXPECT_EQ(events.front()["file"], "speech.wav");
+  EXPECT_EQ(events.back()["type"], "success");
+  const auto progress = std::find_if(events.begin(), events.end(), [](const auto& e) { return e["type"] == "progress"; });
+  ASSERT_NE(progress, events.end()) << events_out.str();
+  EXPECT_EQ((*progress)["value"], 0.5);
 }
 
 }  // namespace
