@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/speech_audio_util.h"
 #include "common/shell_util.h"
-#include "common/wav_util.h"
 
 namespace vox {
 namespace {
@@ -32,7 +32,7 @@ std::vector<int16_t> Steady(bool hum, double dbfs) {
 }
 
 TEST(SilenceCli, ASteadyHissOrHumIsXAndShut) {
-  const fs::path dir = testutil::ScratchDir("voxface_silence_cli");
+  const fs::path dir = testutil::TestDir();
   for (const bool hum : {false, true}) {
     const fs::path wav = testutil::WriteWav(dir / (hum ? "hum.wav" : "hiss.wav"), Steady(hum, -60));
     const auto [rc, cues] = testutil::Cli("-q lipsync " + wav.string());
@@ -55,7 +55,7 @@ TEST(SilenceCli, ASteadyHissOrHumIsXAndShut) {
 
 // A level well above a quiet room's is not taken for silence: the rule is for steady quiet.
 TEST(SilenceCli, ALoudSteadyToneIsNotSilence) {
-  const fs::path dir = testutil::ScratchDir("voxface_silence_cli");
+  const fs::path dir = testutil::TestDir();
   std::vector<int16_t> s(32000);
   for (std::size_t i = 0; i < s.size(); ++i) {
     double v = 0;
