@@ -33,6 +33,8 @@ std::string RunFigure8Demo(const Figure8Options& flags, const std::string& out_d
     std::error_code ec;
     if (!std::filesystem::is_directory(parent, ec))
       vox::Fail("{}: cannot write here: the folder {} does not exist", dir.string(), parent.string());
+    if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+      vox::Fail("{}: cannot create the folder: a file of that name exists", dir.string());
     std::filesystem::create_directory(dir, ec);
     if (ec) vox::Fail("{}: cannot create the folder: {}", dir.string(), ec.message());
 

@@ -142,14 +142,17 @@ TEST(TrackCliShared, EveryBackendWritesItsPointSet) {
   }
 }
 
-TEST(TrackBadInput, MissingCascadeFolderSaysInstallOpencvData) {
+// A --cascades folder that is not there is named as the user's (not "install opencv-data",
+// which is the advice when the system's own folder lacks them).
+TEST(TrackBadInput, MissingCascadeFolderIsNamed) {
   InitOptions o;
   o.cascade_dir = (Dir() / "no_cascades").string();
   try {
     FindCascade("haarcascade_frontalface_default.xml", o);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("opencv-data"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()), "cascade haarcascade_frontalface_default.xml not found in " + o.cascade_dir +
+                                         " (--cascades): no such folder");
   }
 }
 
