@@ -82,10 +82,13 @@ def judge_error(rc, err, expect, outputs, cwd):
 
 
 def completeness(help_, words):
-    """What the command requires that `words` lack (empty: it is a full invocation)."""
+    """What the command requires that `words` lack (empty: it is a full invocation). Every
+    positional counts: lipsync's input is optional to CLI11 only so that `--version` runs alone."""
+    if {"--help", "-h", "--version"} & set(words):
+        return []
     roles = classify(help_, words)
     given = sum(1 for _, role, _ in roles if role == "positional")
-    need = [name for name, required, _ in help_.positionals if required]
+    need = [name for name, _, _ in help_.positionals]
     missing = [f"the {name} argument" for name in need[given:]] if given < len(need) else []
     flags_given = {w.split("=")[0] for w, role, _ in roles if role == "flag"}
     for f in help_.required_flags():
