@@ -101,6 +101,16 @@ class Program:
             self._helps[key] = read_help(self.voxface, list(path))
         return self._helps[key]
 
+    def all_helps(self):
+        """Every command's help, subcommands' too (read on first use)."""
+        out, todo = [], [[]]
+        while todo:
+            path = todo.pop()
+            h = self.help(path)
+            out.append(h)
+            todo += [path + [s] for s in h.subcommands]
+        return out
+
     def split(self, words):
         """words after `voxface` -> (global flags, command path, the command's own words).
         A path that names no subcommand is returned as far as it is known."""

@@ -70,9 +70,11 @@ def main():
     if not commands:
         print(f"doc-commands: no documented command for --part {args.part}" + (f" matching {args.only}" if args.only else ""))
         return 1
-    log(f"doc-commands: {len(commands)} documented command lines ({args.part}), voxface {voxface}")
+    lines = sum(1 for c in commands if c.where != "flag")
+    log(f"doc-commands: {lines} documented command lines and {len(commands) - lines} flags quoted alone "
+        f"({args.part}), voxface {voxface}")
 
-    outcome = Outcome()
+    outcome, runner = Outcome(), None
     try:
         inputs = Inputs(str(work / "bin" / "voxface"), args.source, work, log)
         view = grid_subset(shared, work) if args.part == "shared" else None
@@ -83,7 +85,9 @@ def main():
         outcome.failures.append(f"setup: {e}")
         log(f"FAIL setup: {e}")
 
-    log(f"doc-commands: {len(commands)} command lines, {outcome.runs} runs ({outcome.seconds:.0f} s), "
+    if runner is not None and runner.flags_checked:
+        log(f"doc-commands: {runner.flags_checked} flags quoted alone are flags of some command")
+    log(f"doc-commands: {lines} command lines, {outcome.runs} runs ({outcome.seconds:.0f} s), "
         f"{len(outcome.failures)} failed, {time.monotonic() - started:.0f} s in all, {cpu_seconds():.0f} s of CPU")
     for f in outcome.failures:
         log(f"  failed: {f}")

@@ -4,8 +4,9 @@
   `build/bin/voxface` or `rhubarb` (the link), continuation lines joined. A line with shell
   expansions (`$V`, `$(ls ...)`) runs through bash after the block's assignments (`V=...`);
   other lines are skipped and listed as not voxface's.
-- Inline code in tables and prose that starts with `voxface ` (or `rhubarb `), and inline code
-  that starts with a subcommand and a flag (`animate --no-phonetic`), which names that flag.
+- Inline code in tables and prose that starts with `voxface ` (or `rhubarb `), inline code
+  that starts with a subcommand and a flag (`animate --no-phonetic`), which names that flag, and
+  inline code that starts with a flag (`--no-baselines`), which must be some command's.
 
 An intentional error example ends with the comment `# error (exit N): TEXT`: the test checks that
 it exits N with TEXT in its one line of stderr and leaves no output."""
@@ -116,8 +117,13 @@ def _inline(lines, rel, used, subcommands, out):
             return  # the program's name alone, not a command line
         if binary is None:
             first = span.split(" ", 1)
+            flag = re.match(r"^--[a-zA-Z][\w-]*", span)
             if len(first) == 2 and first[0] in subcommands and first[1].startswith("-"):
                 span = "voxface " + span  # `animate --no-phonetic`: a flag of that command
+            elif flag:
+                # `--no-baselines` alone: a flag of some command (which one, the prose says).
+                out.append(DocCommand(rel, n, "flag", flag.group(0), context=context))
+                return
             else:
                 return
         out.append(DocCommand(rel, n, where, span, context=context))

@@ -22,6 +22,13 @@ def _flag_words(nodes):
             yield n.text
 
 
+# Flags of other programs the docs quote: Chromium's (docs/player.md's browser check), the
+# linker's and this test's own (docs/DEVELOPING.md).
+FOREIGN_FLAGS = {"--headless", "--disable-gpu", "--no-sandbox", "--virtual-time-budget", "--screenshot",
+                 "--dump-dom", "--log-net-log", "--run-all-compositor-stages-before-draw", "--no-undefined",
+                 "--only"}
+
+
 class CommandRunner:
     def __init__(self, program, inputs, work, env, log, shared_view=None):
         self.program, self.inputs, self.work, self.env, self.log = program, inputs, pathlib.Path(work), env, log
@@ -31,6 +38,7 @@ class CommandRunner:
         self.done_shell = {}  # (assignments, line) -> (where, passed, block)
         self.block_dirs = {}  # a code block -> the folder its lines run in
         self.n = 0
+        self.flags_checked = 0  # flags quoted alone in prose, found in some command's --help
 
     def _folder(self, c):
         if c.block:
@@ -75,7 +83,17 @@ class CommandRunner:
     def _show(self, argv):
         return " ".join(str(a) for a in argv).replace(f"{self.work}/bin/", "").replace(str(self.work), "$WORK")
 
+    def bare_flag(self, c, outcome):
+        """A flag quoted alone must be one of some command's (or another program's, listed)."""
+        if c.text in FOREIGN_FLAGS or any(h.flag(c.text) for h in self.program.all_helps()):
+            self.flags_checked += 1
+            return
+        outcome.failures.append(f"{c.where_text()}: `{c.text}`: no voxface command has this flag")
+        self.log(f"FAIL {c.where_text()}: `{c.text}`: no voxface command has this flag")
+
     def run(self, c, outcome):
+        if c.where == "flag":
+            return self.bare_flag(c, outcome)
         if c.skip_reason:
             self.log(f"skip {c.where_text()}: `{c.text}` ({c.skip_reason})")
             return
