@@ -84,8 +84,8 @@ def judge_error(rc, err, expect, outputs, cwd):
 def completeness(help_, words):
     """What the command requires that `words` lack (empty: it is a full invocation). Every
     positional counts: lipsync's input is optional to CLI11 only so that `--version` runs alone."""
-    if {"--help", "-h", "--version"} & set(words):
-        return []
+    if {"--help", "-h", "--version"} & set(words) or help_.path == ["help"]:
+        return []  # these need no input: `voxface help` alone prints the top level's help
     roles = classify(help_, words)
     given = sum(1 for _, role, _ in roles if role == "positional")
     need = [name for name, _, _ in help_.positionals]

@@ -97,6 +97,11 @@ class Program:
 
     def help(self, path):
         key = tuple(path)
+        if key == ("help",):
+            # `voxface help [COMMAND]` prints the top or a command's help; CLI11 lists it nowhere.
+            h = CommandHelp(["help"])
+            h.positionals = [("command", False, False)]
+            return h
         if key not in self._helps:
             self._helps[key] = read_help(self.voxface, list(path))
         return self._helps[key]
@@ -119,6 +124,8 @@ class Program:
             global_flags.append(words[i])
             i += 1
         path, h = [], self.top
+        if i < len(words) and words[i] == "help" and "help" not in h.subcommands:
+            return global_flags, ["help"], words[i + 1:]
         while i < len(words) and words[i] in h.subcommands:
             path.append(words[i])
             h = self.help(path)

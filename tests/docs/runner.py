@@ -3,6 +3,7 @@ judged (checks.py), repaired when the program refuses a combination the doc does
 for every doc that gives the same line. A command line inside prose or a table that lacks what the
 command requires (`voxface animate -o x.csv`) is a mention, not an invocation: each flag it names
 must be one the command takes."""
+import copy
 import pathlib
 import re
 
@@ -100,6 +101,13 @@ class CommandRunner:
         if c.shell:
             return self.run_shell(c, outcome)
         words = synopsis.tokenize(c.text)
+        if "COMMAND" in words:
+            # `voxface COMMAND --help`, `voxface help [COMMAND]`: every command the program has.
+            for name in self.program.top.subcommands:
+                one = copy.copy(c)
+                one.text = re.sub(r"\bCOMMAND\b", name, c.text)
+                self.run(one, outcome)
+            return
         binary = "rhubarb" if words[0] == "rhubarb" else "voxface"
         try:
             nodes = synopsis.parse(c.text.split(" ", 1)[1] if " " in c.text else "")
@@ -115,7 +123,7 @@ class CommandRunner:
             return
         help_ = self.program.help(path)
         missing = completeness(help_, own) if path else ["a command"]
-        if help_.subcommands:
+        if help_.subcommands and not {"--help", "-h"} & set(own):
             missing.append("a subcommand")
         if missing and c.where != "block" and not c.expect_error:
             return self.mention(c, nodes, help_, path, outcome)
