@@ -5,6 +5,8 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include "core/fft_planning.h"
+
 namespace vox::augment {
 namespace {
 
@@ -18,6 +20,7 @@ std::vector<std::complex<double>> Spectrum(const std::vector<float>& x, std::siz
   std::vector<double> padded(n, 0.0);
   std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(std::min(x.size(), n)), padded.begin());
   std::vector<std::complex<double>> out;
+  const std::lock_guard<std::mutex> lock(FftPlanningMutex());  // a new size plans (core/fft_planning.h)
   fft.fwd(out, padded);
   return out;
 }
@@ -32,7 +35,10 @@ std::vector<float> Convolve(const std::vector<float>& x, const std::vector<float
   const std::vector<std::complex<double>> b = Spectrum(h, n, fft);
   for (std::size_t k = 0; k < a.size(); ++k) a[k] *= b[k];
   std::vector<double> y;
-  fft.inv(y, a);
+  {
+    const std::lock_guard<std::mutex> lock(FftPlanningMutex());
+    fft.inv(y, a);
+  }
   return std::vector<float>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(x.size()));
 }
 
@@ -44,7 +50,10 @@ std::size_t BestLag(const std::vector<float>& x, const std::vector<float>& y, st
   std::vector<std::complex<double>> b = Spectrum(y, n, fft);
   for (std::size_t k = 0; k < b.size(); ++k) b[k] *= std::conj(a[k]);
   std::vector<double> r;
-  fft.inv(r, b);  // r[d] = sum_i x[i] y[i + d]
+  {
+    const std::lock_guard<std::mutex> lock(FftPlanningMutex());
+    fft.inv(r, b);  // r[d] = sum_i x[i] y[i + d]
+  }
   std::size_t best = 0;
   for (std::size_t d = 1; d <= std::min(max_lag, r.size() - 1); ++d)
     if (r[d] > r[best]) best = d;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/fft_planning.h"
 #include "core/error.h"
 
 namespace vox::features {
@@ -37,6 +38,7 @@ PitchComputer::Scratch PitchComputer::MakeScratch() const {
   s.frame.assign(nfft_, 0.0);
   s.acf.assign(nfft_, 0.0);
   s.spectrum.assign(nfft_ / 2 + 1, {});
+  const std::lock_guard<std::mutex> lock(FftPlanningMutex());  // planning is not thread-safe
   s.fft.fwd(s.spectrum.data(), s.frame.data(), nfft_);  // warm the plan cache
   s.fft.inv(s.acf.data(), s.spectrum.data(), nfft_);
   return s;

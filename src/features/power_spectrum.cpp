@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/fft_planning.h"
+
 namespace vox::features {
 
 PowerSpectrumComputer::PowerSpectrumComputer(const FrameLayout& layout,
@@ -24,7 +26,8 @@ PowerSpectrumComputer::Scratch PowerSpectrumComputer::MakeScratch() const {
   s.fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   s.frame.assign(nfft_, 0.0);
   s.spectrum.assign(nfft_ / 2 + 1, {});
-  // Warm the plan cache so Compute() never allocates.
+  // Warm the plan cache so Compute() never allocates (nor plans, which is not thread-safe).
+  const std::lock_guard<std::mutex> lock(FftPlanningMutex());
   s.fft.fwd(s.spectrum.data(), s.frame.data(), nfft_);
   return s;
 }
