@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/shell_util.h"
+#include "common/wav_util.h"
 #include "model/voxface_model.h"
 
 namespace vox {
@@ -27,17 +28,13 @@ fs::path Dir() { return testutil::ScratchDir("voxface_head3d_cli"); }
 // 1.2 s of a vowel-like buzz with a pause, 16-bit mono; each test its own copy (CTest -j).
 fs::path Wav() {
   const fs::path path = Dir() / testutil::ThisTestsFile("buzz.wav");
-  const int rate = 16000, n = 19200;
-  std::ofstream f(path, std::ios::binary);
-  auto u32 = [&](uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
-  auto u16 = [&](uint16_t v) { f.write(reinterpret_cast<const char*>(&v), 2); };
-  f.write("RIFF", 4), u32(36 + 2 * n), f.write("WAVEfmt ", 8), u32(16), u16(1), u16(1), u32(rate), u32(2 * rate);
-  u16(2), u16(16), f.write("data", 4), u32(2 * n);
+  const int n = 19200;
+  std::vector<int16_t> s(n);
   for (int i = 0; i < n; ++i) {
     const double on = (i / 4000) % 2 == 0 ? 1.0 : 0.0;
-    u16(static_cast<uint16_t>(static_cast<int16_t>(on * 6000 * std::sin(i * 0.05) * std::sin(i * 0.0031))));
+    s[static_cast<std::size_t>(i)] = static_cast<int16_t>(on * 6000 * std::sin(i * 0.05) * std::sin(i * 0.0031));
   }
-  return path;
+  return testutil::WriteWav(path, s);
 }
 
 // The default model changed by `edit`, saved under `name`.

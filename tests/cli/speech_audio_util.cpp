@@ -16,18 +16,6 @@ std::filesystem::path TestDir() {
   return dir;
 }
 
-std::filesystem::path WriteWav(const std::filesystem::path& path, const std::vector<int16_t>& s, int rate) {
-  const auto n = static_cast<uint32_t>(s.size());
-  std::ofstream f(path, std::ios::binary);
-  auto u32 = [&](uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
-  auto u16 = [&](uint16_t v) { f.write(reinterpret_cast<const char*>(&v), 2); };
-  f.write("RIFF", 4), u32(36 + 2 * n), f.write("WAVEfmt ", 8), u32(16), u16(1), u16(1);
-  u32(static_cast<uint32_t>(rate)), u32(static_cast<uint32_t>(2 * rate)), u16(2), u16(16);
-  f.write("data", 4), u32(2 * n);
-  f.write(reinterpret_cast<const char*>(s.data()), static_cast<std::streamsize>(2 * n));
-  return path;
-}
-
 std::vector<int16_t> Buzz(double seconds, int rate) {
   const auto n = static_cast<std::size_t>(std::lround(seconds * rate));
   std::vector<int16_t> s(n);

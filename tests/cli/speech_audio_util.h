@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "common/wav_util.h"
+
 namespace vox::testutil {
 
 // A scratch folder for the running test alone: TEMP/voxface_cli/SUITE.TEST, made empty.
 std::filesystem::path TestDir();
 
-// `samples` as a 16-bit mono WAV at `rate` Hz.
-std::filesystem::path WriteWav(const std::filesystem::path& path, const std::vector<int16_t>& samples,
-                               int rate = 16000);
+// WriteWav (common/wav_util.h) writes them.
 
 // `seconds` of a 150 Hz buzz with six harmonics, its level swinging at 4 Hz like syllables,
 // quiet (1 %) for the first 0.5 s, the last 0.5 s and 0.3 s in every 3 s: speech-like enough for

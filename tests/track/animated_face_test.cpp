@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/shell_util.h"
+#include "common/wav_util.h"
 #include "core/log.h"
 #include "track/dlib/dlib_backend.h"
 #include "track/frame_source.h"
@@ -29,17 +30,14 @@ namespace fs = std::filesystem;
 // 3 s of a buzz that comes and goes (the mouth opens and closes), 16-bit mono 16 kHz.
 void WriteBuzz(const fs::path& path) {
   const int rate = 16000, n = 3 * rate;
-  std::ofstream f(path, std::ios::binary);
-  auto u32 = [&](uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
-  auto u16 = [&](uint16_t v) { f.write(reinterpret_cast<const char*>(&v), 2); };
-  f.write("RIFF", 4), u32(36 + 2 * n), f.write("WAVEfmt ", 8), u32(16), u16(1), u16(1), u32(rate), u32(2 * rate);
-  u16(2), u16(16), f.write("data", 4), u32(2 * n);
+  std::vector<int16_t> s(n);
   for (int i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / rate, on = std::sin(2 * M_PI * 1.5 * t) > 0 ? 1.0 : 0.0;
     double v = 0;
     for (int h = 1; h <= 5; ++h) v += 0.25 / h * std::sin(2 * M_PI * 140 * h * t);
-    u16(static_cast<uint16_t>(static_cast<int16_t>(std::lround(on * v * 12000))));
+    s[static_cast<std::size_t>(i)] = static_cast<int16_t>(std::lround(on * v * 12000));
   }
+  testutil::WriteWav(path, s, rate);
 }
 
 // This test's own 75-frame video of the default model's face speaking the buzz.

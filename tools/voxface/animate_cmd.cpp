@@ -29,19 +29,17 @@ struct AnimateArgs {
   voxface::AnimateOptions options;
 };
 
-// A name ending in ".3d.mp4" is the 3D head whatever --view says, so one run can write both
-// previews (`-o a.mp4 -o a.3d.mp4`, as `make demo` does).
-bool IsHeadVideo(const std::string& path) {
+bool EndsWithNoCase(const std::string& path, const std::string& suffix) {
   std::string lower = path;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return lower.size() > 7 && lower.ends_with(".3d.mp4");
+  return lower.size() > suffix.size() && lower.ends_with(suffix);
 }
 
-bool IsVideo(const std::string& path) {
-  std::string lower = path;
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return lower.size() > 4 && lower.ends_with(".mp4");
-}
+// A name ending in ".3d.mp4" is the 3D head whatever --view says, so one run can write both
+// previews (`-o a.mp4 -o a.3d.mp4`, as `make demo` does).
+bool IsHeadVideo(const std::string& path) { return EndsWithNoCase(path, ".3d.mp4"); }
+
+bool IsVideo(const std::string& path) { return EndsWithNoCase(path, ".mp4"); }
 
 // "WxH" -> {W, H}; CLI11 has already checked the form (SizeValidator).
 std::pair<int, int> ParseSize(const std::string& s) {
