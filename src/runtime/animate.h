@@ -188,8 +188,8 @@ class Animator {
   // The acoustic features' marginal densities, when the phonetic stream is weighted below 1.
   std::optional<hmm::EmissionModel> acoustic_emissions_;
   Eigen::Index acoustic_dims_ = 0;
-  double silence_energy_ = -std::numeric_limits<double>::infinity();  // Animation::silence_energy
   synth::TrajectorySynthesizer synthesizer_;
+  double silence_energy_ = -std::numeric_limits<double>::infinity();  // Animation::silence_energy
 };
 
 }  // namespace vox::runtime

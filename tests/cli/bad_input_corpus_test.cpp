@@ -70,7 +70,9 @@ TEST_P(BadInput, FailsCleanlyNamingTheFile) {
   EXPECT_TRUE(text.rfind("voxface: error: ", 0) == 0 || text.rfind("voxface: usage error: ", 0) == 0) << text;
   const std::regex pattern(Replace(c.pattern, "{d}", dir.string()), std::regex::icase);
   EXPECT_TRUE(std::regex_search(text, pattern)) << "wanted /" << c.pattern << "/ in: " << text;
-  if (c.output != "-") EXPECT_FALSE(fs::exists(dir / c.output)) << c.output;
+  if (c.output != "-") {
+    EXPECT_FALSE(fs::exists(dir / c.output)) << c.output;
+  }
   for (const auto& e : fs::recursive_directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
   EXPECT_FALSE(fs::exists("/sys/voxface-corpus.json"));
