@@ -13,6 +13,8 @@
 
 #include "audio/audio_source.h"
 #include "features/feature_pipeline.h"
+#include "features/periodicity.h"
+#include "features/video_alignment.h"
 
 namespace vox::features {
 namespace {
@@ -110,6 +112,23 @@ void BM_AllGroupsDeltas(benchmark::State& state) {
   RunFeatures(state, o);
 }
 
+// The periodicity per video frame that animate computes beside the features for the controls'
+// breath gate (features/periodicity.h): one 40 ms NSDF per frame at 25 fps.
+void BM_FramePeriodicity(benchmark::State& state) {
+  const auto& clips = Clips();
+  double seconds = 0.0, checksum = 0.0;
+  for (const auto& c : clips) seconds += static_cast<double>(c.size()) / kRate;
+  for (auto _ : state) {
+    for (const auto& clip : clips) {
+      FramePeriodicity p(kRate, Rational{25, 1});
+      p.Push(clip.data(), clip.size());
+      checksum += p.Finish(NumVideoFrames(static_cast<std::int64_t>(clip.size()), kRate, Rational{25, 1})).sum();
+    }
+    benchmark::DoNotOptimize(checksum);
+  }
+  state.counters["x_realtime"] = benchmark::Counter(seconds, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void BM_DecodeGrid(benchmark::State& state) {
   const auto paths = GridClips();
   if (paths.empty()) {
@@ -132,6 +151,7 @@ BENCHMARK_CAPTURE(BM_Group, energy, FeatureGroup::kEnergy)->Unit(benchmark::kMil
 BENCHMARK_CAPTURE(BM_Group, formants, FeatureGroup::kFormants)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Group, pitch, FeatureGroup::kPitch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AllGroupsDeltas)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FramePeriodicity)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DecodeGrid)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -140,7 +140,8 @@ const vox::controls::Controls& Motion::Impl::Controls(unsigned parts) const {
       animation.sample_rate > 0 ? static_cast<double>(animation.samples) / animation.sample_rate : 0.0;
   vox::controls::ControlOptions options;
   options.voicing.silence_energy = animation.silence_energy;  // digital silence is silent
-  vox::controls::Controls c = vox::controls::ComputeControls(model->impl().model, animation.points, animation.energy,
+  const vox::controls::VoiceEvidence voice(animation.energy, animation.periodicity);
+  vox::controls::Controls c = vox::controls::ComputeControls(model->impl().model, animation.points, voice,
                                                              animation.frame_rate.value(), options, duration, missing);
   if ((missing & vox::controls::kBlendshapes) != 0) {
     controls_.blendshapes = std::move(c.blendshapes);

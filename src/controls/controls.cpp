@@ -41,7 +41,7 @@ std::vector<MouthCue> TimedCues(const std::vector<MouthShape>& shapes, double fp
 }
 
 Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
-                         const Eigen::VectorXd& energy_db, double fps, const ControlOptions& options,
+                         const VoiceEvidence& voice, double fps, const ControlOptions& options,
                          double duration, unsigned parts) {
   const face::FaceSpace& space = model.face_space;
   if (points.cols() != 2 * space.points()) Fail("controls: {} point columns for {} points", points.cols(), space.points());
@@ -55,7 +55,7 @@ Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd
       c.undriven = UndrivenArkit(measurer);
     }
     if ((parts & kMouth) != 0) {
-      const MouthFeatures mouth = ComputeMouthFeatures(measures, energy_db, calibration, options.voicing);
+      const MouthFeatures mouth = ComputeMouthFeatures(measures, voice, calibration, options.voicing);
       c.visemes = Visemes(mouth, options.visemes);
       // Shut where there is no voice (issue 23: silence is X in the cues and no opening here),
       // as the visemes put their weight on sil and the shapes on X.

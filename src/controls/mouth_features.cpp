@@ -17,6 +17,8 @@ void VoicingOptions::Validate() const {
   if (std::isnan(silence_energy)) FailOption("voicing: the energy of digital silence is NaN");
   if (!(silence_margin >= 0) || !std::isfinite(silence_margin)) FailOption("voicing: the silence margin must be >= 0");
   if (!(steady_margin >= 0) || !std::isfinite(steady_margin)) FailOption("voicing: the steady margin must be >= 0");
+  if (!(periodic_threshold >= 0 && periodic_threshold <= 1)) FailOption("voicing: the periodicity threshold must be in [0, 1]");
+  if (periodic_reach < 0 || periodic_reach > 1000) FailOption("voicing: the periodicity reach must be 0-1000 frames");
 }
 
 namespace {
@@ -29,8 +31,32 @@ double Percentile(std::vector<double> v, double p) {
   return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
-Eigen::VectorXd Voicing(const Eigen::VectorXd& energy, Eigen::Index frames, const VoicingOptions& o) {
+// Sound with no voice within o.periodic_reach of it is a breath or noise, not speech; a voice is
+// a frame both periodic and loud enough to be speech (a quiet hum is periodic too).
+void GateByPeriodicity(const Eigen::VectorXd& periodicity, const VoicingOptions& o, Eigen::VectorXd* voiced) {
+  const Eigen::Index frames = voiced->size();
+  if (periodicity.size() != frames) Fail("controls: {} periodicity values for {} frames", periodicity.size(), frames);
+  // The distance from each frame to the nearest periodic one, in two sweeps.
+  const Eigen::Index far = frames + o.periodic_reach + 1;
+  std::vector<Eigen::Index> gap(static_cast<std::size_t>(frames), far);
+  Eigen::Index last = -far;
+  const auto voice = [&](Eigen::Index t) { return periodicity(t) >= o.periodic_threshold && (*voiced)(t) >= 0.5; };
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    if (voice(t)) last = t;
+    gap[static_cast<std::size_t>(t)] = t - last;
+  }
+  last = 2 * far;
+  for (Eigen::Index t = frames - 1; t >= 0; --t) {
+    if (voice(t)) last = t;
+    gap[static_cast<std::size_t>(t)] = std::min(gap[static_cast<std::size_t>(t)], last - t);
+  }
+  for (Eigen::Index t = 0; t < frames; ++t)
+    if (gap[static_cast<std::size_t>(t)] > o.periodic_reach) (*voiced)(t) = 0.0;
+}
+
+Eigen::VectorXd Voicing(const VoiceEvidence& voice, Eigen::Index frames, const VoicingOptions& o) {
   Eigen::VectorXd voiced = Eigen::VectorXd::Ones(frames);
+  const Eigen::VectorXd& energy = voice.energy_db;
   if (energy.size() == 0) return voiced;
   if (energy.size() != frames) Fail("controls: {} energies for {} frames", energy.size(), frames);
   const std::vector<double> e(energy.data(), energy.data() + energy.size());
@@ -46,6 +72,7 @@ Eigen::VectorXd Voicing(const Eigen::VectorXd& energy, Eigen::Index frames, cons
   // speak with (an utterance of silence alone has no range, and read as all voiced before).
   for (Eigen::Index t = 0; t < frames; ++t)
     if (energy(t) < o.silence_energy + o.silence_margin) voiced(t) = 0.0;
+  if (voice.periodicity.size() != 0) GateByPeriodicity(voice.periodicity, o, &voiced);
   // Centred moving average, the window shrunk at the ends.
   Eigen::VectorXd smooth(frames);
   const Eigen::Index half = o.smooth_frames / 2;
@@ -58,7 +85,7 @@ Eigen::VectorXd Voicing(const Eigen::VectorXd& energy, Eigen::Index frames, cons
 
 }  // namespace
 
-MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const Eigen::VectorXd& energy_db,
+MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const VoiceEvidence& voice,
                                    const Calibration& c, const VoicingOptions& options) {
   options.Validate();
   const Eigen::Index frames = measures.rows();
@@ -74,7 +101,7 @@ MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const Eigen:
     f.spread(t) = Calibrated(m(Measure::kWidth), c, Measure::kWidth, true, false);
     f.tuck(t) = Calibrated(m(Measure::kLowerRoll), c, Measure::kLowerRoll, false, false);
   }
-  f.voiced = Voicing(energy_db, frames, options);
+  f.voiced = Voicing(voice, frames, options);
   return f;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -45,11 +46,36 @@ struct VoicingOptions {
   // 10th percentile of a GRID clip (its room tone) 8.3. A steady hiss or hum alone has no speech
   // in it, and read as all voiced before. Unknown silence_energy: voiced.
   double steady_margin = 6.9;
+  // A breath is sound without a voice (issue 23 point 2): a frame is speech only if some frame
+  // within `periodic_reach` of it is a voice: loud enough to be speech and periodic
+  // (VoiceEvidence::periodicity at least `periodic_threshold`; a quiet hum is periodic too).
+  // 0.6: voiced speech reads 0.7-1 and noise, breaths and fricatives under 0.45 (pitch.h's
+  // voicing threshold), with room for a creaky or breathy vowel between.
+  // 6 frames (240 ms at 25 fps): a consonant cluster next to its vowel (the /s/ of "set" after a
+  // pause, the /ks/ of "six") stays speech, while a breath, 300-800 ms of aspiration in a pause,
+  // reads silent except for its last 240 ms before the voice starts. Measured on 40 GRID clips
+  // (20 of s1, the 20 of s26 and s31) against their word alignments, 6 frames: 'sil' frames
+  // read silent 92 % -> 98 % on the other talkers (words voiced 89.2 -> 88.9 %), 97 -> 99 % on
+  // s1 (words 88.5 -> 87.1 %: the /s/ of "set", the /ks/ of "six"); 4 frames lost 2.3 % of s1's
+  // word frames. Whispered speech has no periodic frame either: it reads as silence.
+  double periodic_threshold = 0.6;
+  int periodic_reach = 6;
   void Validate() const;  // throws vox::OptionError
 };
 
-// Per frame: T x kMeasureCount measures, T log energies in dB (empty: every frame voiced).
-MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const Eigen::VectorXd& energy_db,
+// The audio's evidence of speech, per frame.
+struct VoiceEvidence {
+  Eigen::VectorXd energy_db;    // T log energies in dB (empty: every frame voiced)
+  Eigen::VectorXd periodicity;  // T, [0, 1] (features::FramePeriodicity; empty: not gated)
+  VoiceEvidence() = default;
+  // From the energies alone (any Eigen vector expression), or with the periodicity.
+  template <typename Derived>
+  VoiceEvidence(const Eigen::MatrixBase<Derived>& energy, Eigen::VectorXd periodic = {})  // NOLINT: implicit
+      : energy_db(energy), periodicity(std::move(periodic)) {}
+};
+
+// Per frame: T x kMeasureCount measures and the voice's evidence.
+MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const VoiceEvidence& voice,
                                    const Calibration& calibration, const VoicingOptions& options = {});
 
 }  // namespace vox::controls

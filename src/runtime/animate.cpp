@@ -7,6 +7,7 @@
 
 #include "audio/memory_source.h"
 #include "core/log.h"
+#include "features/periodicity.h"
 #include "features/phonetic_stream.h"
 #include "features/video_alignment.h"
 #include "features/voice_pitch.h"
@@ -129,6 +130,7 @@ int64_t Animator::OneFrame(int rate) const {
 struct Animator::Extracted {
   features::FeatureTable table;
   Eigen::VectorXd energy;  // raw log energy per frame (normalised features only)
+  Eigen::VectorXd periodicity;  // per frame (Animation::periodicity)
   int64_t samples = 0;     // input samples read
 };
 
@@ -174,6 +176,8 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
     sink = raw_energy.get();
   }
   features::FeaturePipeline pipeline(fo, rate, source.name());
+  // On the signal the features hear (warped or not: a warp moves the pitch, not its presence).
+  features::FramePeriodicity periodicity(rate, fo.fps);
   std::vector<float> block(1 << 14);
   int64_t pushed = 0;
   // In the motion's frames, as every stage reports: the input's samples read so far (the warp
@@ -187,6 +191,7 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
   progress.Report(kAnalyseStage, "frames", 0, total);
   while (const std::size_t n = input->Read(block.data(), block.size())) {
     pipeline.Push(block.data(), n, sink);
+    periodicity.Push(block.data(), n);
     pushed += static_cast<int64_t>(n);
     progress.Report(kAnalyseStage, "frames", frames_read(), total);
   }
@@ -202,12 +207,14 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
     Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
          source.name(), out.table.columns.size(), model_.feature_columns.size());
   out.energy = raw_energy ? raw_energy->values() : Eigen::VectorXd();
+  out.periodicity = periodicity.Finish(out.table.values.rows());
   if (warped) {
     // The resampler's rounding can leave the warped signal's frame count one off the input's.
     const Eigen::Index want = features::NumVideoFrames(out.samples, rate, model_.frame_rate);
     if (out.table.values.rows() != want && out.table.values.rows() > 0) {
       out.table.values = features::FitRows(out.table.values, want);
       if (out.energy.size()) out.energy = features::FitRows(out.energy, want).col(0);
+      out.periodicity = features::FitRows(out.periodicity, want).col(0);
     }
   }
   return out;
@@ -276,6 +283,7 @@ Animation Animator::Run(audio::AudioSource& source, const ProgressReporter& prog
   });
   progress.Report(kSynthesiseStage, "frames", frames, frames);
   a.energy = std::move(energy);
+  a.periodicity = std::move(x.periodicity);
   a.silence_energy = silence_energy_;
   a.samples = x.samples;
   a.sample_rate = source.sample_rate();

@@ -217,9 +217,10 @@ TEST(ApiControlsShared, VoicingAgreesWithTheAlignFiles) {
     ++clips;
   }
   ASSERT_EQ(clips, 20);
-  // Measured: mean 0.940, worst 0.800 (session 6).
-  EXPECT_GE(sum / clips, 0.90);
-  EXPECT_GE(worst, 0.70);
+  // Measured: mean 0.940, worst 0.800 (session 6); with the breath gate (sound with no voice
+  // near it is silence, issue 23) mean 0.957, worst 0.920 (session 14).
+  EXPECT_GE(sum / clips, 0.94);
+  EXPECT_GE(worst, 0.88);
   std::printf("voicing vs align: mean %.3f, worst %.3f over %d clips\n", sum / clips, worst, clips);
 }
 

@@ -231,6 +231,40 @@ TEST(Controls, VoicingSplitsSpeechFromSilence) {
   EXPECT_THROW(o.voicing.Validate(), Error);
 }
 
+// A breath (issue 23 point 2): as loud as the speech, but with no periodic frame near it. Sound
+// more than periodic_reach frames from any periodic frame is silence; the consonants next to a
+// vowel keep their voicing.
+TEST(Controls, SoundFarFromAnyVoiceIsABreath) {
+  const model::VoxfaceModel& m = DefaultModel();
+  Eigen::MatrixXd pts(60, m.face_space.mean_face().size());
+  pts.rowwise() = m.face_space.mean_face();
+  Eigen::VectorXd energy = Eigen::VectorXd::Constant(60, 28.0);  // speech level throughout ...
+  energy.head(5).setConstant(22.0);                              // after a quiet room
+  Eigen::VectorXd periodicity = Eigen::VectorXd::Constant(60, 0.2);
+  periodicity.segment(5, 15).setConstant(0.9);   // a phrase, frames 5-19
+  periodicity.segment(45, 15).setConstant(0.9);  // and another, frames 45-59; between: a breath
+  const VoicingOptions defaults;
+  ASSERT_EQ(defaults.periodic_reach, 6);
+  const Controls energy_only = ComputeControls(m, pts, energy, 25);
+  EXPECT_TRUE((energy_only.voiced.segment(20, 25).array() == 1).all()) << "the energy alone hears speech";
+  const Controls c = ComputeControls(m, pts, VoiceEvidence(energy, periodicity), 25);
+  // Within reach of the phrases (frames 20-25 and 39-44, less the smoothing's 2): voiced.
+  EXPECT_EQ(c.voiced(21), 1.0);
+  EXPECT_EQ(c.voiced(43), 1.0);
+  // Beyond it: the breath, frames 26-38, reads silent (the 5-frame average reaches 2 in).
+  for (Eigen::Index t = 28; t <= 36; ++t) {
+    EXPECT_EQ(c.voiced(t), 0.0) << t;
+    EXPECT_EQ(c.opening(t), 0.0) << t;
+    EXPECT_EQ(c.shapes[static_cast<std::size_t>(t)], MouthShape::X) << t;
+  }
+  EXPECT_EQ(c.voiced.segment(5, 15), energy_only.voiced.segment(5, 15));  // the phrases unchanged
+  // Periodicity of another length is a caller's mistake, named.
+  EXPECT_THROW(ComputeControls(m, pts, VoiceEvidence(energy, periodicity.head(10)), 25), Error);
+  ControlOptions bad;
+  bad.voicing.periodic_threshold = 1.5;
+  EXPECT_THROW(bad.voicing.Validate(), OptionError);
+}
+
 // Live Link Face's CSV export as the app writes it and its readers (Unreal's importer, the Blender
 // receivers) index it: Timecode, BlendShapeCount, the 52 ARKit shapes in the app's own order (not
 // ARKit's alphabetical one), then head and eye rotations: 63 columns, BlendShapeCount 61. The

@@ -36,8 +36,11 @@ std::string DirectPath(const std::string& audio, bool soft, MotionFormat format)
   const Animation a = animator.Run(*source);
   std::ostringstream out;
   // The JSON carries the controls computed from the motion (controls/controls.h).
-  const controls::Controls c = controls::ComputeControls(model, a.points, a.energy, a.frame_rate.value(), {},
-                                                         static_cast<double>(a.samples) / a.sample_rate);
+  controls::ControlOptions control_options;
+  control_options.voicing.silence_energy = a.silence_energy;  // as Motion computes them
+  const controls::Controls c =
+      controls::ComputeControls(model, a.points, {a.energy, a.periodicity}, a.frame_rate.value(), control_options,
+                                static_cast<double>(a.samples) / a.sample_rate);
   if (format == MotionFormat::kJson) exporting::WriteMotionJson(a, out, &c);
   else exporting::WriteMotionCsv(a, out);
   return out.str();
