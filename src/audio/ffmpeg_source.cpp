@@ -9,6 +9,7 @@ extern "C" {
 #include <libavutil/channel_layout.h>
 #include <libavutil/error.h>
 #include <libavutil/log.h>
+#include <libavutil/mathematics.h>
 #include <libswresample/swresample.h>
 }
 
@@ -85,6 +86,16 @@ class FfmpegDecoder final : public FrameDecoder {
 
   int rate() const override { return rate_; }
   int channels() const override { return channels_; }
+  // The container's word for the track's length (the stream's duration, else the file's), at
+  // the decoder's rate: what progress reports estimate from (an MP3 without a Xing header or a
+  // remuxed MP4 may be off by a frame or a percent; never used as a bound). -1 when neither is set.
+  long long frames() const override {
+    const AVStream* s = format_->streams[stream_];
+    if (s->duration > 0 && s->time_base.num > 0 && s->time_base.den > 0)
+      return av_rescale_q(s->duration, s->time_base, AVRational{1, rate_});
+    if (format_->duration > 0) return av_rescale(format_->duration, rate_, AV_TIME_BASE);
+    return -1;
+  }
 
   std::size_t ReadFrames(float* interleaved, std::size_t max_frames) override {
     while (pos_ == pending_.size()) {

@@ -115,5 +115,33 @@ TEST(ProgressCli, PipedPrintsPlainLines) {
   EXPECT_LE(testutil::CountLines(testutil::ReadFile(err)), 12) << testutil::ReadFile(err);
 }
 
+// Audio in a container (decoded by FFmpeg, not libsndfile) has a length too, from the container's
+// header: the analysis counts against the whole, so its lines have a total and an ETA (before,
+// FFmpeg's sources said "length unknown", and a film's soundtrack showed a bare count).
+TEST(ProgressCli, AContainersAudioHasATotalAndAnEta) {
+  if (!testutil::HaveFfmpeg()) GTEST_SKIP() << "ffmpeg not installed";
+  const fs::path dir = testutil::TestDir();
+  const fs::path wav = testutil::WriteWav(dir / "twenty.wav", testutil::Buzz(20));
+  const fs::path mka = dir / "twenty.mka";
+  ASSERT_EQ(testutil::Shell("ffmpeg -loglevel error -y -i " + wav.string() + " -c:a flac " + mka.string()).first, 0);
+  const fs::path err = dir / "stderr.txt";
+  ASSERT_EQ(testutil::Shell("(VOXFACE_PROGRESS_AFTER=0 VOXFACE_PROGRESS_EVERY=0 " + std::string(VOX_CLI_PATH) +
+                            " animate " + mka.string() + " -o " + (dir / "a.json").string() + " 2>" + err.string() + ")")
+                .first,
+            0);
+  const std::string text = testutil::ReadFile(err);
+  std::istringstream in(text);
+  int analysing = 0, with_eta = 0;
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("voxface: analysing: ", 0) != 0) continue;
+    ++analysing;
+    EXPECT_NE(l.find("/500 frames ("), std::string::npos) << l;
+    // Digits once the stage has run 0.5 s (kMeasured), dashes before: either says a total is known.
+    with_eta += std::regex_search(l, std::regex(R"(, ETA (\d+:\d\d|--:--)$)"));
+  }
+  EXPECT_GT(analysing, 2) << text;
+  EXPECT_GT(with_eta, 0) << text;
+}
+
 }  // namespace
 }  // namespace vox
