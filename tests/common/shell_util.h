@@ -34,7 +34,10 @@ inline std::pair<int, std::string> Shell(const std::string& cmd) {
 // test writes goes under a name of its own (ThisTestsFile).
 inline std::filesystem::path ScratchDir(const std::string& suite) {
 #ifdef VOX_CLI_PATH
-  const std::string build = "-" + std::to_string(std::hash<std::string>{}(VOX_CLI_PATH) % 1000000007u);
+  // Appended, not "-" + to_string(...): GCC 12 warns (-Wrestrict, a false positive, its bug
+  // 105329) on a literal plus a temporary string.
+  std::string build = "-";
+  build += std::to_string(std::hash<std::string>{}(VOX_CLI_PATH) % 1000000007u);
 #else
   const std::string build;
 #endif

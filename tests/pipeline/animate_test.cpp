@@ -84,9 +84,11 @@ TEST(Animate, NormalisedFeaturesIgnoreTheLevelAndKeepTheRawEnergy) {
   EXPECT_NEAR(LipGap(a.points.row(35)), testing::kOpen, 1.5);
   // The same mouth, frame by frame, away from the tone's edges (frames 20 and 50): the dither
   // floor is 20 dB nearer the quiet tone, so its onset reads a frame or three later.
-  for (int t = 0; t < a.frames(); ++t)
-    if (std::abs(t - 20) > 3 && std::abs(t - 50) > 3)
+  for (int t = 0; t < a.frames(); ++t) {
+    if (std::abs(t - 20) > 3 && std::abs(t - 50) > 3) {
       EXPECT_NEAR(LipGap(a.points.row(t)), LipGap(b.points.row(t)), 1.0) << "frame " << t;
+    }
+  }
   // The raw log energy (natural log, 16-bit units): 20 dB quieter is ln(100) lower in the tone.
   ASSERT_EQ(a.energy.size(), a.frames());
   ASSERT_EQ(b.energy.size(), b.frames());

@@ -116,7 +116,9 @@ TEST(Warp, AnimateKeepsTheInputsFramesAndAdaptNeedsTheReferencePitch) {
   EXPECT_DOUBLE_EQ(animator.ChooseWarp(std::vector<float>(kRate, 0.0f), "silence", &f0), 1.0);
   auto source = pipeline::testing::MemorySource(x);
   EXPECT_EQ(animator.Run(*source).frames(), frames);
-  EXPECT_THROW(AnimateOptions{.warp = 0.5}.Validate(), Error);
+  AnimateOptions too_far;
+  too_far.warp = 0.5;
+  EXPECT_THROW(too_far.Validate(), Error);
 }
 
 // animate's running normalisation (features/running_normalizer.h): the same frames; on an input
