@@ -199,8 +199,8 @@ struct EvaluateOptions {
   // default, so eval scores what animate makes unless told otherwise).
   bool soft = true;
   double velocity_weight = 1.0;
-  // Score on the test clips' audio warped as `animate --adapt` would (every row: it is the front
-  // end the rows share); a model from `voxface adapt` applies its own warp either way.
+  // Score on the test clips' audio adapted as `animate --adapt` would, warp and fMLLR (every row:
+  // it is the front end the rows share); a model from `voxface adapt` applies its own either way.
   bool adapt = false;
   // The phonetic stream's weight in the vocal rows (AnimateOptions::phonetic_weight).
   double phonetic_weight = 1.0;

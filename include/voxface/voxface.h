@@ -53,7 +53,8 @@ typedef struct vf_animate_options {
   /* Since 0.2 (read only when `size` covers them): */
   double warp;            /* every frequency of the voice scaled by this before analysis (VTLN), in
                              [0.8, 1.25]; 1 as recorded */
-  int adapt;              /* 1: the warp chosen from the input's pitch against the model's speaker's */
+  int adapt;              /* 1: adapted to the input's voice: the warp from its pitch against the model's
+                             speaker's, then an fMLLR transform of its features (2 s or more) */
   /* Since December 2026 (read only when `size` covers it): */
   int phonetic;           /* 1: a model's phonetic stream used (the default); 0: left out, ~20x faster */
   const char* transcript; /* what the speech says (UTF-8 text), aligned into the phonetic stream; NULL:
@@ -89,7 +90,8 @@ VOXFACE_API vf_status vf_model_from_bytes(const void* data, size_t size, const c
 VOXFACE_API void vf_model_free(vf_model* model);
 /* The model adapted to one voice from `count` recordings of it (any files the library decodes; at
  * least 2 s voiced in all): a vocal-tract-length warp from the voice's pitch against the model's
- * speaker's, stored in *out (free it with vf_model_free), which every animation with it applies.
+ * speaker's and an fMLLR transform of its features under that warp, stored in *out (free it with
+ * vf_model_free), which every animation with it applies.
  * VF_ERROR for too little voiced speech (the message gives the minimum) or a file that does not
  * decode; VF_INVALID_ARGUMENT for NULL paths or count 0. */
 VOXFACE_API vf_status vf_model_adapt(const vf_model* model, const char* const* paths, size_t count, vf_model** out);

@@ -111,8 +111,9 @@ class VOXFACE_API Model {
 
   // The model adapted to one voice from recordings of it (any files the library decodes, 2 s of
   // voiced speech at least): a vocal-tract-length warp from the voice's median pitch against the
-  // model's speaker's, which every Animator of the adapted model applies; the face is this
-  // model's. Throws Error for too little voiced speech (the message gives the minimum), a file
+  // model's speaker's, then an affine transform of its audio features fitted by likelihood under
+  // that warp (fMLLR), both of which every Animator of the adapted model applies; the face is
+  // this model's. Throws Error for too little voiced speech (the message gives the minimum), a file
   // that does not decode, or a model trained before it recorded its speaker's pitch.
   Model AdaptedTo(const std::vector<std::string>& audio_paths) const;
   // The warp the model applies to every input (1: none; AdaptedTo stores one).
@@ -150,8 +151,9 @@ struct AnimateOptions {
   // by `warp` before analysis; 1 as recorded, in [0.8, 1.25]. Below 1 suits a voice with a
   // shorter vocal tract (higher formants) than the model's speaker.
   double warp = 1.0;
-  // true: the warp is chosen from the input's first minute by the model's own likelihood (VTLN,
-  // as HTK and Kaldi choose one); `warp` is then ignored.
+  // true: adapted to the input's voice from its first minute: the warp from its median pitch
+  // against the model's speaker's (VTLN), then an fMLLR transform of its features by the model's
+  // likelihood (inputs of 2 s or more); `warp` and an adapted model's own are then ignored.
   bool adapt = false;
   // true: each frame's features normalised by the audio so far (5 s memory), as a live stream
   // must be, instead of by the whole utterance's (the model's own training form).

@@ -78,14 +78,15 @@ void BindModel(py::module_& m) {
           },
           py::arg("paths"),
           "The model adapted to one voice from recordings of it (voxface adapt): a VTLN warp from the "
-          "voice's pitch against the model's speaker's, which its animations apply.")
+          "voice's pitch against the model's speaker's and an fMLLR transform of its features, which its "
+          "animations apply.")
       .def_property_readonly("warp", [](const Model& x) { return Guarded([&] { return x.warp(); }); })
       .def("animate", &Animate, py::arg("audio"), py::arg("rate") = py::none(), py::kw_only(),
            py::arg("soft") = true, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("warp") = 1.0,
            py::arg("adapt") = false, py::arg("phonetic") = true, py::arg("transcript") = "", py::arg("name") = "",
            "Facial motion for speech: a file path, or a numpy array of samples with its rate (Hz). warp scales "
            "the voice's frequencies before analysis (VTLN, 0.8-1.25); adapt=True chooses it from the voice's "
-           "pitch against the model's speaker's. phonetic=False leaves out a model's phonetic stream (pocketsphinx's "
+           "pitch against the model's speaker's, then fits an fMLLR transform of the features. phonetic=False leaves out a model's phonetic stream (pocketsphinx's "
            "phone posteriors; ~20x faster, other voices followed less well). transcript: what the speech says, "
            "aligned into the phonetic stream.")
       .def("__repr__", [](const Model& x) {

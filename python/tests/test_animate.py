@@ -121,19 +121,23 @@ def test_warp_and_adapt_keep_the_frames(model, speech_wav, speech_motion):
     warped = model.animate(str(speech_wav), warp=0.88)
     assert warped.frames == speech_motion.frames
     assert not np.array_equal(warped.points, speech_motion.points)
-    # adapt chooses the warp from the input's pitch, as adapting the model to the same voice does
-    # (the median pitch of the speech; doubled, the recording has the same median): the motion is
-    # the one that warp gives. espeak-ng's default voice is near the model's speaker's pitch (warp
-    # 1), so a higher one, which must be warped.
+    # adapt chooses the warp from the input's pitch and a feature transform (fMLLR) from its
+    # features under that warp, as adapting the model to the same recording does: the motion is
+    # the adapted model's. espeak-ng's default voice is near the model's speaker's pitch (warp 1),
+    # so a higher one, which must be warped.
     high = high_voice(speech_wav)
-    chosen = model.adapted([str(high)] * 2).warp
+    adapted_model = model.adapted([str(high)])
+    chosen = adapted_model.warp
     assert 0.84 <= chosen < 0.95
+    # Doubled, the recording has the same median pitch, so the same warp.
+    assert model.adapted([str(high)] * 2).warp == chosen
     adapted = model.animate(str(high), adapt=True)
-    assert np.array_equal(adapted.points, model.animate(str(high), warp=chosen).points)
+    assert np.array_equal(adapted.points, adapted_model.animate(str(high)).points)
+    assert not np.array_equal(adapted.points, model.animate(str(high), warp=chosen).points)
     assert not np.array_equal(adapted.points, model.animate(str(high)).points)
 
 
-def test_adapted_model_stores_a_warp_and_animates(model, speech_wav):
+def test_adapted_model_stores_a_warp_and_a_transform(model, speech_wav):
     high = high_voice(speech_wav)
     adapted = model.adapted([str(high)] * 2)
     assert model.warp == 1.0
@@ -141,8 +145,12 @@ def test_adapted_model_stores_a_warp_and_animates(model, speech_wav):
     record = adapted.provenance["adaptation"]
     assert record["audio"] == [str(high)] * 2
     assert record["warp"] == adapted.warp and record["median_f0_hz"] > record["reference_f0_hz"]
-    # The stored warp is applied to every input: as if it were given each time.
-    assert np.array_equal(adapted.animate(str(high)).points, model.animate(str(high), warp=adapted.warp).points)
+    assert record["method"] == "vtln-pitch+fmllr" and record["fmllr_frames"] > 50
+    # The stored warp and feature transform are applied to every input: the same motion each
+    # time, and not the warp's alone.
+    motion = adapted.animate(str(high))
+    assert np.array_equal(motion.points, adapted.animate(str(high)).points)
+    assert not np.array_equal(motion.points, model.animate(str(high), warp=adapted.warp).points)
 
 
 def test_the_phonetic_stream_can_be_left_out_and_given_a_transcript(model, speech_wav, speech_motion):

@@ -51,8 +51,9 @@ Model Model::AdaptedTo(const std::vector<std::string>& audio_paths) const {
     for (const std::string& path : audio_paths) audio.push_back(vox::audio::OpenAudio(path, {}));
     const vox::runtime::VoiceAdaptation a = vox::runtime::AdaptToVoice(impl_->model, audio);
     vox::LogInfo("adapt: warp {:.2f}: median pitch {:.0f} Hz over {:.1f} s voiced of {:.1f} s, the model's "
-                 "speaker {:.0f} Hz",
-                 a.warp, a.median_f0_hz, a.voiced_seconds, a.seconds, a.reference_f0_hz);
+                 "speaker {:.0f} Hz; fMLLR over {} frames: {:.2f} -> {:.2f} nats a frame",
+                 a.warp, a.median_f0_hz, a.voiced_seconds, a.seconds, a.reference_f0_hz, a.transform_frames,
+                 a.log_likelihood_before, a.log_likelihood_after);
     return Model(MakeImpl(impl_->name, vox::runtime::Adapted(impl_->model, a)));
   });
 }

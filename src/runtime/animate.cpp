@@ -11,6 +11,7 @@
 #include "features/phonetic_stream.h"
 #include "features/video_alignment.h"
 #include "features/voice_pitch.h"
+#include "runtime/fmllr.h"
 #include "runtime/voice_adaptation.h"
 #include "runtime/warp.h"
 
@@ -52,6 +53,12 @@ Eigen::Index AcousticDims(const model::VoxfaceModel& m) {
 }
 
 bool HasPhonetic(const model::VoxfaceModel& m) { return AcousticDims(m) < m.vocal.Dims(); }
+
+// The fMLLR transform `voxface adapt` stored in the model (voice_adaptation.h), if any.
+std::optional<FeatureTransform> StoredTransform(const model::VoxfaceModel& m, int acoustic_dims) {
+  if (!m.feature_config.contains("fmllr")) return std::nullopt;
+  return WithContext("model", [&] { return TransformFromJson(m.feature_config["fmllr"], acoustic_dims); });
+}
 
 // The raw energy column's value for 0.2 s of digital zeros through the model's pipeline (the
 // dither floor of powspec.m), -inf without an energy column.
@@ -108,6 +115,12 @@ void AnimateOptions::Validate() const {
     FailOption("animate: phonetic weight {} is outside [0, 1]", phonetic_weight);
 }
 
+Animator::Animator(const Animator&) = default;
+Animator::Animator(Animator&&) noexcept = default;
+Animator& Animator::operator=(const Animator&) = default;
+Animator& Animator::operator=(Animator&&) noexcept = default;
+Animator::~Animator() = default;
+
 Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& options)
     : model_((options.Validate(), ModelFor(model, options))),
       options_(options),
@@ -116,7 +129,8 @@ Animator::Animator(const model::VoxfaceModel& model, const AnimateOptions& optio
       acoustic_emissions_(AcousticEmissions(model_, options_)),
       acoustic_dims_(AcousticDims(model_)),
       synthesizer_(synth::PosVelStates(model_.facial), options_.trajectory),
-      silence_energy_(SilenceEnergy(features_, open_options().target_rate)) {
+      silence_energy_(SilenceEnergy(features_, open_options().target_rate)),
+      stored_transform_(StoredTransform(model_, static_cast<int>(acoustic_dims_))) {
   if (!options_.transcript.empty() && !features_.phonetic)
     LogInfo("animate: the model has no phonetic stream (voxface train --phonetic){}: the transcript is not used",
             options_.phonetic ? "" : " or --no-phonetic leaves it out");
@@ -265,10 +279,36 @@ Animator::Extracted Animator::Analyse(audio::AudioSource& source, const Progress
   return Extract(*input, warp, progress);
 }
 
-Eigen::MatrixXd Animator::Features(audio::AudioSource& source) const { return Analyse(source).table.values; }
+Eigen::MatrixXd Animator::Features(audio::AudioSource& source) const {
+  Eigen::MatrixXd values = Analyse(source).table.values;
+  AdaptFeatures(&values, source.name());
+  return values;
+}
+
+void Animator::AdaptFeatures(Eigen::MatrixXd* features, const std::string& name) const {
+  if (!options_.adapt) {
+    if (stored_transform_) ApplyTransform(*stored_transform_, features);
+    return;
+  }
+  // On the input itself, its first kAdaptSeconds (as the warp): a second pass over features
+  // already computed.
+  const FmllrOptions o;
+  const auto listen = std::min<Eigen::Index>(features->rows(), std::llround(kAdaptSeconds * model_.fps()));
+  if (listen < o.min_frames) {
+    LogInfo("animate: {}: {:.1f} s is too short for fMLLR (at least {:.1f} s): the warp only", name,
+            static_cast<double>(listen) / model_.fps(), o.min_frames / model_.fps());
+    return;
+  }
+  const FmllrResult r = EstimateFmllr(model_.vocal, features->topRows(listen),
+                                      TransformBlocks(model_.feature_columns, static_cast<int>(acoustic_dims_)), o);
+  LogInfo("animate: {}: fMLLR over {:.1f} s: {:.2f} -> {:.2f} nats a frame", name,
+          static_cast<double>(listen) / model_.fps(), r.log_likelihood.front(), r.log_likelihood.back());
+  ApplyTransform(r.transform, features);
+}
 
 Animation Animator::Run(audio::AudioSource& source, const ProgressReporter& progress) const {
   Extracted x = Analyse(source, progress);
+  AdaptFeatures(&x.table.values, source.name());
   AnimateScratch scratch;
   Eigen::VectorXd energy;
   const int64_t frames = x.table.values.rows();

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,7 @@
 #include "hmm/gaussian_hmm.h"
 #include "hmm/viterbi.h"
 #include "model/voxface_model.h"
+#include "runtime/fmllr.h"
 #include "synth/trajectory_solver.h"
 
 namespace vox::runtime {
@@ -52,7 +54,8 @@ struct AnimateOptions {
   // adapted by `voxface adapt` stores (voice_adaptation.h), none for others.
   double warp = 1.0;
   // true: the warp is chosen from the first kAdaptSeconds of the input (PitchWarp: its median
-  // pitch against the training speaker's); `warp` is then ignored.
+  // pitch against the training speaker's), then an fMLLR transform of the features estimated on
+  // them (runtime/fmllr.h); `warp` and a transform `voxface adapt` stored are then ignored.
   bool adapt = false;
   // true: each frame's features normalised by the audio so far (features/running_normalizer.h,
   // kRunningMemorySeconds), as a live stream must be, instead of by the whole utterance's.
@@ -148,6 +151,13 @@ class Animator {
   // Validates the model (throws vox::Error naming the inconsistency), keeps a copy of it and
   // precomputes the vocal emission densities and the facial trajectory blocks.
   Animator(const model::VoxfaceModel& model, const AnimateOptions& options);
+  // Declared here and defined in animate.cpp, so the one definition of each is libvoxface's,
+  // which libvoxface_train calls instead of compiling an inline copy of its own.
+  Animator(const Animator&);
+  Animator(Animator&&) noexcept;
+  Animator& operator=(const Animator&);
+  Animator& operator=(Animator&&) noexcept;
+  ~Animator();
 
   // The feature pipeline options of the model (its feature configuration at its fps).
   const features::FeaturePipelineOptions& feature_options() const { return features_; }
@@ -182,6 +192,10 @@ class Animator {
   // The model's features of `source` under `warp` on the input's frame grid, with the raw log
   // energy when they are normalised; throws naming the source when it is shorter than a frame.
   Extracted Extract(audio::AudioSource& source, double warp, const ProgressReporter& progress) const;
+  // The acoustic columns through fMLLR (runtime/fmllr.h): with `adapt`, a transform estimated on
+  // the input's first kAdaptSeconds (none under FmllrOptions::min_frames); else the one `voxface
+  // adapt` stored in the model, if any.
+  void AdaptFeatures(Eigen::MatrixXd* features, const std::string& name) const;
   // Extract under the warp the options and the model give (chosen from the input with adapt).
   Extracted Analyse(audio::AudioSource& source, const ProgressReporter& progress = {}) const;
   model::VoxfaceModel model_;
@@ -193,6 +207,7 @@ class Animator {
   Eigen::Index acoustic_dims_ = 0;
   synth::TrajectorySynthesizer synthesizer_;
   double silence_energy_ = -std::numeric_limits<double>::infinity();  // Animation::silence_energy
+  std::optional<FeatureTransform> stored_transform_;                 // `voxface adapt`'s fMLLR
 };
 
 }  // namespace vox::runtime

@@ -1,7 +1,8 @@
 // `voxface adapt`: a model adapted to one voice from separate audio of it (issue 22 point 3),
 // the face side untouched. The adaptation is a VTLN warp (warp.h) from the voice's median pitch
-// against the model's speaker's, stored in the model's feature configuration ("warp"), which
-// animate then applies to every input; the model's provenance says from what audio.
+// against the model's speaker's, then an fMLLR transform of the model's features of that audio
+// under the warp (fmllr.h), both stored in the model's feature configuration ("warp", "fmllr"),
+// which animate then applies to every input; the model's provenance says from what audio.
 //
 //   std::vector<std::unique_ptr<audio::AudioSource>> audio = ...;   // 16 kHz mono
 //   const VoiceAdaptation a = AdaptToVoice(model, audio);
@@ -14,6 +15,7 @@
 
 #include "audio/audio_source.h"
 #include "model/voxface_model.h"
+#include "runtime/fmllr.h"
 
 namespace vox::runtime {
 
@@ -22,6 +24,10 @@ namespace vox::runtime {
 // itself is usually two to three times longer.
 inline constexpr double kMinVoicedSeconds = 2.0;
 
+// The most audio the feature transform is estimated on: five minutes at 25 fps are 7,500
+// frames, fifteen times the parameters of a block, and keep the estimate under a few seconds.
+inline constexpr double kMaxTransformSeconds = 300.0;
+
 struct VoiceAdaptation {
   double warp = 1.0;           // the VTLN factor animate applies
   double median_f0_hz = 0;     // the voice's
@@ -29,11 +35,15 @@ struct VoiceAdaptation {
   double seconds = 0;          // audio read
   double voiced_seconds = 0;   // of it voiced
   std::vector<std::string> audio;  // the sources' names
+  FeatureTransform transform;      // fMLLR under the warp
+  int transform_frames = 0;        // the frames it was estimated on
+  double log_likelihood_before = 0, log_likelihood_after = 0;  // nats a frame (FmllrResult)
 };
 
 // Reads every source to its end. Throws vox::Error for a model without the reference pitch (one
 // trained before it was recorded), audio at another rate than 16 kHz, or less than
-// kMinVoicedSeconds of voiced speech in all of it (the message gives both figures).
+// kMinVoicedSeconds of voiced speech in all of it (the message gives both figures), or fewer
+// frames than the transform needs (FmllrOptions::min_frames).
 VoiceAdaptation AdaptToVoice(const model::VoxfaceModel& model,
                              const std::vector<std::unique_ptr<audio::AudioSource>>& audio);
 

@@ -9,7 +9,7 @@ namespace {
 
 using testing::ErrorOf;
 
-TEST(ApiAdapt, WarpFromThePitchIsStoredAndApplied) {
+TEST(ApiAdapt, WarpAndTransformAreStoredAndApplied) {
   const Model base = Model::Default();
   EXPECT_DOUBLE_EQ(base.warp(), 1.0);
   // A 220 Hz voice, twice the default model's speaker's pitch (~106 Hz): cbrt(0.48) = 0.78, so
@@ -25,13 +25,18 @@ TEST(ApiAdapt, WarpFromThePitchIsStoredAndApplied) {
   EXPECT_NEAR(back.warp(), 0.84, 1e-9);
   EXPECT_NE(back.provenance_json().find("\"adaptation\""), std::string::npos);
   EXPECT_NE(back.provenance_json().find("\"median_f0_hz\""), std::string::npos);
-  // The adapted model animates as the base model with that warp; its face is the base's.
+  EXPECT_NE(back.provenance_json().find("\"vtln-pitch+fmllr\""), std::string::npos);
+  // The adapted model animates as the base model with that warp and the feature transform
+  // estimated under it (Fmllr.AdaptStoresTheTransformAndAnimateAppliesIt checks the features):
+  // not as the warp alone. Its face is the base's.
   const std::vector<float> mono = testing::Tone(16000, 1, 1.5);
   AnimateOptions warped;
   warped.warp = 0.84;
   const Motion a = Animator(back).Animate(mono.data(), mono.size(), 16000);
   const Motion b = Animator(base, warped).Animate(mono.data(), mono.size(), 16000);
-  EXPECT_EQ(testing::MaxPointDiff(a, b), 0.0);
+  EXPECT_EQ(a.frames(), b.frames());
+  EXPECT_GT(testing::MaxPointDiff(a, b), 0.0);
+  EXPECT_EQ(testing::MaxPointDiff(a, Animator(back).Animate(mono.data(), mono.size(), 16000)), 0.0);
   EXPECT_EQ(back.point_names(), base.point_names());
   EXPECT_EQ(back.states(), base.states());
 }

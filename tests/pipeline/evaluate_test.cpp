@@ -273,8 +273,8 @@ TEST(PipelineShared, PhoneticStreamJoinsTheAcousticFeatures) {
 }
 
 // eval --adapt scores the test clips through animate's front end: the training speaker's own
-// clip keeps warp 1 (its pitch is the model's speaker's), so the report is unchanged; a warp
-// given by hand changes the vocal row and not the state-sequence row (the truth's).
+// clip keeps warp 1 (its pitch is the model's speaker's) but gets its fMLLR transform, so the
+// vocal row moves and the state-sequence row (the truth's) does not; so does a warp by hand.
 TEST(PipelineShared, EvalWithTheWarpScoresAnimatesFrontEnd) {
   if (Grid(kTest).empty()) GTEST_SKIP() << "../shared not present";
   const SharedClips* c = Clips();
@@ -287,7 +287,10 @@ TEST(PipelineShared, EvalWithTheWarpScoresAnimatesFrontEnd) {
   const EvaluationReport plain = EvaluateModelOnVideos(m, {{Grid(kTest), ""}}, e);
   e.animate.adapt = true;
   const EvaluationReport adapted = EvaluateModelOnVideos(m, {{Grid(kTest), ""}}, e);
-  EXPECT_EQ(adapted.ToJson(), plain.ToJson());
+  ASSERT_EQ(adapted.rows.size(), plain.rows.size());
+  EXPECT_EQ(adapted.rows[0].metrics.err, plain.rows[0].metrics.err);  // state_sequence
+  EXPECT_NE(adapted.rows[1].metrics.err, plain.rows[1].metrics.err);  // vocal
+  EXPECT_TRUE(std::isfinite(adapted.rows[1].metrics.err));
   e.animate.adapt = false;
   e.animate.warp = 0.88;
   const EvaluationReport warped = EvaluateModelOnVideos(m, {{Grid(kTest), ""}}, e);

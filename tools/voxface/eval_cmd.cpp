@@ -60,8 +60,8 @@ RunFunction Setup(CLI::App* app) {
                 "Score the vocal rows with the posterior-weighted trajectory (--soft, animate's default) "
                 "or through the Viterbi path (--hard)");
   app->add_flag("--adapt", a->options.adapt,
-                "Warp each test clip's voice by its pitch against the model's speaker's, as animate --adapt "
-                "does (every row scores the warped audio)");
+                "Adapt to each test clip's voice as animate --adapt does: the warp from its pitch, then fMLLR "
+                "(every row scores the adapted features)");
   app->add_option("--phonetic-weight", a->options.phonetic_weight,
                   "The phonetic stream's weight in the vocal rows (animate --phonetic-weight)")
       ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::phonetic_weight,

@@ -21,7 +21,8 @@ inline void AddVoiceFlags(CLI::App* app, voxface::AnimateOptions* options) {
       ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::warp, voxface::CheckAnimateOptions))
       ->capture_default_str();
   app->add_flag("--adapt", options->adapt,
-                "Choose the warp from the input's first minute: its pitch against the model's speaker's (VTLN)")
+                "Adapt to the input's voice from its first minute: the warp from its pitch against the model's "
+                "speaker's (VTLN), then a feature transform by likelihood (fMLLR; inputs of 2 s or more)")
       ->excludes("--warp");
   app->add_flag("!--no-phonetic", options->phonetic,
                 "Leave out the model's phonetic stream (pocketsphinx's phone posteriors; train --phonetic): "
