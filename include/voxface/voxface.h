@@ -127,6 +127,19 @@ VOXFACE_API void vf_animator_free(vf_animator* animator);
  * into *out, which the caller frees with vf_motion_free. VF_ERROR naming `path` for a missing,
  * undecodable or too short file. */
 VOXFACE_API vf_status vf_animator_animate_file(const vf_animator* animator, const char* path, vf_motion** out);
+/* How far a long call has got (voxface::Progress): `stage` ("analysing speech.wav", "recognising
+ * phones", "synthesising") and `unit` ("frames") are valid during the call only; `done` of
+ * `total` (0: not known in advance) rises from 0 to total in each stage. Called often, on the
+ * calling thread or, one at a time, from the library's worker threads: return quickly. Return 0
+ * to go on; anything else stops the call, which then fails with VF_ERROR ("stopped by the
+ * progress callback") and gives no motion. */
+typedef int (*vf_progress_callback)(const char* stage, const char* unit, int64_t done, int64_t total,
+                                    void* user_data);
+/* vf_animator_animate_file, telling `progress` (with `user_data`) how far it has got; a NULL
+ * progress is vf_animator_animate_file. */
+VOXFACE_API vf_status vf_animator_animate_file_progress(const vf_animator* animator, const char* path,
+                                                        vf_progress_callback progress, void* user_data,
+                                                        vf_motion** out);
 /* `count` floats (all channels together), `channels` interleaved, at `rate` Hz, full scale 1.0;
  * downmixed and resampled to the model's analysis rate, not kept. VF_INVALID_ARGUMENT for a
  * NULL buffer with count > 0, a rate or channel count < 1, or a count that is not a whole

@@ -24,7 +24,8 @@ void BindFeatures(py::module_& m);
 // what() is one line with its context chained).
 std::string Describe(const std::exception& e);
 
-// Runs body() with the GIL released (the library never calls back into Python here), and
+// Runs body() with the GIL released (the library calls back into Python only through callbacks
+// that take the GIL themselves, animate's progress), and
 // rethrows anything but a voxface::Error as one, so Python sees voxface.Error with the
 // one-line message that names the file. Only for code that touches no Python object.
 template <typename Body>
@@ -34,6 +35,8 @@ auto Guarded(Body&& body) -> decltype(body()) {
     return body();
   } catch (const Error&) {
     throw;
+  } catch (py::error_already_set&) {
+    throw;  // raised by a Python callback (animate's progress): the caller sees its own exception
   } catch (const std::bad_alloc&) {
     throw;  // pybind11 maps it to MemoryError
   } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 // voxface.Model: load, properties, and animate (the Animator is made per call: it is a few
 // matrices, far cheaper than the audio it animates, and keeps Model the only object to hold).
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,14 +28,37 @@ AnimateOptions Options(bool soft, double gain, double velocity_weight, double wa
 // animate(path) or animate(samples, rate): one Python method, two library calls.
 Motion Animate(const Model& model, const py::object& audio, const py::object& rate, bool soft, double gain,
                double velocity_weight, double warp, bool adapt, bool phonetic, const std::string& transcript,
-               const std::string& name) {
+               const std::string& name, const py::object& progress) {
   const AnimateOptions options = Options(soft, gain, velocity_weight, warp, adapt, phonetic, transcript);
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("animate: `progress` must be callable as progress(stage, unit, done, total)");
   if (py::isinstance<py::str>(audio) || py::hasattr(audio, "__fspath__")) {
     if (!rate.is_none())
       throw py::type_error("animate: `rate` is for a numpy array of samples; a file carries its own");
     const std::string path = py::str(py::module_::import("os").attr("fspath")(audio));
-    return Guarded([&] { return Animator(model, options).AnimateFile(path); });
+    if (progress.is_none()) return Guarded([&] { return Animator(model, options).AnimateFile(path); });
+    // Called from the library's threads with the GIL released: each report takes it. The
+    // callable is held by reference, alive for the whole call. What it raises ends the call (the
+    // library wraps it as its own Error on the way out) and is raised again here, as it was.
+    std::exception_ptr raised;
+    const ProgressCallback report = [&progress, &raised](const Progress& p) {
+      py::gil_scoped_acquire gil;
+      try {
+        progress(p.stage, p.unit, p.done, p.total);
+      } catch (py::error_already_set&) {
+        raised = std::current_exception();
+        throw;
+      }
+    };
+    try {
+      return Guarded([&] { return Animator(model, options).AnimateFile(path, report); });
+    } catch (...) {
+      if (raised) std::rethrow_exception(raised);
+      throw;
+    }
   }
+  if (!progress.is_none())
+    throw py::type_error("animate: `progress` reports on a file; an array of samples is animated at once");
   const std::string what = name.empty() ? "<samples>" : name;
   if (rate.is_none())
     throw py::type_error(what + ": animate(samples, rate): the sample rate (Hz) is required with an array");
@@ -84,11 +108,13 @@ void BindModel(py::module_& m) {
       .def("animate", &Animate, py::arg("audio"), py::arg("rate") = py::none(), py::kw_only(),
            py::arg("soft") = true, py::arg("gain") = 1.0, py::arg("velocity_weight") = 1.0, py::arg("warp") = 1.0,
            py::arg("adapt") = false, py::arg("phonetic") = true, py::arg("transcript") = "", py::arg("name") = "",
+           py::arg("progress") = py::none(),
            "Facial motion for speech: a file path, or a numpy array of samples with its rate (Hz). warp scales "
            "the voice's frequencies before analysis (VTLN, 0.8-1.25); adapt=True chooses it from the voice's "
            "pitch against the model's speaker's, then fits an fMLLR transform of the features. phonetic=False leaves out a model's phonetic stream (pocketsphinx's "
            "phone posteriors; ~20x faster, other voices followed less well). transcript: what the speech says, "
-           "aligned into the phonetic stream.")
+           "aligned into the phonetic stream. progress(stage, unit, done, total), for a file: told how far each "
+           "stage has got (total 0: unknown); what it raises stops the call and is raised here.")
       .def("__repr__", [](const Model& x) {
         return "<voxface.Model " + x.name() + ": " + std::to_string(x.point_names().size()) + " points, " +
                std::to_string(x.states()) + " states>";

@@ -177,3 +177,28 @@ def test_shared_transcript_of_a_grid_clip_changes_the_motion(model, shared_dir):
     assert aligned.frames == loop.frames and np.isfinite(aligned.points).all()
     assert 0.1 < np.abs(aligned.points - loop.points).max() < 20
     assert np.array_equal(model.animate(clip, transcript="set green by seven again").points, loop.points)
+
+
+def test_progress_reports_each_stage_and_can_stop_the_call(model, speech_wav, speech_motion):
+    seen = []
+    motion = model.animate(str(speech_wav), progress=lambda *report: seen.append(report))
+    assert np.array_equal(motion.points, speech_motion.points)
+    stages = [s for s, _, _, _ in seen]
+    assert stages[0].startswith("analysing") and stages[-1] == "synthesising"
+    assert "recognising phones" in stages  # the default model's phonetic stream
+    for stage, unit, done, total in seen:
+        assert unit == "frames" and 0 <= done <= total
+    assert seen[-1][2] == seen[-1][3] == motion.frames
+
+    class Stop(Exception):
+        pass
+
+    def stop(stage, unit, done, total):
+        raise Stop(stage)
+
+    with pytest.raises(Stop):
+        model.animate(str(speech_wav), progress=stop)
+    with pytest.raises(TypeError, match="callable"):
+        model.animate(str(speech_wav), progress=3)
+    with pytest.raises(TypeError, match="file"):
+        model.animate(np.zeros(16000, dtype=np.float32), 16000, progress=print)

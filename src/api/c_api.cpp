@@ -75,13 +75,22 @@ vf_status AnimateSamples(const vf_animator* animator, const float* samples, size
   });
 }
 
-vf_status AnimateFile(const vf_animator* animator, const char* path, vf_motion** out, const char* function) {
+vf_status AnimateFile(const vf_animator* animator, const char* path, vf_motion** out, const char* function,
+                      vf_progress_callback progress = nullptr, void* user_data = nullptr) {
   return Call([&] {
     Require(out, function, "out");
     *out = nullptr;
     Require(animator, function, "animator");
     Require(path, function, "path");
-    voxface::Motion motion = animator->animator.AnimateFile(path);
+    voxface::Motion motion =
+        progress == nullptr
+            ? animator->animator.AnimateFile(path)
+            : animator->animator.AnimateFile(path, [&](const voxface::Progress& p) {
+                // A C callback cannot throw; its non-zero answer becomes the exception that
+                // abandons the call (the library leaves nothing half-done).
+                if (progress(p.stage.c_str(), p.unit.c_str(), p.done, p.total, user_data) != 0)
+                  throw voxface::Error(std::string(path) + ": stopped by the progress callback");
+              });
     *out = WrapMotion(std::move(motion), animator->animator.model(), path);
   });
 }
@@ -256,6 +265,11 @@ void vf_animator_free(vf_animator* animator) { delete animator; }
 
 vf_status vf_animator_animate_file(const vf_animator* animator, const char* path, vf_motion** out) {
   return AnimateFile(animator, path, out, "vf_animator_animate_file");
+}
+
+vf_status vf_animator_animate_file_progress(const vf_animator* animator, const char* path,
+                                            vf_progress_callback progress, void* user_data, vf_motion** out) {
+  return AnimateFile(animator, path, out, "vf_animator_animate_file_progress", progress, user_data);
 }
 
 vf_status vf_animator_animate_samples(const vf_animator* animator, const float* samples, size_t count, int rate,

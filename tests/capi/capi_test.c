@@ -147,6 +147,24 @@ static int CheckSavedJson(const char* path, const vf_model* model, const vf_moti
   return t;
 }
 
+/* Progress reports as a caller's bar would take them; stops the call at `stop_at` reports. */
+typedef struct ProgressSeen {
+  int calls, stop_at, bad;
+  int64_t last_done, last_total;
+  char last_stage[64];
+} ProgressSeen;
+static int OnProgress(const char* stage, const char* unit, int64_t done, int64_t total, void* user) {
+  ProgressSeen* seen = (ProgressSeen*)user;
+  ++seen->calls;
+  if (stage == NULL || unit == NULL || stage[0] == '\0' || strcmp(unit, "frames") != 0 || done < 0 ||
+      (total > 0 && done > total))
+    ++seen->bad;
+  seen->last_done = done;
+  seen->last_total = total;
+  snprintf(seen->last_stage, sizeof seen->last_stage, "%s", stage ? stage : "");
+  return seen->stop_at > 0 && seen->calls >= seen->stop_at;
+}
+
 static int log_lines = 0;
 static void OnLog(int level, const char* message, void* user) {
   /* One line naming the file and what was skipped; count only those. */
@@ -190,6 +208,29 @@ static void Core(const char* dir) {
   CHECK(m != NULL && MaxDiff(b, m) < 1e-3); /* the file holds the buffer at 16 bits */
   vf_motion_free(m);
   m = NULL;
+
+  /* Progress: the same motion with a callback told each stage, ending at its total; a non-zero
+     answer stops the call with no motion and says why. */
+  {
+    vf_animator* animator = NULL;
+    ProgressSeen seen;
+    memset(&seen, 0, sizeof seen);
+    CHECK(vf_animator_new(model, NULL, &animator) == VF_OK);
+    CHECK(vf_animator_animate_file_progress(animator, wav, OnProgress, &seen, &m) == VF_OK);
+    CHECK(m != NULL && MaxDiff(b, m) < 1e-3);
+    CHECK(seen.calls >= 3 && seen.bad == 0);
+    CHECK(strcmp(seen.last_stage, "synthesising") == 0 && seen.last_total == vf_motion_frames(m) &&
+          seen.last_done == seen.last_total);
+    vf_motion_free(m);
+    memset(&seen, 0, sizeof seen);
+    seen.stop_at = 1;
+    CHECK(vf_animator_animate_file_progress(animator, wav, OnProgress, &seen, &m) == VF_ERROR && m == NULL);
+    CHECK(seen.calls == 1 && strstr(vf_last_error(), "stopped by the progress callback") != NULL);
+    CHECK(vf_animator_animate_file_progress(animator, wav, NULL, NULL, &m) == VF_OK && m != NULL);
+    vf_motion_free(m);
+    m = NULL;
+    vf_animator_free(animator);
+  }
 
   /* Options: a larger gain moves the points further from the default motion. */
   vf_animate_options_init(&options);
