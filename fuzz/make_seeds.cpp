@@ -15,6 +15,7 @@
 #include <sndfile.h>
 
 #include "features/feature_config_json.h"
+#include "model/feature_transform.h"
 #include "features/feature_pipeline.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -133,6 +134,15 @@ void Make(const fs::path& out, const fs::path& default_model) {
   for (const std::string target : {"fuzz_model", "fuzz_model_animate"})
     model::SaveModel(TinyModel(energy_only, 2, true), dir(target) / "energy-2states-png.vxf");
   model::SaveModel(TinyModel(defaults, 3, false), dir("fuzz_model_animate") / "default-features-3states.vxf");
+  // An adapted model (voxface adapt): its feature transform, which the model's Validate checks
+  // and Animator applies.
+  model::VoxfaceModel adapted = TinyModel(defaults, 3, false);
+  const auto dims = static_cast<Eigen::Index>(adapted.feature_columns.size());
+  model::FeatureTransform transform;
+  transform.blocks.push_back({0, 1.1 * Eigen::MatrixXd::Identity(dims, dims), Eigen::VectorXd::Constant(dims, 0.1)});
+  for (Eigen::Index i = 0; i + 1 < dims; ++i) transform.blocks[0].A(i, i + 1) = 0.05;
+  adapted.feature_config["fmllr"] = model::ToJson(transform);
+  model::SaveModel(adapted, dir("fuzz_model_animate") / "default-features-fmllr.vxf");
 
   features::FeaturePipelineOptions every;
   every.features.groups = features::ParseFeatureGroups("rasta-plp,plp,lpc,lpcc,formants,energy,bands,pitch");

@@ -14,6 +14,8 @@
 //   provenance               JSON
 #include "model/voxface_model.h"
 
+#include "model/feature_transform.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <set>
@@ -100,6 +102,10 @@ void VoxfaceModel::Validate() const {
   if (feature_columns.empty()) Fail("model has no audio feature columns");
   std::set<std::string> unique(feature_columns.begin(), feature_columns.end());
   if (unique.size() != feature_columns.size()) Fail("model audio feature columns repeat a name");
+  // An adapted model's feature transform (voxface adapt): checked here, where a loaded model's
+  // errors name its file, rather than first when an Animator applies it.
+  if (feature_config.contains("fmllr"))
+    WithContext("model feature transform", [&] { TransformFromJson(feature_config["fmllr"], AcousticDims(feature_columns)); });
   CheckHmm(facial, "model facial HMM");
   CheckHmm(vocal, "model vocal HMM");
   if (facial.Dims() != 2 * face_space.components())

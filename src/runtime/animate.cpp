@@ -57,7 +57,7 @@ bool HasPhonetic(const model::VoxfaceModel& m) { return AcousticDims(m) < m.voca
 // The fMLLR transform `voxface adapt` stored in the model (voice_adaptation.h), if any.
 std::optional<FeatureTransform> StoredTransform(const model::VoxfaceModel& m, int acoustic_dims) {
   if (!m.feature_config.contains("fmllr")) return std::nullopt;
-  return WithContext("model", [&] { return TransformFromJson(m.feature_config["fmllr"], acoustic_dims); });
+  return TransformFromJson(m.feature_config["fmllr"], acoustic_dims);  // checked by the model's Validate
 }
 
 // The raw energy column's value for 0.2 s of digital zeros through the model's pipeline (the

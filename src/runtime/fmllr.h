@@ -25,11 +25,17 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "hmm/gaussian_hmm.h"
+#include "model/feature_transform.h"
 
 namespace vox::runtime {
+
+// The transform and its stored form are the model's (model/feature_transform.h).
+using model::ApplyTransform;
+using model::FeatureTransform;
+using model::ToJson;
+using model::TransformFromJson;
 
 struct FmllrOptions {
   // EM passes: state posteriors under the current transform, then the transform that maximises
@@ -54,17 +60,6 @@ struct FmllrOptions {
   void Validate() const;  // throws vox::OptionError
 };
 
-// One affine map per block of acoustic columns.
-struct FeatureTransform {
-  struct Block {
-    int first = 0;          // first column
-    Eigen::MatrixXd A;      // D_k x D_k
-    Eigen::VectorXd b;      // D_k
-  };
-  std::vector<Block> blocks;
-  bool empty() const { return blocks.empty(); }
-};
-
 // The blocks of the model's acoustic columns: statics, then the d_ columns, when both are there
 // in that order and of equal number; else one block of them all.
 std::vector<std::pair<int, int>> TransformBlocks(const std::vector<std::string>& columns, int acoustic_dims);
@@ -80,15 +75,5 @@ struct FmllrResult {
 // first `acoustic_dims` of them transformed. Throws vox::Error for fewer than min_frames rows.
 FmllrResult EstimateFmllr(const hmm::GaussianHmm& vocal, const Eigen::MatrixXd& features,
                           const std::vector<std::pair<int, int>>& blocks, const FmllrOptions& options = {});
-
-// x' = A x + b for each block of every row. Throws vox::Error when a block reaches past the
-// features' columns.
-void ApplyTransform(const FeatureTransform& transform, Eigen::MatrixXd* features);
-
-// As stored in a model's feature configuration ("fmllr"): {"blocks": [{"first", "A" (rows),
-// "b"}]}. FromJson throws vox::Error naming what is wrong (sizes, non-finite entries, a block
-// with det A <= 0).
-nlohmann::json ToJson(const FeatureTransform& transform);
-FeatureTransform TransformFromJson(const nlohmann::json& j, int acoustic_dims);
 
 }  // namespace vox::runtime

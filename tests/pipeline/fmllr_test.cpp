@@ -172,6 +172,16 @@ TEST(Fmllr, AdaptStoresTheTransformAndAnimateAppliesIt) {
   EXPECT_EQ(adapted.provenance["adaptation"]["method"], "vtln-pitch+fmllr");
   const model::VoxfaceModel reread = model::ParseModel(model::SerializeModel(adapted), "adapted.vxf");
   EXPECT_EQ(reread.feature_config["fmllr"], adapted.feature_config["fmllr"]);
+  // A damaged transform is the model's error, found on load (where it is named by its file).
+  model::VoxfaceModel damaged = adapted;
+  auto& a00 = damaged.feature_config["fmllr"]["blocks"][0]["A"][0][0];
+  a00 = -a00.get<double>();
+  try {
+    damaged.Validate();
+    FAIL() << "a transform that flips a column's sign validated";
+  } catch (const Error& e) {
+    EXPECT_NE(DescribeException(e).find("model feature transform: fMLLR"), std::string::npos) << DescribeException(e);
+  }
   // The adapted model's features are the warped features through the stored transform.
   AnimateOptions warped;
   warped.warp = a.warp;
