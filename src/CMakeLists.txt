@@ -20,7 +20,7 @@ target_compile_definitions(vox_features_objects PUBLIC EIGEN_FFTW_DEFAULT)
 vox_stage(hmm RUNTIME DEPS vox::core Boost::headers)
 vox_stage(face RUNTIME DEPS vox::core)
 vox_stage(synth RUNTIME DEPS vox::core vox::hmm)
-vox_stage(model RUNTIME DEPS vox::core vox::hmm vox::face)
+vox_stage(model RUNTIME DEPS vox::core vox::phonetic vox::hmm vox::face)
 # The 3D head (TR-98-20 §2.4's "textured low-poly 3D head"): MediaPipe's canonical face mesh
 # fitted to the model's reference face and driven by its points, and its glTF file. Eigen only,
 # so the runtime library can write glTF without OpenCV.
@@ -32,7 +32,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/head/canonical_face.cpp PR
 # Controls other tools read (ARKit blendshapes, visemes, action units, Rhubarb mouth cues) from
 # a face's points; below export, whose motion JSON and controls files carry them.
 vox_stage(controls RUNTIME DEPS vox::core vox::face vox::model)
-vox_stage(runtime RUNTIME DEPS vox::core vox::audio vox::features vox::hmm vox::synth vox::model)
+vox_stage(runtime RUNTIME DEPS vox::core vox::audio vox::phonetic vox::features vox::hmm vox::synth vox::model)
 # Every output behind one interface (export/format.h) and one registry: motion JSON/CSV, the
 # controls, Rhubarb's cue files, the browser player, the 3D head as glTF (the MP4 previews are
 # preview/'s, registered by libvoxface_train). The player's page (export/player_template.cpp
@@ -53,7 +53,7 @@ vox_stage(eval DEPS vox::core vox::hmm vox::synth)
 vox_stage(augment DEPS vox::core vox::ffmpeg PkgConfig::FFMPEG PkgConfig::AVFILTER PkgConfig::FFTW3)
 target_compile_definitions(vox_augment_objects PRIVATE EIGEN_FFTW_DEFAULT)
 # Clips, training and evaluation (TR-98-20 §2.2).
-vox_stage(pipeline DEPS vox::core vox::audio vox::features vox::augment vox::video vox::track vox::hmm vox::face vox::synth
+vox_stage(pipeline DEPS vox::core vox::audio vox::phonetic vox::features vox::augment vox::video vox::track vox::hmm vox::face vox::synth
   vox::model vox::controls vox::runtime vox::eval)
 # Pictures for people: the MP4 previews (2D photo warp or 3D head) with their frames, the track
 # overlay and the figure-eight plot (TR-98-20 Figure 4).

@@ -25,7 +25,7 @@ void BindFeatures(py::module_& m);
 std::string Describe(const std::exception& e);
 
 // Runs body() with the GIL released (the library calls back into Python only through callbacks
-// that take the GIL themselves, animate's progress), and
+// that take the GIL themselves and re-raise their own exceptions: animate's progress), and
 // rethrows anything but a voxface::Error as one, so Python sees voxface.Error with the
 // one-line message that names the file. Only for code that touches no Python object.
 template <typename Body>
@@ -35,8 +35,6 @@ auto Guarded(Body&& body) -> decltype(body()) {
     return body();
   } catch (const Error&) {
     throw;
-  } catch (py::error_already_set&) {
-    throw;  // raised by a Python callback (animate's progress): the caller sees its own exception
   } catch (const std::bad_alloc&) {
     throw;  // pybind11 maps it to MemoryError
   } catch (const std::exception& e) {

@@ -55,9 +55,10 @@ enum ControlPart : unsigned {
 };
 
 // `points` T x 2P in the model's registered face (runtime::Animation::points); `voice` the
-// audio's energy and periodicity per frame (VoiceEvidence; empty energies: all voiced); `fps` the frames' rate; `duration` the audio's length in seconds, where
-// the cues end (0: T / fps). Only the groups in `parts` are filled; the others stay empty. Each
-// group's values do not depend on which others are computed with it.
+// audio's energy and periodicity per frame (VoiceEvidence; empty energies: all voiced); `fps`
+// the frames' rate; `duration` the audio's length in seconds, where the cues end (0: T / fps).
+// Only the groups in `parts` are filled; the others stay empty. Each group's values do not
+// depend on which others are computed with it.
 Controls ComputeControls(const model::VoxfaceModel& model, const Eigen::MatrixXd& points,
                          const VoiceEvidence& voice, double fps, const ControlOptions& options = {},
                          double duration = 0, unsigned parts = kAllControls);

@@ -22,9 +22,4 @@ void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePi
   table->columns.insert(table->columns.end(), names.begin(), names.end());
 }
 
-std::size_t AcousticColumns(const std::vector<std::string>& columns) {
-  return static_cast<std::size_t>(
-      std::count_if(columns.begin(), columns.end(), [](const std::string& c) { return c.rfind("ph_", 0) != 0; }));
-}
-
 }  // namespace vox::features

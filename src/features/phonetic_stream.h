@@ -22,8 +22,4 @@ void AppendPhonetic(const std::vector<float>& samples, int rate, const FeaturePi
                     const std::string& name, FeatureTable* table, const std::string& transcript = "",
                     const ProgressReporter& progress = {});
 
-// The number of leading columns that are not the phonetic stream's (the ones normalisation
-// scales).
-std::size_t AcousticColumns(const std::vector<std::string>& columns);
-
 }  // namespace vox::features

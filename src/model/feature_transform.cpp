@@ -1,17 +1,10 @@
 #include "model/feature_transform.h"
 
-#include <algorithm>
-
 #include <Eigen/LU>
 
 #include "core/error.h"
 
 namespace vox::model {
-
-int AcousticDims(const std::vector<std::string>& columns) {
-  return static_cast<int>(
-      std::count_if(columns.begin(), columns.end(), [](const std::string& c) { return c.rfind("ph_", 0) != 0; }));
-}
 
 void ApplyTransform(const FeatureTransform& transform, Eigen::MatrixXd* features) {
   for (const FeatureTransform::Block& k : transform.blocks) {

@@ -4,7 +4,6 @@
 // reported naming the file.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,14 +27,11 @@ struct FeatureTransform {
 void ApplyTransform(const FeatureTransform& transform, Eigen::MatrixXd* features);
 
 // As stored in a model's feature configuration ("fmllr"): {"blocks": [{"first", "A" (rows),
-// "b"}]}, the blocks in order from column 0 and covering the `acoustic_dims` first columns.
+// "b"}]}, the blocks in order from column 0 and covering the `acoustic_dims` first columns (all
+// but the phonetic stream's: phonetic::AcousticColumns).
 // TransformFromJson throws vox::Error naming what is wrong (sizes, non-finite entries, a block
 // with det A <= 0).
 nlohmann::json ToJson(const FeatureTransform& transform);
 FeatureTransform TransformFromJson(const nlohmann::json& j, int acoustic_dims);
-
-// The acoustic columns a transform covers: all but the phonetic stream's, which are named ph_*
-// (phonetic/phone_posteriors.h, features/phonetic_stream.h) and come last.
-int AcousticDims(const std::vector<std::string>& columns);
 
 }  // namespace vox::model

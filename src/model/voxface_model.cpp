@@ -14,6 +14,7 @@
 //   provenance               JSON
 #include "model/voxface_model.h"
 
+#include "phonetic/phone_posteriors.h"
 #include "model/feature_transform.h"
 
 #include <algorithm>
@@ -105,7 +106,9 @@ void VoxfaceModel::Validate() const {
   // An adapted model's feature transform (voxface adapt): checked here, where a loaded model's
   // errors name its file, rather than first when an Animator applies it.
   if (feature_config.contains("fmllr"))
-    WithContext("model feature transform", [&] { TransformFromJson(feature_config["fmllr"], AcousticDims(feature_columns)); });
+    WithContext("model feature transform", [&] {
+      TransformFromJson(feature_config["fmllr"], static_cast<int>(phonetic::AcousticColumns(feature_columns)));
+    });
   CheckHmm(facial, "model facial HMM");
   CheckHmm(vocal, "model vocal HMM");
   if (facial.Dims() != 2 * face_space.components())

@@ -132,6 +132,11 @@ const std::vector<std::string>& ColumnNames() {
   return names;
 }
 
+std::size_t AcousticColumns(const std::vector<std::string>& columns) {
+  return static_cast<std::size_t>(
+      std::count_if(columns.begin(), columns.end(), [](const std::string& c) { return c.rfind("ph_", 0) != 0; }));
+}
+
 // pocketsphinx's model folder: $VOXFACE_POCKETSPHINX_MODELDIR when set (a model installed
 // elsewhere than Debian puts it), else the one pkg-config named at build time.
 std::string ModelRoot() {

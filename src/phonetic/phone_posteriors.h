@@ -32,6 +32,10 @@ inline constexpr double kPosteriorFloor = 0.01;
 // ph_ou.
 const std::vector<std::string>& ColumnNames();
 
+// The number of leading columns of a feature table that are not the phonetic stream's (the ph_
+// ones, which come last): the ones normalisation scales and fMLLR transforms.
+std::size_t AcousticColumns(const std::vector<std::string>& columns);
+
 // The viseme class index of a CMU phone ("AA", "B", ...), or of a filler ("SIL", "<s>",
 // "[NOISE]"...: silence); -1 for anything else.
 int ClassOf(const std::string& phone);

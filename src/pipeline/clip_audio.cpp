@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "features/frame_sink.h"
 #include "features/phonetic_stream.h"
+#include "phonetic/phone_posteriors.h"
 
 namespace vox::pipeline {
 namespace {
@@ -57,7 +58,7 @@ void ScaleClips(std::vector<ClipData>* clips) {
   // The acoustic columns only: the phonetic stream (appended last) is log posteriors, already in
   // units that do not depend on the voice or the channel.
   const std::vector<std::string>& columns = clips->front().feature_columns;
-  const auto d = static_cast<Eigen::Index>(features::AcousticColumns(columns));
+  const auto d = static_cast<Eigen::Index>(phonetic::AcousticColumns(columns));
   Eigen::MatrixXd sds(static_cast<Eigen::Index>(clips->size()), d);
   for (std::size_t i = 0; i < clips->size(); ++i)
     sds.row(static_cast<Eigen::Index>(i)) = ColumnStddev((*clips)[i].features.leftCols(d)).transpose();

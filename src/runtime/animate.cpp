@@ -11,6 +11,7 @@
 #include "features/phonetic_stream.h"
 #include "features/video_alignment.h"
 #include "features/voice_pitch.h"
+#include "phonetic/phone_posteriors.h"
 #include "runtime/fmllr.h"
 #include "runtime/voice_adaptation.h"
 #include "runtime/warp.h"
@@ -49,7 +50,7 @@ hmm::GaussianHmm Marginal(hmm::GaussianHmm h, Eigen::Index d) {
 }
 
 Eigen::Index AcousticDims(const model::VoxfaceModel& m) {
-  return static_cast<Eigen::Index>(features::AcousticColumns(m.feature_columns));
+  return static_cast<Eigen::Index>(phonetic::AcousticColumns(m.feature_columns));
 }
 
 bool HasPhonetic(const model::VoxfaceModel& m) { return AcousticDims(m) < m.vocal.Dims(); }
@@ -190,8 +191,11 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
     sink = raw_energy.get();
   }
   features::FeaturePipeline pipeline(fo, rate, source.name());
-  // On the signal the features hear (warped or not: a warp moves the pitch, not its presence).
-  features::FramePeriodicity periodicity(rate, fo.fps);
+  // On the signal the features hear (warped or not: a warp moves the pitch, not its presence);
+  // only for a model with an energy column, the one voicing the periodicity gates.
+  std::optional<features::FramePeriodicity> periodicity;
+  const std::vector<std::string>& columns = model_.feature_columns;
+  if (std::find(columns.begin(), columns.end(), "energy") != columns.end()) periodicity.emplace(rate, fo.fps);
   std::vector<float> block(1 << 14);
   int64_t pushed = 0;
   // In the motion's frames, as every stage reports: the input's samples read so far (the warp
@@ -205,7 +209,7 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
   progress.Report(kAnalyseStage, "frames", 0, total);
   while (const std::size_t n = input->Read(block.data(), block.size())) {
     pipeline.Push(block.data(), n, sink);
-    periodicity.Push(block.data(), n);
+    if (periodicity) periodicity->Push(block.data(), n);
     pushed += static_cast<int64_t>(n);
     progress.Report(kAnalyseStage, "frames", frames_read(), total);
   }
@@ -221,14 +225,14 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
     Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones",
          source.name(), out.table.columns.size(), model_.feature_columns.size());
   out.energy = raw_energy ? raw_energy->values() : Eigen::VectorXd();
-  out.periodicity = periodicity.Finish(out.table.values.rows());
+  if (periodicity) out.periodicity = periodicity->Finish(out.table.values.rows());
   if (warped) {
     // The resampler's rounding can leave the warped signal's frame count one off the input's.
     const Eigen::Index want = features::NumVideoFrames(out.samples, rate, model_.frame_rate);
     if (out.table.values.rows() != want && out.table.values.rows() > 0) {
       out.table.values = features::FitRows(out.table.values, want);
       if (out.energy.size()) out.energy = features::FitRows(out.energy, want).col(0);
-      out.periodicity = features::FitRows(out.periodicity, want).col(0);
+      if (out.periodicity.size()) out.periodicity = features::FitRows(out.periodicity, want).col(0);
     }
   }
   return out;

@@ -106,7 +106,8 @@ struct Animation {
   // can tell silence from quiet speech in absolute terms; -inf when there is no energy column.
   double silence_energy = -std::numeric_limits<double>::infinity();
   // T: how periodic the sound is around each frame (features::FramePeriodicity, [0, 1]), so the
-  // controls can tell a breath from speech; empty when animated from features alone.
+  // controls can tell a breath from speech; empty when animated from features alone or when the
+  // model has no energy column (then nothing reads it: every frame is voiced).
   Eigen::VectorXd periodicity;
   int64_t samples = 0;                   // audio samples analysed
   int sample_rate = 0;                   // their rate

@@ -44,12 +44,10 @@ struct StateTarget {
 struct Layout {
   std::vector<int> row, col, block, i, j;
   std::vector<std::pair<int, int>> blocks;
-  int da = 0;
 };
 
 Layout MakeLayout(const std::vector<std::pair<int, int>>& blocks, int da, bool diagonal) {
   Layout l;
-  l.da = da;
   l.blocks = blocks;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     const auto [first, n] = blocks[k];

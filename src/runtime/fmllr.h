@@ -13,8 +13,9 @@
 // mean given its phonetic columns. Short inputs get diagonal blocks (FmllrOptions::
 // full_from_frames): a scale and shift per column.
 //
-//   const FeatureTransform f = EstimateFmllr(model.vocal, features, acoustic_dims);
-//   ApplyTransform(f, &features);  // the acoustic columns, in place
+//   const auto blocks = TransformBlocks(model.feature_columns, acoustic_dims);
+//   const FmllrResult r = EstimateFmllr(model.vocal, features, blocks);
+//   ApplyTransform(r.transform, &features);  // the acoustic columns, in place
 //
 // Index conventions (core/glossary.h): features T x D one row per frame; the acoustic columns are
 // the first `acoustic_dims`; W_k = [A_k b_k] is D_k x (D_k + 1) for block k.
@@ -48,8 +49,8 @@ struct FmllrOptions {
   double prior_frames = 100.0;
   // Fewer frames than this (2 s at 25 fps, a short sentence) hold too few phones to say anything
   // of a voice. Above it the prior keeps a short input's transform near the identity: on the
-  // 3 s GRID clips of two unseen talkers (75 frames each) it moved the mouth's r 0.630 -> 0.630
-  // with the phonetic stream (s26 0.46 -> 0.48) and 0.588 -> 0.592 without (s26 0.39 -> 0.44).
+  // 3 s GRID clips of two unseen talkers (75 frames each, diagonal blocks) it moved the mouth's
+  // r 0.630 -> 0.634 with the phonetic stream (s26 0.46 -> 0.47) and 0.588 -> 0.592 without.
   int min_frames = 50;
   // Below this many frames only the diagonal of each A (and b) is estimated: 88 parameters
   // instead of 1,012 for the default model's 22 + 22 columns. A full block needs a few frames

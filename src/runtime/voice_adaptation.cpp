@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "features/voice_pitch.h"
 #include "audio/memory_source.h"
-#include "features/phonetic_stream.h"
+#include "phonetic/phone_posteriors.h"
 #include "runtime/animate.h"
 #include "runtime/warp.h"
 
@@ -36,7 +36,7 @@ void EstimateTransform(const model::VoxfaceModel& model, const std::vector<std::
   const FmllrOptions o;
   if (all.rows() < o.min_frames)
     Fail("adapt: {:.1f} s of audio; the feature transform needs at least {:.1f} s", a->seconds, o.min_frames / base.fps());
-  const auto acoustic = static_cast<int>(features::AcousticColumns(used.feature_columns));
+  const auto acoustic = static_cast<int>(phonetic::AcousticColumns(used.feature_columns));
   const FmllrResult r = EstimateFmllr(used.vocal, all, TransformBlocks(used.feature_columns, acoustic), o);
   a->transform = r.transform;
   a->transform_frames = static_cast<int>(all.rows());

@@ -84,16 +84,25 @@ TEST(ProgressCli, QuietShowsNothing) {
   }
 }
 
+// `voxface animate INPUT -o OUTPUT` with stderr piped and every progress line the rules allow
+// (AFTER=0, EVERY=0): what it printed there, into *text. The call must succeed (a fatal failure
+// otherwise: callers wrap it in ASSERT_NO_FATAL_FAILURE).
+void PipedProgress(const fs::path& input, const fs::path& output, std::string* text) {
+  const fs::path err = output.parent_path() / "stderr.txt";
+  ASSERT_EQ(testutil::Shell("(VOXFACE_PROGRESS_AFTER=0 VOXFACE_PROGRESS_EVERY=0 " + std::string(VOX_CLI_PATH) +
+                            " animate " + input.string() + " -o " + output.string() + " 2>" + err.string() + ")")
+                .first,
+            0);
+  *text = testutil::ReadFile(err);
+}
+
 TEST(ProgressCli, PipedPrintsPlainLines) {
   const fs::path dir = testutil::TestDir();
   const fs::path wav = testutil::WriteWav(dir / "twenty.wav", testutil::Buzz(20));
   const fs::path err = dir / "stderr.txt";
   // Every whole percent (EVERY=0): the most lines the rules allow, all plain.
-  ASSERT_EQ(testutil::Shell("(VOXFACE_PROGRESS_AFTER=0 VOXFACE_PROGRESS_EVERY=0 " + std::string(VOX_CLI_PATH) +
-                            " animate " + wav.string() + " -o " + (dir / "a.mp4").string() + " 2>" + err.string() + ")")
-                .first,
-            0);
-  const std::string text = testutil::ReadFile(err);
+  std::string text;
+  ASSERT_NO_FATAL_FAILURE(PipedProgress(wav, dir / "a.mp4", &text));
   EXPECT_EQ(text.find('\r'), std::string::npos);
   EXPECT_EQ(text.find('\x1b'), std::string::npos);
   const std::regex line(R"(voxface: (analysing|recognising phones|synthesising|writing a\.mp4): (\d+)/500 frames \((\d+)%\)(, \d+:\d\d elapsed, \S+ frames/s, ETA (\d+:\d\d|--:--)| in \d+:\d\d, \S+ frames/s))");
@@ -124,12 +133,8 @@ TEST(ProgressCli, AContainersAudioHasATotalAndAnEta) {
   const fs::path wav = testutil::WriteWav(dir / "twenty.wav", testutil::Buzz(20));
   const fs::path mka = dir / "twenty.mka";
   ASSERT_EQ(testutil::Shell("ffmpeg -loglevel error -y -i " + wav.string() + " -c:a flac " + mka.string()).first, 0);
-  const fs::path err = dir / "stderr.txt";
-  ASSERT_EQ(testutil::Shell("(VOXFACE_PROGRESS_AFTER=0 VOXFACE_PROGRESS_EVERY=0 " + std::string(VOX_CLI_PATH) +
-                            " animate " + mka.string() + " -o " + (dir / "a.json").string() + " 2>" + err.string() + ")")
-                .first,
-            0);
-  const std::string text = testutil::ReadFile(err);
+  std::string text;
+  ASSERT_NO_FATAL_FAILURE(PipedProgress(mka, dir / "a.json", &text));
   std::istringstream in(text);
   int analysing = 0, with_eta = 0;
   for (std::string l; std::getline(in, l);) {

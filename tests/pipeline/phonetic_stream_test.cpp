@@ -53,7 +53,7 @@ Eigen::MatrixXd LogB(const model::VoxfaceModel& m, const runtime::AnimateOptions
 TEST(PhoneticStream, LeavingItOutIsTheExactMarginal) {
   const model::VoxfaceModel m = WithStream();
   const Eigen::Index d = testing::TestModel().vocal.Dims();
-  EXPECT_EQ(features::AcousticColumns(m.feature_columns), static_cast<std::size_t>(d));
+  EXPECT_EQ(phonetic::AcousticColumns(m.feature_columns), static_cast<std::size_t>(d));
   runtime::AnimateOptions off;
   off.phonetic = false;
   const model::VoxfaceModel marginal = runtime::ModelFor(m, off);
