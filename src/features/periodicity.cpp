@@ -1,6 +1,9 @@
 #include "features/periodicity.h"
 
 #include <algorithm>
+#include <limits>
+
+#include "core/error.h"
 
 namespace vox::features {
 
@@ -35,7 +38,7 @@ void FramePeriodicity::Compute(std::int64_t t) {
 void FramePeriodicity::Push(const float* samples, std::size_t count) {
   buffer_.insert(buffer_.end(), samples, samples + count);
   received_ += static_cast<std::int64_t>(count);
-  auto next = static_cast<std::int64_t>(values_.size());
+  std::int64_t next = computed();
   while (WindowStart(next) + pitch_.window() <= received_) Compute(next++);
   // Keep only what the next frame's window still needs.
   const std::int64_t keep_from = std::clamp(WindowStart(next), buffer_start_, received_);
@@ -43,7 +46,21 @@ void FramePeriodicity::Push(const float* samples, std::size_t count) {
   buffer_start_ = keep_from;
 }
 
+double FramePeriodicity::Take(std::int64_t t) {
+  VOX_ASSERT(t >= values_first_);
+  while (computed() <= t) Compute(computed());
+  values_.erase(values_.begin(), values_.begin() + (t - values_first_));
+  values_first_ = t;
+  return values_.front();
+}
+
+double FramePeriodicity::Peek(std::int64_t t) const {
+  if (t < values_first_ || t >= computed()) return std::numeric_limits<double>::quiet_NaN();
+  return values_[static_cast<std::size_t>(t - values_first_)];
+}
+
 Eigen::VectorXd FramePeriodicity::Finish(Eigen::Index frames) {
+  VOX_ASSERT(values_first_ == 0);
   while (static_cast<Eigen::Index>(values_.size()) < frames) Compute(static_cast<std::int64_t>(values_.size()));
   Eigen::VectorXd out(frames);
   for (Eigen::Index t = 0; t < frames; ++t) out(t) = values_[static_cast<std::size_t>(t)];

@@ -33,6 +33,14 @@ class FramePeriodicity {
   // The first `frames` frames (computing the rest with zeros past the end, as the pitch track
   // pads), so that the values line up with the feature table's rows.
   Eigen::VectorXd Finish(Eigen::Index frames);
+  // The streaming form, for a reader that takes each frame once, in order (runtime/stream.h):
+  // frames computed so far, and frame t's value (t >= the last one taken; beyond computed()
+  // only once the input has ended, then with zeros past the end as Finish), forgetting the
+  // frames before it so memory stays flat. Finish() is not called on a stream read this way.
+  std::int64_t computed() const { return values_first_ + static_cast<std::int64_t>(values_.size()); }
+  double Take(std::int64_t t);
+  // Frame t's value if computed (t >= the last one taken), else NaN; forgets nothing.
+  double Peek(std::int64_t t) const;
 
  private:
   // The first sample of frame t's window (may be negative near the start).
@@ -46,7 +54,8 @@ class FramePeriodicity {
   std::vector<float> buffer_;  // samples from buffer_start_ on
   std::vector<float> window_;  // one frame's window, zero-padded outside the input
   std::int64_t buffer_start_ = 0, received_ = 0;
-  std::vector<double> values_;  // one per frame computed so far
+  std::vector<double> values_;  // frames [values_first_, computed()) computed so far
+  std::int64_t values_first_ = 0;
 };
 
 }  // namespace vox::features

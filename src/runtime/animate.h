@@ -187,6 +187,7 @@ class Animator {
   Eigen::VectorXd EnergyColumn(const Eigen::MatrixXd& features) const;
 
  private:
+  friend class AnimationStream;  // runtime/stream.h: the same model, densities and solver, frame by frame
   struct Extracted;
   // Samples at `rate` in one frame of the model (rounded up): the shortest input it animates.
   int64_t OneFrame(int rate) const;
