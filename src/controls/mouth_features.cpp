@@ -85,10 +85,14 @@ Eigen::VectorXd Voicing(const VoiceEvidence& voice, Eigen::Index frames, const V
 
 }  // namespace
 
-MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const VoiceEvidence& voice,
-                                   const Calibration& c, const VoicingOptions& options) {
+Eigen::VectorXd ComputeVoicing(const VoiceEvidence& voice, Eigen::Index frames, const VoicingOptions& options) {
   options.Validate();
+  return Voicing(voice, frames, options);
+}
+
+MouthFeatures CalibratedMouth(const Eigen::MatrixXd& measures, const Calibration& c, Eigen::VectorXd voiced) {
   const Eigen::Index frames = measures.rows();
+  if (voiced.size() != frames) Fail("controls: {} voicing values for {} frames", voiced.size(), frames);
   MouthFeatures f;
   f.open.resize(frames);
   f.round.resize(frames);
@@ -101,8 +105,13 @@ MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const VoiceE
     f.spread(t) = Calibrated(m(Measure::kWidth), c, Measure::kWidth, true, false);
     f.tuck(t) = Calibrated(m(Measure::kLowerRoll), c, Measure::kLowerRoll, false, false);
   }
-  f.voiced = Voicing(voice, frames, options);
+  f.voiced = std::move(voiced);
   return f;
+}
+
+MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const VoiceEvidence& voice,
+                                   const Calibration& c, const VoicingOptions& options) {
+  return CalibratedMouth(measures, c, ComputeVoicing(voice, measures.rows(), options));
 }
 
 }  // namespace vox::controls

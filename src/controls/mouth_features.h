@@ -77,5 +77,9 @@ struct VoiceEvidence {
 // Per frame: T x kMeasureCount measures and the voice's evidence.
 MouthFeatures ComputeMouthFeatures(const Eigen::MatrixXd& measures, const VoiceEvidence& voice,
                                    const Calibration& calibration, const VoicingOptions& options = {});
+// The two halves of ComputeMouthFeatures: the voicing of `frames` frames from their evidence
+// (speech 1 .. silence 0), and the calibrated mouth of each frame with a given voicing.
+Eigen::VectorXd ComputeVoicing(const VoiceEvidence& voice, Eigen::Index frames, const VoicingOptions& options = {});
+MouthFeatures CalibratedMouth(const Eigen::MatrixXd& measures, const Calibration& calibration, Eigen::VectorXd voiced);
 
 }  // namespace vox::controls

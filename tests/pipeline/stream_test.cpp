@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "controls/frame_controls.h"
 #include "core/error.h"
 #include "model/voxface_model.h"
 #include "pipeline/animate_test_util.h"
@@ -110,6 +111,32 @@ TEST(Stream, EachFrameLeavesOnceInOrderWithinItsLookahead) {
     }
     EXPECT_GE(early, 50 - lag - 3) << "lag " << lag;  // only the last few wait for the end
     EXPECT_NEAR(lookahead - lag / 25.0, runtime::FeatureLookahead(animator.feature_options(), testing::kRate), 1e-9);
+  }
+}
+
+TEST(Stream, FrameControlsWithTheWholeInputInViewAreTheOfflineControls) {
+  // History and look-ahead spanning the input: each frame's controls are ComputeControls'.
+  const std::vector<float> audio = Recording({0.5, 0.9, 0.4, 0.7, 0.5}, 170);
+  const runtime::Animator animator(TestModel(), {});
+  auto source = MemorySource(audio);
+  const runtime::Animation a = animator.Run(*source);
+  ASSERT_GT(a.energy.size(), 0);
+  controls::FrameControlOptions o;
+  o.controls.voicing.silence_energy = a.silence_energy;
+  const controls::Controls c = controls::ComputeControls(TestModel(), a.points, {a.energy, a.periodicity}, 25,
+                                                         o.controls);
+  controls::FrameControls live(TestModel(), o);
+  for (int t = 0; t < a.frames(); ++t) {
+    const auto n = static_cast<std::size_t>(a.frames() - t);
+    std::vector<double> e(a.energy.data() + t, a.energy.data() + a.frames());
+    std::vector<double> p(a.periodicity.data() + t, a.periodicity.data() + a.frames());
+    ASSERT_EQ(e.size(), n);
+    const controls::FrameControlValues& v = live.Next(a.points.row(t), e, p);
+    EXPECT_LT((v.blendshapes - c.blendshapes.row(t)).cwiseAbs().maxCoeff(), 1e-12) << t;
+    EXPECT_LT((v.visemes - c.visemes.row(t)).cwiseAbs().maxCoeff(), 1e-12) << t;
+    EXPECT_NEAR(v.voiced, c.voiced(t), 1e-12) << t;
+    EXPECT_NEAR(v.opening, c.opening(t), 1e-12) << t;
+    EXPECT_EQ(v.shape, controls::MouthShapeLetter(c.shapes[static_cast<std::size_t>(t)])) << t;
   }
 }
 
