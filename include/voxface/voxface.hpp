@@ -242,31 +242,60 @@ class VOXFACE_API Motion {
   std::unique_ptr<Impl> impl_;
 };
 
-// One frame as a stream delivers it.
+// One frame as a stream delivers it, with its controls (docs/controls.md) as the motion's, from
+// what the stream has heard so far. The pointers are valid during the callback only.
 struct Frame {
   int index = 0;
   double time = 0;
   int state = 0;
-  double confidence = 0;
+  double confidence = 0;           // P(state | the audio up to the look-ahead)
   const double* points = nullptr;  // P x 2: x0, y0, x1, y1, ...
   int point_count = 0;
+  const double* blendshapes = nullptr;  // ARKit's 52 (Motion::blendshape_names() order), [0, 1]
+  int blendshape_count = 0;
+  const double* visemes = nullptr;      // the 15 visemes (Motion::viseme_names() order)
+  int viseme_count = 0;
+  double mouth_opening = 0;  // calibrated, [0, 1], times voicing
+  double voicing = 0;        // speech 1 .. silence 0
+  char mouth_shape = 'X';    // Rhubarb's letter, A-H or X
+  double audio_seconds = 0;  // seconds of audio pushed when the frame became final
 };
 using FrameCallback = std::function<void(const Frame& frame)>;
 
+// How a stream trades look-ahead for accuracy (docs/live.md).
+struct StreamOptions {
+  // Frames the decoder and eq. 3 look past a frame before it is final, on top of the features'
+  // own ~75 ms (analysis window and deltas): 1 frame (40 ms at 25 fps) keeps the whole under
+  // 120 ms. A lag past the input's end delivers every frame at Finish(), equal to Animate with
+  // running normalisation and without the phonetic stream.
+  int lag = 1;
+  // Frames made final together: 1 delivers each as soon as it can; larger batches the work.
+  int block = 1;
+  // true: Finish() returns every frame as a Motion; false: it returns no frames and memory
+  // stays flat however long the stream runs (a live feed read through the callback only).
+  bool keep_motion = true;
+};
+
 class Animator;
 
-// Audio pushed in pieces, frames delivered through a callback. Today it is batch-equivalent:
-// the frames are delivered by Finish(), identical to Animator::Animate on the whole buffer (eq. 3
-// is solved over the whole utterance); a low-latency version keeps this interface.
+// Audio pushed in pieces, each frame delivered through the callback as soon as it is final
+// (StreamOptions::lag). A stream normalises the features by the audio so far (5 s memory) and
+// does without the phonetic stream, whose decoder needs the whole utterance; AnimateOptions'
+// adapt is refused (adapt the model first: Model::AdaptedTo).
 class VOXFACE_API Stream {
  public:
   ~Stream();
   Stream(Stream&& other) noexcept;
   Stream& operator=(Stream&& other) noexcept;
-  // `count` floats, interleaved when the stream has several channels, full scale 1.0.
+  // `count` floats, interleaved when the stream has several channels, full scale 1.0. Calls the
+  // callback for every frame that became final; an exception it throws leaves Push unchanged
+  // and ends the stream.
   void Push(const float* samples, std::size_t count);
-  // Ends the audio: calls the callback for every frame in order and returns the whole motion.
+  // Ends the audio: delivers the remaining frames and returns the motion (see keep_motion).
   Motion Finish();
+  // Seconds of audio past a frame's time the stream needs before it delivers the frame: the
+  // features' look-ahead, the lag, and the resampler's delay for input not at 16 kHz.
+  double lookahead_seconds() const;
 
  private:
   friend class Animator;
@@ -294,8 +323,9 @@ class VOXFACE_API Animator {
   // the model's analysis rate). `name` is used in error messages.
   Motion Animate(const float* samples, std::size_t count, int sample_rate, int channels = 1,
                  const std::string& name = "<samples>") const;
-  // A stream of pushed audio (see Stream).
+  // A stream of pushed audio (see Stream). Throws UsageError with AnimateOptions::adapt.
   Stream Start(int sample_rate, int channels, FrameCallback on_frame) const;
+  Stream Start(int sample_rate, int channels, FrameCallback on_frame, const StreamOptions& options) const;
 
   const Model& model() const;
   const AnimateOptions& options() const;

@@ -19,6 +19,7 @@
 #include "core/progress.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
+#include "runtime/stream.h"
 #include "voxface/voxface.hpp"
 
 namespace voxface {
@@ -49,7 +50,25 @@ struct Motion::Impl {
   mutable unsigned computed_ = 0;
 };
 
+// Held by voxface::Animator and shared with the streams it starts (src/api/animator.cpp).
+struct Animator::Impl {
+  Model model;
+  AnimateOptions options;
+  vox::runtime::Animator animator;
+  Impl(const Model& m, const AnimateOptions& o);
+  Motion Animate(const float* samples, std::size_t count, int rate, int channels, const std::string& name) const;
+  // The animator streams run on (runtime::StreamingAnimator), made on the first Start.
+  const vox::runtime::Animator& Streaming() const;
+
+ private:
+  mutable std::once_flag streaming_once_;
+  mutable std::optional<vox::runtime::Animator> streaming_;
+};
+
 namespace detail {
+
+// The public options as the runtime's.
+vox::runtime::AnimateOptions Internal(const AnimateOptions& options);
 
 // Runs body(); any internal exception leaves as a voxface::Error with the same one-line,
 // context-chained message the CLI prints.

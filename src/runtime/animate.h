@@ -183,6 +183,9 @@ class Animator {
   // and synthesis from them (Run frees the features in between).
   void Emissions(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
   Animation Decode(AnimateScratch& scratch) const;
+  // The model as this animator uses it (ModelFor), and Animation::silence_energy.
+  const model::VoxfaceModel& model() const { return model_; }
+  double silence_energy() const { return silence_energy_; }
   // The energy column of features in the model's columns (Animation::energy), empty without one.
   Eigen::VectorXd EnergyColumn(const Eigen::MatrixXd& features) const;
 

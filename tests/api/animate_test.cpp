@@ -51,14 +51,20 @@ TEST(ApiAnimate, FileAndStereoBufferAt44kAgree) {
   EXPECT_LT(testing::MaxPointDiff(native, buffer), 0.5);
 }
 
-TEST(ApiAnimate, StreamInPiecesEqualsAnimateAndDeliversEveryFrame) {
+TEST(ApiAnimate, AStreamWithALagPastTheEndEqualsAnimateWithTheRunningNormalisation) {
   const std::vector<float> stereo = testing::Tone(44100, 2, 1.0);
+  AnimateOptions o;
+  o.running_normalization = true;
+  o.phonetic = false;
+  const Animator offline(Model::Default(), o);
   std::vector<Frame> frames;
   std::vector<std::vector<double>> rows;
   Stream stream = DefaultAnimator().Start(44100, 2, [&](const Frame& f) {
     frames.push_back(f);
     rows.emplace_back(f.points, f.points + 2 * f.point_count);
-  });
+    EXPECT_EQ(f.blendshape_count, 52);
+    EXPECT_EQ(f.viseme_count, 15);
+  }, {.lag = 100000});
   // Uneven pieces (whole stereo frames each), as an audio callback delivers them.
   std::size_t at = 0;
   for (std::size_t piece = 2; at < stereo.size(); piece = piece * 3 % 4099 * 2) {
@@ -66,23 +72,51 @@ TEST(ApiAnimate, StreamInPiecesEqualsAnimateAndDeliversEveryFrame) {
     stream.Push(stereo.data() + at, n);
     at += n;
   }
+  EXPECT_TRUE(frames.empty());  // the lag reaches past the end: all at Finish
   const Motion streamed = stream.Finish();
-  const Motion batch = DefaultAnimator().Animate(stereo.data(), stereo.size(), 44100, 2);
-  EXPECT_EQ(streamed.points(), batch.points());
+  const Motion batch = offline.Animate(stereo.data(), stereo.size(), 44100, 2);
   ASSERT_EQ(static_cast<int>(frames.size()), batch.frames());
+  ASSERT_EQ(streamed.frames(), batch.frames());
+  EXPECT_LT(testing::MaxPointDiff(streamed, batch), 1e-6);
   for (int t = 0; t < batch.frames(); ++t) {
     EXPECT_EQ(frames[t].index, t);
     EXPECT_DOUBLE_EQ(frames[t].time, batch.time(t));
     EXPECT_EQ(frames[t].state, batch.state(t));
-    EXPECT_DOUBLE_EQ(frames[t].confidence, batch.confidence(t));
+    EXPECT_NEAR(frames[t].confidence, batch.confidence(t), 1e-9);
     ASSERT_EQ(frames[t].point_count, 68);
     for (int p = 0; p < 68; ++p) {
-      EXPECT_EQ(rows[t][2 * p], batch.x(t, p));
-      EXPECT_EQ(rows[t][2 * p + 1], batch.y(t, p));
+      EXPECT_NEAR(rows[t][2 * p], batch.x(t, p), 1e-6);
+      EXPECT_NEAR(rows[t][2 * p + 1], batch.y(t, p), 1e-6);
     }
   }
+  EXPECT_EQ(streamed.mouth_shapes(), batch.mouth_shapes());
   EXPECT_THROW(stream.Push(stereo.data(), 2), Error);
   EXPECT_THROW(stream.Finish(), Error);
+}
+
+TEST(ApiAnimate, AStreamDeliversFramesAsTheAudioArrives) {
+  const std::vector<float> mono = testing::Tone(16000, 1, 2.0);
+  std::vector<double> lead;
+  Stream stream = DefaultAnimator().Start(16000, 1, [&](const Frame& f) { lead.push_back(f.audio_seconds - f.time); },
+                                          {.keep_motion = false});
+  for (std::size_t at = 0; at < mono.size(); at += 160) stream.Push(mono.data() + at, std::min<std::size_t>(160, mono.size() - at));
+  const std::size_t before_finish = lead.size();
+  EXPECT_GE(before_finish, 45u);  // of 50: only the last frames wait for Finish
+  EXPECT_LE(stream.lookahead_seconds(), 0.120);
+  for (std::size_t t = 0; t < before_finish; ++t) EXPECT_LE(lead[t], stream.lookahead_seconds() + 0.010 + 1e-9) << t;
+  EXPECT_EQ(stream.Finish().frames(), 0);  // keep_motion false
+  EXPECT_EQ(lead.size(), 50u);
+}
+
+TEST(ApiAnimate, AStreamsCallbackErrorLeavesPushAsThrown) {
+  struct Mine {};
+  const std::vector<float> mono = testing::Tone(16000, 1, 1.0);
+  Stream stream = DefaultAnimator().Start(16000, 1, [&](const Frame&) { throw Mine{}; });
+  EXPECT_THROW(stream.Push(mono.data(), mono.size()), Mine);
+  EXPECT_THROW(stream.Push(mono.data(), mono.size()), Error);
+  AnimateOptions adapt;
+  adapt.adapt = true;
+  EXPECT_THROW(Animator(Model::Default(), adapt).Start(16000, 1, {}), UsageError);
 }
 
 TEST(ApiAnimate, StreamRejectsABadRateAtStart) {
