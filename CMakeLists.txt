@@ -63,6 +63,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale libswresample)
 # The training perturbations' filters (src/augment/): atempo, resampling, band filters, noise.
 pkg_check_modules(AVFILTER REQUIRED IMPORTED_TARGET libavfilter)
+# libvoxface_live (issue 24): capture devices through libavdevice, VMC-protocol OSC through liblo.
+pkg_check_modules(AVDEVICE REQUIRED IMPORTED_TARGET libavdevice)
+pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
+find_package(Threads REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -115,10 +115,29 @@ target_link_libraries(voxface_train PUBLIC voxface_runtime
   PRIVATE vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_augment_objects vox_pipeline_objects
           vox_preview_objects)
 add_library(voxface::train ALIAS voxface_train)
+
+# The live library, libvoxface_live (include/voxface/live.hpp): audio as it arrives (raw PCM, a
+# file paced in real time, a capture device), each final frame out as a JSON line or VMC OSC, and
+# the local web server of the live page. Built on libvoxface's public API only (its sources
+# include no stage), like the CLI; its packages (liblo, libavdevice, Beast) stay out of libvoxface.
+file(GLOB api_live_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api_live/*.cpp)
+add_library(voxface_live SHARED ${api_live_srcs})
+set_target_properties(voxface_live PROPERTIES
+  OUTPUT_NAME voxface_live VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+target_include_directories(voxface_live
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(voxface_live PRIVATE VOXFACE_BUILDING)
+target_link_libraries(voxface_live PUBLIC voxface_runtime
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::headers Threads::Threads PkgConfig::LIBLO
+          PkgConfig::AVDEVICE PkgConfig::FFMPEG)
+add_library(voxface::live ALIAS voxface_live)
 # Every symbol either library uses is defined in it or in a library it links: a runtime
 # function libvoxface stopped exporting fails here, at link time, not when a user loads it.
 # (Not under the sanitizers, whose runtimes a shared library leaves to the executable.)
 if(NOT VOX_SANITIZE AND NOT VOX_FUZZ)
   target_link_options(voxface_runtime PRIVATE -Wl,--no-undefined)
   target_link_options(voxface_train PRIVATE -Wl,--no-undefined)
+  target_link_options(voxface_live PRIVATE -Wl,--no-undefined)
 endif()

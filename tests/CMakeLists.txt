@@ -23,6 +23,8 @@ add_subdirectory(api)
 add_subdirectory(api_train)
 add_subdirectory(install)
 add_subdirectory(docs)
+add_subdirectory(live)
+add_subdirectory(live_web)
 # The floors the build declares, checked against what every stage includes (scripts/check-layering):
 # an include of an undeclared stage, a declared stage never included, a back-arrow, libvoxface
 # including a training stage, or docs/DEVELOPING.md's floors out of date fail it.
