@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -82,18 +83,31 @@ class VOXFACE_API AudioInput {
   virtual std::size_t Read(float* out, std::size_t max_frames) = 0;
 };
 
+struct VmcOptions {
+  // Blendshapes sent under another name (ARKit's own otherwise: the perfect-sync avatars'
+  // convention); one mapped to "" is not sent. VMC names are the avatar's own, so the mapping is
+  // the user's (`voxface live --osc-map FILE`).
+  std::map<std::string, std::string> rename;
+  // Also VRM's five mouth presets A I U E O, from the visemes aa, ih, ou, E, oh: what an avatar
+  // without perfect sync reads.
+  bool vrm_presets = true;
+};
+
 // VMC protocol over UDP (OSC; what VSeeFace, VNyan and Warudo receive, docs/live.md): per frame,
-// one bundle of /VMC/Ext/Blend/Val (name, value) for each ARKit blendshape and then
-// /VMC/Ext/Blend/Apply.
+// one bundle of /VMC/Ext/OK, /VMC/Ext/T (the frame's time), /VMC/Ext/Blend/Val (name, value) for
+// each blendshape (and preset), then /VMC/Ext/Blend/Apply.
 class VOXFACE_API VmcSender {
  public:
-  // "HOST:PORT" (VMC's receivers listen on 39539 by default). Throws UsageError on a bad address.
-  explicit VmcSender(const std::string& address, const std::vector<std::string>& blendshape_names);
+  // "HOST:PORT" (a Performer such as VSeeFace listens on 39540, a Marionette on 39539). Throws
+  // UsageError on a bad address or a rename of a name that is no blendshape.
+  VmcSender(const std::string& address, const StreamInfo& info, const VmcOptions& options = {});
   ~VmcSender();
   VmcSender(const VmcSender&) = delete;
   VmcSender& operator=(const VmcSender&) = delete;
-  // Sends the frame's blendshapes. Throws Error when the datagram cannot be sent.
-  void Send(const Frame& frame);
+  // Sends the frame's blendshapes; false when the datagram could not be sent (last_error() says
+  // why): a receiver that is not running yet is no reason to stop a live stream.
+  bool Send(const Frame& frame);
+  const std::string& last_error() const;
 
  private:
   struct Impl;

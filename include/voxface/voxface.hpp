@@ -274,6 +274,8 @@ struct StreamOptions {
   // true: Finish() returns every frame as a Motion; false: it returns no frames and memory
   // stays flat however long the stream runs (a live feed read through the callback only).
   bool keep_motion = true;
+  // The input's name in error messages ("<stdin>", a device).
+  std::string name = "<stream>";
 };
 
 class Animator;

@@ -85,7 +85,7 @@ struct Stream::Impl {
   // Runs body, the user's exception out as it was thrown, ours as voxface::Error.
   template <typename Body>
   void Run(Body&& body) {
-    if (callback_error) throw Error("<stream>: ended by an exception from its frame callback");
+    if (callback_error) throw Error(options.name + ": ended by an exception from its frame callback");
     try {
       detail::Guard(body);
     } catch (const CallbackThrew&) {
@@ -121,7 +121,7 @@ Stream Animator::Start(int sample_rate, int channels, FrameCallback on_frame, co
   return detail::Guard([&] {
     // The same checks as Animate, at once, so a bad rate fails before any audio is pushed.
     const vox::runtime::Animator& live = impl_->Streaming();
-    vox::audio::OpenSamples(nullptr, 0, sample_rate, channels, "<stream>", live.open_options());
+    vox::audio::OpenSamples(nullptr, 0, sample_rate, channels, options.name, live.open_options());
     auto s = std::make_unique<Stream::Impl>();
     s->animator = impl_;
     s->rate = sample_rate;
@@ -133,7 +133,7 @@ Stream Animator::Start(int sample_rate, int channels, FrameCallback on_frame, co
     s->delay = ResamplerDelay(sample_rate, target);
     Stream::Impl* raw = s.get();
     s->stream = std::make_unique<vox::runtime::AnimationStream>(
-        live, vox::runtime::StreamOptions{options.lag, options.block},
+        live, vox::runtime::StreamOptions{options.lag, options.block, options.name},
         [raw](const vox::runtime::StreamFrame& f) { raw->OnFrame(f); });
     vox::controls::FrameControlOptions c;
     c.controls.voicing.silence_energy = live.silence_energy();
@@ -143,17 +143,18 @@ Stream Animator::Start(int sample_rate, int channels, FrameCallback on_frame, co
 }
 
 void Stream::Push(const float* samples, std::size_t count) {
-  if (!impl_ || impl_->finished) throw Error("<stream>: Push after Finish");
-  if (count > 0 && samples == nullptr) throw Error("<stream>: no sample buffer");
+  const std::string name = impl_ ? impl_->options.name : "<stream>";
+  if (!impl_ || impl_->finished) throw Error(name + ": Push after Finish");
+  if (count > 0 && samples == nullptr) throw Error(name + ": no sample buffer");
   if (count % static_cast<std::size_t>(impl_->channels) != 0)
-    throw Error("<stream>: " + std::to_string(count) + " samples is not a whole number of " +
+    throw Error(name + ": " + std::to_string(count) + " samples is not a whole number of " +
                 std::to_string(impl_->channels) + "-channel frames");
   impl_->pushed += static_cast<int64_t>(count / static_cast<std::size_t>(impl_->channels));
   impl_->Run([&] { impl_->Feed(samples, count); });
 }
 
 Motion Stream::Finish() {
-  if (!impl_ || impl_->finished) throw Error("<stream>: Finish called twice");
+  if (!impl_ || impl_->finished) throw Error((impl_ ? impl_->options.name : std::string("<stream>")) + ": Finish called twice");
   Impl& s = *impl_;
   s.Run([&] {
     s.finished = true;

@@ -45,7 +45,7 @@ StreamInfo Describe(const Animator& animator, const Stream& stream) {
 }
 
 std::string HeaderJson(const StreamInfo& info) {
-  nlohmann::json j;
+  nlohmann::ordered_json j;  // "voxface_live" first: what a reader checks before the rest
   j["voxface_live"] = 1;
   j["fps"] = static_cast<double>(info.fps.num) / info.fps.den;
   j["lookahead_ms"] = std::round(info.lookahead_seconds * 1e4) / 10;

@@ -85,7 +85,7 @@ class AnimationStream::Sink final : public features::FrameSink {
     }
     const model::VoxfaceModel& m = stream_->animator_.model_;
     if (columns != m.feature_columns)
-      Fail("<stream>: the feature pipeline gives {} columns, the model was trained on {} other ones", columns.size(),
+      Fail("{}: the feature pipeline gives {} columns, the model was trained on {} other ones", stream_->options_.name, columns.size(),
            m.feature_columns.size());
   }
   void Row(std::int64_t index, double time, const double* values) override {
@@ -142,7 +142,7 @@ AnimationStream::AnimationStream(const Animator& animator, StreamOptions options
     tap_ = std::make_unique<Sink>(this, normalizer_.get());
     sink_->upstream_ = tap_.get();
   }
-  pipeline_ = std::make_unique<features::FeaturePipeline>(fo, rate, "<stream>");
+  pipeline_ = std::make_unique<features::FeaturePipeline>(fo, rate, options_.name);
   if (energy_column_ >= 0) periodicity_.emplace(rate, features_.fps);
   // What the front end holds back, warp included: measured on a throwaway copy of it.
   std::optional<audio::Resampler> probe_warp;
@@ -179,10 +179,10 @@ void AnimationStream::Feed(const float* samples, std::size_t count) {
 }
 
 void AnimationStream::Push(const float* samples, std::size_t count) {
-  if (finished_) Fail("<stream>: Push after Finish");
-  if (count > 0 && samples == nullptr) Fail("<stream>: no sample buffer");
+  if (finished_) Fail("{}: Push after Finish", options_.name);
+  if (count > 0 && samples == nullptr) Fail("{}: no sample buffer", options_.name);
   for (std::size_t i = 0; i < count; ++i)
-    if (!std::isfinite(samples[i])) Fail("<stream>: sample {} is not finite", samples_ + static_cast<std::int64_t>(i));
+    if (!std::isfinite(samples[i])) Fail("{}: sample {} is not finite", options_.name, samples_ + static_cast<std::int64_t>(i));
   samples_ += static_cast<std::int64_t>(count);
   if (warp_) {
     warped_.clear();
@@ -199,7 +199,7 @@ void AnimationStream::OnFeatures(std::int64_t index, const double* values, doubl
   const auto d = static_cast<Eigen::Index>(m.feature_columns.size());
   row_ = Eigen::Map<const Eigen::RowVectorXd>(values, d);
   if (animator_.stored_transform_) ApplyTransform(*animator_.stored_transform_, &row_);
-  if (!row_.allFinite()) Fail("<stream>: frame {}: features hold NaN or Inf", index);
+  if (!row_.allFinite()) Fail("{}: frame {}: features hold NaN or Inf", options_.name, index);
   animator_.emissions_.LogLikelihoods(row_, log_b_, scratch_);
   const double energy = !features_.normalize && energy_column_ >= 0 ? values[energy_column_] : raw_energy;
   energies_.push_back(energy);
@@ -221,7 +221,7 @@ void AnimationStream::Deliver(const hmm::DecodedWindow& w) {
   trajectory_.Solve(w.first, gamma_, w.decided, y_);
   if (animator_.options_.gain != 1.0) y_ *= animator_.options_.gain;
   const Eigen::MatrixXd points = m.face_space.ToPoints(y_);
-  if (!points.allFinite()) Fail("<stream>: frame {}: the synthesised trajectory is not finite", w.first);
+  if (!points.allFinite()) Fail("{}: frame {}: the synthesised trajectory is not finite", options_.name, w.first);
   for (Eigen::Index k = 0; k < w.decided; ++k) {
     const std::int64_t t = w.first + k;
     frame_.index = t;
@@ -244,14 +244,14 @@ void AnimationStream::Deliver(const hmm::DecodedWindow& w) {
 }
 
 void AnimationStream::Finish() {
-  if (finished_) Fail("<stream>: Finish called twice");
+  if (finished_) Fail("{}: Finish called twice", options_.name);
   finished_ = true;
   const model::VoxfaceModel& m = animator_.model_;
   const int rate = animator_.open_options().target_rate;
   const std::int64_t one_frame = (static_cast<std::int64_t>(rate) * m.frame_rate.den + m.frame_rate.num - 1) /
                                  m.frame_rate.num;
   if (samples_ < one_frame)
-    Fail("<stream>: audio is {:.3f} s long, shorter than one frame ({:.3f} s at {} fps)",
+    Fail("{}: audio is {:.3f} s long, shorter than one frame ({:.3f} s at {} fps)", options_.name,
          static_cast<double>(samples_) / rate, static_cast<double>(m.frame_rate.den) / m.frame_rate.num, m.fps());
   if (warp_) {
     // The warped signal's frames are fitted to the input's count (Animator::Extract's FitRows).

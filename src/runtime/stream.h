@@ -20,6 +20,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -45,6 +46,8 @@ struct StreamOptions {
   // Frames delivered together once `lag` more have arrived: 1 delivers each as soon as it can;
   // larger amortises the decoder's and the solver's backward passes over a batch.
   int block = 1;
+  // The input's name in error messages.
+  std::string name = "<stream>";
   void Validate() const;  // throws vox::OptionError
 };
 

@@ -1,0 +1,159 @@
+// `voxface live [--input -|FILE|DEVICE:NAME] [--format s16le|f32le --rate R --channels C]
+// [--realtime] [--lag L] [-o FILE] [--osc HOST:PORT]`: a voice animated as it arrives (issue 24;
+// docs/live.md). Each frame leaves as one JSON line the moment it is final (its look-ahead
+// printed at the start), and over VMC-protocol OSC to an avatar app. On the public API alone
+// (voxface.hpp's Stream, live.hpp's inputs and transports).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "command.h"
+#include "option_flags.h"
+#include "output_check.h"
+#include "voice_flags.h"
+#include "voxface/live.hpp"
+#include "voxface/voxface.hpp"
+
+namespace vox::cli {
+namespace {
+
+struct LiveArgs {
+  std::string input = "-", model, output = "-", format = "s16le", osc, osc_map;
+  int rate = 16000, channels = 1;
+  bool realtime = false, vrm_presets = true;
+  voxface::StreamOptions stream;
+  voxface::AnimateOptions options;
+};
+
+// --osc-map FILE: one "ARKIT_NAME AVATAR_NAME" per line (AVATAR_NAME "-": not sent), # comments.
+std::map<std::string, std::string> ReadOscMap(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw voxface::Error(path + ": cannot read the --osc-map file");
+  std::map<std::string, std::string> map;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::string from, to, extra;
+    if (!(words >> from)) continue;
+    if (!(words >> to) || (words >> extra))
+      throw voxface::Error(path + ":" + std::to_string(number) + ": expected 'ARKIT_NAME AVATAR_NAME'");
+    map[from] = to == "-" ? "" : to;
+  }
+  return map;
+}
+
+void RunLive(const LiveArgs& a) {
+  const voxface::Model model = a.model.empty() ? voxface::Model::Default() : voxface::Model::Load(a.model);
+  const voxface::Animator animator(model, a.options);
+  if (a.output != "-") CheckOutputPath(a.output, {a.input});
+  voxface::live::PcmFormat format{voxface::live::ParseEncoding(a.format), a.rate, a.channels};
+  auto input = voxface::live::AudioInput::Open(a.input, {a.realtime}, format);
+  voxface::StreamOptions so = a.stream;
+  so.keep_motion = false;  // memory flat however long it runs
+  so.name = input->name();
+  std::ofstream file;
+  std::FILE* out = stdout;
+  std::optional<voxface::live::VmcSender> vmc;
+  bool warned = false;
+  std::string line;
+  voxface::Stream stream = animator.Start(input->sample_rate(), input->channels(), [&](const voxface::Frame& f) {
+    line = voxface::live::FrameJson(f, voxface::live::Clock::Seconds());
+    line.push_back('\n');
+    if (std::fwrite(line.data(), 1, line.size(), out) != line.size() || std::fflush(out) != 0)
+      throw voxface::Error((a.output == "-" ? std::string("<stdout>") : a.output) + ": cannot write");
+    if (vmc && !vmc->Send(f) && !warned) {
+      voxface::Log(voxface::LogLevel::kInfo, "live: --osc " + vmc->last_error() + " (still trying)");
+      warned = true;
+    }
+  }, so);
+  const voxface::live::StreamInfo info = voxface::live::Describe(animator, stream);
+  if (!a.osc.empty()) {
+    voxface::live::VmcOptions vo;
+    if (!a.osc_map.empty()) vo.rename = ReadOscMap(a.osc_map);
+    vo.vrm_presets = a.vrm_presets;
+    vmc.emplace(a.osc, info, vo);
+  }
+  if (a.output != "-") {
+    out = std::fopen(a.output.c_str(), "wb");
+    if (!out) throw voxface::Error(a.output + ": cannot create the output file");
+  }
+  voxface::Log(voxface::LogLevel::kInfo,
+               "live: " + input->name() + " at " + std::to_string(input->sample_rate()) + " Hz, " +
+                   std::to_string(input->channels()) + " channel(s); look-ahead " +
+                   std::to_string(static_cast<int>(std::lround(info.lookahead_seconds * 1000))) + " ms (lag " +
+                   std::to_string(a.stream.lag) + " frame(s))");
+  try {
+    const std::string header = voxface::live::HeaderJson(info) + "\n";
+    if (std::fwrite(header.data(), 1, header.size(), out) != header.size() || std::fflush(out) != 0)
+      throw voxface::Error((a.output == "-" ? std::string("<stdout>") : a.output) + ": cannot write");
+    // 10 ms pieces: a frame is never held back by the read size.
+    const std::size_t piece = static_cast<std::size_t>(std::max(1, input->sample_rate() / 100));
+    std::vector<float> buffer(piece * static_cast<std::size_t>(input->channels()));
+    while (const std::size_t n = input->Read(buffer.data(), piece))
+      stream.Push(buffer.data(), n * static_cast<std::size_t>(input->channels()));
+    stream.Finish();
+    if (out != stdout && std::fclose(out) != 0) throw voxface::Error(a.output + ": cannot write");
+  } catch (...) {
+    // A failed run leaves no partial file (what went to stdout is gone already).
+    if (out != stdout) {
+      std::fclose(out);
+      std::filesystem::remove(a.output);
+    }
+    throw;
+  }
+}
+
+RunFunction Setup(CLI::App* app) {
+  auto a = std::make_shared<LiveArgs>();
+  app->add_option("--input", a->input,
+                  "Where the audio comes from: - (raw PCM on stdin, see --format), a file (any audio or video), or "
+                  "a capture device DEVICE:NAME through FFmpeg (alsa:default, pulse:default)")
+      ->capture_default_str();
+  app->add_option("--format", a->format, "Raw PCM encoding on stdin: s16le or f32le (interleaved, little-endian)")
+      ->check(CLI::IsMember({"s16le", "f32le"}))
+      ->capture_default_str();
+  app->add_option("--rate", a->rate, "Raw PCM sample rate on stdin, Hz")->check(CLI::Range(1, 384000))->capture_default_str();
+  app->add_option("--channels", a->channels, "Raw PCM channels on stdin (interleaved; downmixed)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app->add_flag("--realtime", a->realtime,
+                "Read a file no faster than real time, as if it were being recorded (a stand-in for a microphone)");
+  app->add_option("--lag", a->stream.lag,
+                  "Frames the decoder looks past a frame before it leaves: 1 keeps the look-ahead under 120 ms; "
+                  "more frames follow the offline result more closely (docs/live.md)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  app->add_option("-o,--output", a->output, "Where the JSON lines go: - (stdout) or a file")->capture_default_str();
+  app->add_option("--osc", a->osc,
+                  "Also send each frame's blendshapes as VMC-protocol OSC to HOST:PORT (VSeeFace, VNyan, Warudo: "
+                  "a Performer listens on 39540)");
+  app->add_option("--osc-map", a->osc_map,
+                  "A file of 'ARKIT_NAME AVATAR_NAME' lines renaming blendshapes for the avatar (- drops one)")
+      ->needs("--osc");
+  app->add_flag("!--no-vrm-presets", a->vrm_presets,
+                "With --osc: leave out VRM's mouth presets A I U E O (sent from the visemes by default)")
+      ->needs("--osc");
+  app->add_option("--model", a->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
+  app->add_flag("--soft,!--hard", a->options.soft,
+                "--soft (the default): the posterior-weighted trajectory; --hard: eq. 3 through the fixed-lag "
+                "Viterbi path");
+  app->add_option("--gain", a->options.gain, "Scale of the motion about the rest face, (0, 10]")
+      ->capture_default_str()
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::gain, voxface::CheckAnimateOptions));
+  app->add_option("--warp", a->options.warp,
+                  "Scale every frequency of the voice by this before analysis (VTLN; below 1 for a higher voice "
+                  "than the model's speaker; an adapted model's own otherwise)")
+      ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::warp, voxface::CheckAnimateOptions))
+      ->capture_default_str();
+  return [a] { RunLive(*a); };
+}
+
+const CommandRegistrar kRegistrar({"live", "Animate a voice as it arrives (stdin, a file, a microphone)", Setup});
+
+}  // namespace
+}  // namespace vox::cli
