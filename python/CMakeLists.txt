@@ -25,7 +25,7 @@ set(VOX_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/voxface)
 # NO_EXTRAS: no LTO or stripping; the modules are thin shells whose work is in libvoxface, and
 # LTO only doubles their link time on a 2-core box.
 pybind11_add_module(_voxface MODULE NO_EXTRAS
-  src/module.cpp src/model.cpp src/motion.cpp src/samples.cpp src/features.cpp)
+  src/module.cpp src/model.cpp src/motion.cpp src/samples.cpp src/features.cpp src/stream.cpp)
 target_link_libraries(_voxface PRIVATE voxface_runtime Python3::NumPy)
 pybind11_add_module(_voxface_track MODULE NO_EXTRAS src/track_module.cpp)
 target_link_libraries(_voxface_track PRIVATE voxface_train)

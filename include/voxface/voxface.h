@@ -178,6 +178,54 @@ VOXFACE_API const double* vf_motion_coefficients(const vf_motion* motion);
 VOXFACE_API vf_status vf_motion_save(const vf_motion* motion, const char* path);
 VOXFACE_API void vf_motion_free(vf_motion* motion);
 
+/* ---- Streams: audio pushed as it arrives, each frame delivered as soon as it is final ----
+ * (voxface.hpp's Stream; docs/live.md). A stream normalises the features by the audio so far and
+ * does without the phonetic stream; an animator made with `adapt` cannot start one. */
+
+typedef struct vf_stream vf_stream;
+
+/* One final frame; its pointers are valid during the callback only. */
+typedef struct vf_frame {
+  int index;
+  double time;                /* seconds */
+  int state;
+  double confidence;
+  const double* points;       /* point_count x 2: x0, y0, x1, y1, ... */
+  int point_count;
+  const double* blendshapes;  /* ARKit's 52, in [0, 1] (docs/controls.md's order) */
+  int blendshape_count;
+  const double* visemes;      /* the 15 visemes, summing to 1 */
+  int viseme_count;
+  double mouth_opening;       /* [0, 1], times voicing */
+  double voicing;             /* speech 1 .. silence 0 */
+  char mouth_shape;           /* Rhubarb's letter, 'A'-'H' or 'X' */
+  double audio_seconds;       /* audio pushed when the frame became final */
+} vf_frame;
+
+/* Called for every final frame, in order; a non-zero return ends the stream (the push or finish
+ * that delivered the frame returns VF_ERROR, "stopped by the frame callback"). */
+typedef int (*vf_frame_callback)(const vf_frame* frame, void* user_data);
+
+typedef struct vf_stream_options {
+  size_t size;      /* sizeof(vf_stream_options), set by vf_stream_options_init */
+  int lag;          /* frames of look-ahead past the features' own (1: under 120 ms in all) */
+  int block;        /* frames made final together (1: each as soon as it can) */
+} vf_stream_options;
+
+VOXFACE_API void vf_stream_options_init(vf_stream_options* options);
+
+/* `sample_rate` Hz, `channels` interleaved; `options` NULL for the defaults. */
+VOXFACE_API vf_status vf_stream_start(const vf_animator* animator, int sample_rate, int channels,
+                                      const vf_stream_options* options, vf_frame_callback on_frame,
+                                      void* user_data, vf_stream** out);
+/* `count` floats (a whole number of frames), full scale 1.0. */
+VOXFACE_API vf_status vf_stream_push(vf_stream* stream, const float* samples, size_t count);
+/* Ends the audio and delivers the remaining frames. */
+VOXFACE_API vf_status vf_stream_finish(vf_stream* stream);
+/* Seconds of audio past a frame's time needed before it is delivered; -1 for NULL. */
+VOXFACE_API double vf_stream_lookahead_seconds(const vf_stream* stream);
+VOXFACE_API void vf_stream_free(vf_stream* stream);
+
 #ifdef __cplusplus
 }
 #endif

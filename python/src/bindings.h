@@ -19,6 +19,7 @@ void BindErrors(py::module_& m);
 void BindModel(py::module_& m);
 void BindMotion(py::module_& m);
 void BindFeatures(py::module_& m);
+void BindStream(py::module_& m);  // after BindModel: adds Model.stream
 
 // The message of any exception the library lets out, as the CLI prints it (a voxface::Error's
 // what() is one line with its context chained).

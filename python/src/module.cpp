@@ -38,6 +38,7 @@ PYBIND11_MODULE(_voxface, m) {
   m.doc() = "voxface: voice-driven facial animation (Brand & Shan, TR-98-20); see docs/python.md";
   vp::BindErrors(m);
   vp::BindModel(m);
+  vp::BindStream(m);
   vp::BindMotion(m);
   vp::BindFeatures(m);
   m.attr("__version__") = voxface::Version();

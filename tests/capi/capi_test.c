@@ -147,6 +147,21 @@ static int CheckSavedJson(const char* path, const vf_model* model, const vf_moti
   return t;
 }
 
+/* Frames as a live caller takes them; stops the stream at `stop_at` frames. */
+typedef struct FramesSeen {
+  int calls, stop_at, bad, last_index;
+} FramesSeen;
+static int OnFrame(const vf_frame* f, void* user) {
+  FramesSeen* seen = (FramesSeen*)user;
+  if (f->index != seen->last_index + 1 || f->point_count != 68 || f->blendshape_count != 52 || f->viseme_count != 15 ||
+      f->points == NULL || f->blendshapes == NULL || f->visemes == NULL || f->voicing < 0 || f->voicing > 1 ||
+      !((f->mouth_shape >= 'A' && f->mouth_shape <= 'H') || f->mouth_shape == 'X'))
+    ++seen->bad;
+  seen->last_index = f->index;
+  ++seen->calls;
+  return seen->stop_at > 0 && seen->calls >= seen->stop_at;
+}
+
 /* Progress reports as a caller's bar would take them; stops the call at `stop_at` reports. */
 typedef struct ProgressSeen {
   int calls, stop_at, bad;
@@ -229,6 +244,37 @@ static void Core(const char* dir) {
     CHECK(vf_animator_animate_file_progress(animator, wav, NULL, NULL, &m) == VF_OK && m != NULL);
     vf_motion_free(m);
     m = NULL;
+    vf_animator_free(animator);
+  }
+
+  /* A stream: frames while the audio arrives, every one once, in order; a non-zero answer stops it. */
+  {
+    vf_animator* animator = NULL;
+    vf_stream* stream = NULL;
+    vf_stream_options so;
+    FramesSeen seen;
+    size_t at;
+    memset(&seen, 0, sizeof seen);
+    seen.last_index = -1;
+    vf_stream_options_init(&so);
+    CHECK(so.size == sizeof so && so.lag == 1 && so.block == 1);
+    CHECK(vf_animator_new(model, NULL, &animator) == VF_OK);
+    CHECK(vf_stream_start(animator, 16000, 1, &so, OnFrame, &seen, &stream) == VF_OK && stream != NULL);
+    CHECK(vf_stream_lookahead_seconds(stream) > 0.04 && vf_stream_lookahead_seconds(stream) <= 0.12);
+    for (at = 0; at < 16000; at += 160) CHECK(vf_stream_push(stream, mono + at, 160) == VF_OK);
+    CHECK(seen.calls >= 20); /* most of the second's 25 frames before the end */
+    CHECK(vf_stream_finish(stream) == VF_OK);
+    CHECK(seen.calls == 25 && seen.bad == 0);
+    vf_stream_free(stream);
+    memset(&seen, 0, sizeof seen);
+    seen.last_index = -1;
+    seen.stop_at = 3;
+    CHECK(vf_stream_start(animator, 16000, 1, NULL, OnFrame, &seen, &stream) == VF_OK);
+    CHECK(vf_stream_push(stream, mono, 16000) == VF_ERROR && strstr(vf_last_error(), "stopped by the frame callback"));
+    CHECK(seen.calls == 3 && vf_stream_finish(stream) == VF_ERROR);
+    vf_stream_free(stream);
+    CHECK(vf_stream_start(animator, 0, 1, NULL, OnFrame, &seen, &stream) == VF_ERROR && stream == NULL);
+    CHECK(vf_stream_push(NULL, mono, 10) == VF_INVALID_ARGUMENT && vf_stream_lookahead_seconds(NULL) == -1);
     vf_animator_free(animator);
   }
 
