@@ -133,6 +133,12 @@ target_link_libraries(voxface_live PUBLIC voxface_runtime
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::headers Threads::Threads PkgConfig::LIBLO
           PkgConfig::AVDEVICE PkgConfig::FFMPEG)
 add_library(voxface::live ALIAS voxface_live)
+# The live page's additions to the player page (src/api_live/live_page.cpp embeds them): rebuilt
+# when the page changes.
+set(VOX_LIVE_PAGE_FILE ${PROJECT_SOURCE_DIR}/src/api_live/live_page.html)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/api_live/live_page.cpp PROPERTIES
+  COMPILE_DEFINITIONS VOX_LIVE_PAGE_FILE="${VOX_LIVE_PAGE_FILE}"
+  OBJECT_DEPENDS ${VOX_LIVE_PAGE_FILE})
 # Every symbol either library uses is defined in it or in a library it links: a runtime
 # function libvoxface stopped exporting fails here, at link time, not when a user loads it.
 # (Not under the sanitizers, whose runtimes a shared library leaves to the executable.)
