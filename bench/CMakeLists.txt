@@ -1,6 +1,9 @@
 # bench/bench_STAGE*.cpp -> one Google Benchmark binary each, linked to vox::STAGE.
 # Run them with one thread (they are single-threaded) and record results in RESULTS.md.
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+# A live stream's end-to-end look-ahead on the public API (issue 24; RESULTS.md "Live").
+add_executable(live_latency ${CMAKE_CURRENT_SOURCE_DIR}/live_latency.cpp)
+target_link_libraries(live_latency PRIVATE voxface_live voxface_runtime)
 foreach(src ${benches})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX REPLACE "^bench_([a-z]+).*$" "\\1" stage ${name})

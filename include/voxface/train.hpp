@@ -204,6 +204,8 @@ struct EvaluateOptions {
   bool adapt = false;
   // The phonetic stream's weight in the vocal rows (AnimateOptions::phonetic_weight).
   double phonetic_weight = 1.0;
+  // A row `vocal_live_lagL` per lag: the clips' audio streamed live (Stream, StreamOptions::lag).
+  std::vector<int> live_lags;
 };
 
 class VOXFACE_API Evaluation {

@@ -15,14 +15,32 @@
 namespace voxface {
 namespace {
 
-// The resampler's delay in seconds of input: what soxr holds back, measured on silence.
+// A stream's resampler: soxr's low quality (16-bit, a wider roll-off: the top ~0.7 kHz of the
+// 8 kHz band attenuated, where speech has little the features weigh) with a minimum-phase filter
+// and small DFTs. It holds back ~8 ms at 48 -> 16 kHz where the offline high-quality one holds
+// back 30-37 ms, a frame's worth of look-ahead (measured: bench/RESULTS.md "Live").
+vox::audio::ResamplerOptions LowDelay() {
+  vox::audio::ResamplerOptions o;
+  o.quality_recipe = 1 | 0x30;  // SOXR_LQ | SOXR_MINIMUM_PHASE
+  o.log2_min_dft_size = 8;
+  return o;
+}
+
+// The most the resampler holds back, in seconds, fed 10 ms at a time (what a capture callback
+// gives): measured on a second of silence, past its start.
 double ResamplerDelay(int from, int to) {
   if (from == to) return 0;
-  vox::audio::Resampler r(from, to);
-  const std::vector<float> zeros(static_cast<std::size_t>(from), 0.0f);
+  vox::audio::Resampler r(from, to, LowDelay());
+  const auto piece = static_cast<std::size_t>(std::max(1, from / 100));
+  const std::vector<float> zeros(piece, 0.0f);
   std::vector<float> out;
-  r.Process(zeros.data(), zeros.size(), out);
-  return std::max(0.0, static_cast<double>(to - static_cast<double>(out.size())) / to);
+  double in = 0, worst = 0;
+  for (int i = 0; i < 100; ++i) {
+    r.Process(zeros.data(), zeros.size(), out);
+    in += static_cast<double>(piece);
+    if (i >= 20) worst = std::max(worst, in / from - static_cast<double>(out.size()) / to);
+  }
+  return worst;
 }
 
 // Thrown through the runtime when the user's callback threw (rethrown as it was by Push).
@@ -129,7 +147,7 @@ Stream Animator::Start(int sample_rate, int channels, FrameCallback on_frame, co
     s->on_frame = std::move(on_frame);
     s->options = options;
     const int target = live.open_options().target_rate;
-    if (sample_rate != target) s->resampler.emplace(sample_rate, target);
+    if (sample_rate != target) s->resampler.emplace(sample_rate, target, LowDelay());
     s->delay = ResamplerDelay(sample_rate, target);
     Stream::Impl* raw = s.get();
     s->stream = std::make_unique<vox::runtime::AnimationStream>(

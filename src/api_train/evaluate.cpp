@@ -38,6 +38,7 @@ Evaluation Evaluate(const Model& model, const std::vector<ClipInput>& clips, con
     o.animate.trajectory.velocity_weight = options.velocity_weight;
     o.animate.adapt = options.adapt;
     o.animate.phonetic_weight = options.phonetic_weight;
+    o.live_lags = options.live_lags;
     o.progress = detail::Reporter(progress);
     std::vector<vox::pipeline::ClipInput> inputs;
     for (const ClipInput& c : clips) inputs.push_back({c.video, c.tracks, c.transcript});

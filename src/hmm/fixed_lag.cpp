@@ -13,29 +13,29 @@
 namespace vox::hmm {
 namespace {
 
-constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+constexpr double kLagNegInf = -std::numeric_limits<double>::infinity();
 // Viterbi scores fall by tens of nats a frame; past this they are shifted back towards 0 (the
 // path is unchanged), so a day-long stream keeps its precision.
-constexpr double kShiftScores = -1e12;
+constexpr double kLagShiftScores = -1e12;
 
-double SafeLog(double x) { return x > 0 ? std::log(x) : kNegInf; }
+double LagSafeLog(double x) { return x > 0 ? std::log(x) : kLagNegInf; }
 // exp element by element: Eigen's vectorised exp clamps its argument at about -709.8, so
 // exp(-inf), an impossible state, would come out as 5.6e-309 instead of 0.
-Eigen::VectorXd Exp(const Eigen::VectorXd& x) { return x.unaryExpr([](double v) { return std::exp(v); }); }
+Eigen::VectorXd LagExp(const Eigen::VectorXd& x) { return x.unaryExpr([](double v) { return std::exp(v); }); }
 
 // log sum exp(v), -inf when every entry is. Eigen's vectorised exp (clamped near -709.8, where
 // its result is 5.6e-309 rather than 0) is exact enough inside a sum dominated by exp(0) = 1.
-double LogSumExp(const Eigen::VectorXd& v) {
+double LagLogSumExp(const Eigen::VectorXd& v) {
   const double top = v.maxCoeff();
-  if (!(top > kNegInf)) return kNegInf;
+  if (!(top > kLagNegInf)) return kLagNegInf;
   return top + std::log((v.array() - top).exp().sum());
 }
 
 // out = softmax(m) over its finite entries; false when none is finite.
-bool SoftMax(const Eigen::VectorXd& m, Eigen::VectorXd& out) {
+bool LagSoftMax(const Eigen::VectorXd& m, Eigen::VectorXd& out) {
   const double top = m.maxCoeff();
-  if (!(top > kNegInf)) return false;
-  out = Exp(m.array() - top);
+  if (!(top > kLagNegInf)) return false;
+  out = LagExp(m.array() - top);
   out /= out.sum();
   return true;
 }
@@ -52,9 +52,9 @@ FixedLagDecoder::FixedLagDecoder(const Eigen::VectorXd& initial, const Eigen::Ma
     : options_(options), n_(initial.size()), initial_(initial), transition_(transition) {
   options_.Validate();
   ValidateInferenceInputs(initial, transition, Eigen::MatrixXd::Zero(1, initial.size()));
-  log_a_ = transition_.unaryExpr([](double x) { return SafeLog(x); });
+  log_a_ = transition_.unaryExpr([](double x) { return LagSafeLog(x); });
   log_a_rows_ = log_a_.transpose();  // column i = row i of log A, contiguous
-  log_initial_ = initial_.unaryExpr([](double x) { return SafeLog(x); });
+  log_initial_ = initial_.unaryExpr([](double x) { return LagSafeLog(x); });
   const Eigen::Index capacity = static_cast<Eigen::Index>(options_.lag) + options_.block;
   log_alpha_.resize(n_, capacity);
   lb_.resize(n_, capacity);
@@ -81,7 +81,7 @@ bool FixedLagDecoder::Push(const double* log_b) {
     Eigen::VectorXd viterbi(n_);
     for (Eigen::Index j = 0; j < n_; ++j) {
       candidate_ = prev + log_a_.col(j);
-      next_(j) = LogSumExp(candidate_) + lb(j);
+      next_(j) = LagLogSumExp(candidate_) + lb(j);
       candidate_ = delta_ + log_a_.col(j);
       Eigen::Index best = 0;
       viterbi(j) = candidate_.maxCoeff(&best) + lb(j);
@@ -89,12 +89,12 @@ bool FixedLagDecoder::Push(const double* log_b) {
     }
     delta_.swap(viterbi);
   }
-  const double total = LogSumExp(next_);
-  if (!(total > kNegInf))
+  const double total = LagLogSumExp(next_);
+  if (!(total > kLagNegInf))
     Fail("HMM inference: the sequence has probability 0 under the model (no state path can produce it)");
   log_alpha_.col(k) = next_.array() - total;
   const double top = delta_.maxCoeff();
-  if (top < kShiftScores) delta_.array() -= top;
+  if (top < kLagShiftScores) delta_.array() -= top;
   ++pushed_;
   const Eigen::Index pending = static_cast<Eigen::Index>(pushed_ - first_);
   if (pending < static_cast<Eigen::Index>(options_.lag) + options_.block) return false;
@@ -119,17 +119,17 @@ void FixedLagDecoder::Decide(Eigen::Index count) {
   log_beta_ = Eigen::VectorXd::Zero(n_);
   Eigen::VectorXd g(n_);
   for (Eigen::Index k = w - 1;; --k) {
-    if (!SoftMax(log_alpha_.col(k) + log_beta_, g))
+    if (!LagSoftMax(log_alpha_.col(k) + log_beta_, g))
       Fail("HMM inference: the sequence has probability 0 under the model (no state path can produce it)");
     window_.gamma.row(k) = g.transpose();
     if (k == 0) break;
     column_ = lb_.col(k) + log_beta_;
     for (Eigen::Index i = 0; i < n_; ++i) {
       candidate_ = log_a_rows_.col(i) + column_;
-      next_(i) = LogSumExp(candidate_);
+      next_(i) = LagLogSumExp(candidate_);
     }
     const double top = next_.maxCoeff();
-    if (!(top > kNegInf))
+    if (!(top > kLagNegInf))
       Fail("HMM inference: the sequence has probability 0 under the model (no state path can produce it)");
     log_beta_ = next_.array() - top;  // gamma is renormalised: only beta's ratios matter
   }

@@ -16,6 +16,7 @@
 #include "hmm/markov_diagnostics.h"
 #include "hmm/viterbi.h"
 #include "pipeline/discriminative_vocal.h"
+#include "runtime/stream.h"
 #include "pipeline/train.h"
 #include "synth/pos_vel_states.h"
 #include "synth/vocal_hmm.h"
@@ -25,6 +26,7 @@ namespace vox::pipeline {
 
 void EvaluateOptions::Validate() const {
   animate.Validate();
+  for (int lag : live_lags) runtime::StreamOptions{.lag = lag}.Validate();
   metrics.Validate();
   ridge.Validate();
 }
@@ -61,6 +63,27 @@ std::vector<Eigen::MatrixXd> Animate(const model::VoxfaceModel& m, const runtime
   std::vector<Eigen::MatrixXd> out;
   for (const ClipData& c : clips)
     out.push_back(WithContext("clip " + c.name, [&] { return animator.RunFeatures(c.features, scratch).points; }));
+  return out;
+}
+
+// Each clip's audio (its file, c.name) through the live runtime at `lag`, fitted to its frames.
+std::vector<Eigen::MatrixXd> AnimateLive(const model::VoxfaceModel& m, const runtime::AnimateOptions& o, int lag,
+                                         const std::vector<ClipData>& clips) {
+  const runtime::Animator animator = runtime::StreamingAnimator(m, o);
+  std::vector<Eigen::MatrixXd> out;
+  for (const ClipData& c : clips)
+    out.push_back(WithContext("clip " + c.name, [&] {
+      std::vector<Eigen::RowVectorXd> rows;
+      runtime::AnimationStream stream(animator, {.lag = lag, .name = c.name},
+                                      [&](const runtime::StreamFrame& f) { rows.push_back(f.points); });
+      const std::unique_ptr<audio::AudioSource> source = audio::OpenAudio(c.name, animator.open_options());
+      std::vector<float> piece(320);  // 20 ms, as a microphone delivers
+      while (const std::size_t n = source->Read(piece.data(), piece.size())) stream.Push(piece.data(), n);
+      stream.Finish();
+      Eigen::MatrixXd points(static_cast<Eigen::Index>(rows.size()), rows.front().size());
+      for (std::size_t t = 0; t < rows.size(); ++t) points.row(static_cast<Eigen::Index>(t)) = rows[t];
+      return features::FitRows(points, c.frames());
+    }));
   return out;
 }
 
@@ -139,6 +162,7 @@ EvaluationReport EvaluateModel(const model::VoxfaceModel& given, const std::vect
   add_row("state_sequence", predicted);
 
   add_row("vocal", Animate(m, options.animate, test));
+  for (int lag : options.live_lags) add_row(fmt::format("vocal_live_lag{}", lag), AnimateLive(given, options.animate, lag, test));
 
   const face::ActionUnitBasis au = face::ActionUnitBasis::Build(names, rest);
   predicted.clear();

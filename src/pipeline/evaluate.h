@@ -45,6 +45,10 @@ struct EvaluateOptions {
   // false: only the rows that need no training clips (state_sequence, vocal, action_units), for
   // a model whose training clips are not at hand; true adds the three baselines.
   bool baselines = true;
+  // One row `vocal_live_lagL` per lag: each test clip's audio through the live runtime
+  // (runtime/stream.h: fixed-lag decoding, running normalisation, no phonetic stream) with that
+  // lag, for the accuracy a look-ahead costs (docs/live.md). Empty: none.
+  std::vector<int> live_lags;
   // Told each clip as it is loaded (EvaluateModelOnVideos): "loading test clips", then "loading
   // training clips" for the baselines.
   ProgressReporter progress;

@@ -52,14 +52,15 @@ TEST(ApiAnimate, FileAndStereoBufferAt44kAgree) {
 }
 
 TEST(ApiAnimate, AStreamWithALagPastTheEndEqualsAnimateWithTheRunningNormalisation) {
-  const std::vector<float> stereo = testing::Tone(44100, 2, 1.0);
+  // At the analysis rate (a stream's resampler is a low-delay one, not Animate's), in stereo.
+  const std::vector<float> stereo = testing::Tone(16000, 2, 1.0);
   AnimateOptions o;
   o.running_normalization = true;
   o.phonetic = false;
   const Animator offline(Model::Default(), o);
   std::vector<Frame> frames;
   std::vector<std::vector<double>> rows;
-  Stream stream = DefaultAnimator().Start(44100, 2, [&](const Frame& f) {
+  Stream stream = DefaultAnimator().Start(16000, 2, [&](const Frame& f) {
     frames.push_back(f);
     rows.emplace_back(f.points, f.points + 2 * f.point_count);
     EXPECT_EQ(f.blendshape_count, 52);
@@ -74,7 +75,7 @@ TEST(ApiAnimate, AStreamWithALagPastTheEndEqualsAnimateWithTheRunningNormalisati
   }
   EXPECT_TRUE(frames.empty());  // the lag reaches past the end: all at Finish
   const Motion streamed = stream.Finish();
-  const Motion batch = offline.Animate(stereo.data(), stereo.size(), 44100, 2);
+  const Motion batch = offline.Animate(stereo.data(), stereo.size(), 16000, 2);
   ASSERT_EQ(static_cast<int>(frames.size()), batch.frames());
   ASSERT_EQ(streamed.frames(), batch.frames());
   EXPECT_LT(testing::MaxPointDiff(streamed, batch), 1e-6);
@@ -92,6 +93,13 @@ TEST(ApiAnimate, AStreamWithALagPastTheEndEqualsAnimateWithTheRunningNormalisati
   EXPECT_EQ(streamed.mouth_shapes(), batch.mouth_shapes());
   EXPECT_THROW(stream.Push(stereo.data(), 2), Error);
   EXPECT_THROW(stream.Finish(), Error);
+  // At 44.1 kHz the stream's resampler differs from Animate's, not the motion.
+  const std::vector<float> cd = testing::Tone(44100, 2, 1.0);
+  Stream resampled = DefaultAnimator().Start(44100, 2, {}, {.lag = 100000});
+  resampled.Push(cd.data(), cd.size());
+  const Motion a = resampled.Finish(), b = offline.Animate(cd.data(), cd.size(), 44100, 2);
+  ASSERT_EQ(a.frames(), b.frames());
+  EXPECT_LT(testing::MaxPointDiff(a, b), 0.5);
 }
 
 TEST(ApiAnimate, AStreamDeliversFramesAsTheAudioArrives) {

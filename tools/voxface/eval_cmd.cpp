@@ -67,6 +67,12 @@ RunFunction Setup(CLI::App* app) {
       ->check(FieldCheck(voxface::AnimateOptions{}, &voxface::AnimateOptions::phonetic_weight,
                          voxface::CheckAnimateOptions))
       ->capture_default_str();
+  app->add_option("--live-lag", a->options.live_lags,
+                  "Repeatable: add a row vocal_live_lagL scoring the clips' audio streamed live (voxface live --lag L)")
+      ->expected(1)
+      ->allow_extra_args(false)  // `--live-lag 1 a.mpg` still reads a.mpg as a video
+      ->take_all()
+      ->check(CLI::Range(0, 100000));
   app->add_option("--velocity-weight", a->options.velocity_weight,
                   "Eq. 3's velocity term weighted by this (animate --velocity-weight)")
       ->capture_default_str()

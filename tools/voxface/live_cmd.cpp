@@ -1,8 +1,11 @@
 // `voxface live [--input -|FILE|DEVICE:NAME] [--format s16le|f32le --rate R --channels C]
-// [--realtime] [--lag L] [-o FILE] [--osc HOST:PORT]`: a voice animated as it arrives (issue 24;
-// docs/live.md). Each frame leaves as one JSON line the moment it is final (its look-ahead
-// printed at the start), and over VMC-protocol OSC to an avatar app. On the public API alone
+// [--realtime] [--lag L] [-o FILE] [--osc HOST:PORT] | --serve PORT`: a voice animated as it
+// arrives (issue 24; docs/live.md). Each frame leaves as one JSON line the moment it is final (its
+// look-ahead printed at the start), and over VMC-protocol OSC to an avatar app; --serve instead
+// serves the live page, which streams the browser's microphone. On the public API alone
 // (voxface.hpp's Stream, live.hpp's inputs and transports).
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,7 +26,7 @@ namespace {
 
 struct LiveArgs {
   std::string input = "-", model, output = "-", format = "s16le", osc, osc_map;
-  int rate = 16000, channels = 1;
+  int rate = 16000, channels = 1, serve = -1;
   bool realtime = false, vrm_presets = true;
   voxface::StreamOptions stream;
   voxface::AnimateOptions options;
@@ -47,9 +50,26 @@ std::map<std::string, std::string> ReadOscMap(const std::string& path) {
   return map;
 }
 
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
+// --serve: the live page's server until Ctrl-C; each browser its own stream.
+void Serve(const voxface::Animator& animator, const LiveArgs& a) {
+  voxface::live::ServerOptions o;
+  o.port = a.serve;
+  o.stream = a.stream;
+  voxface::live::Server server(animator, o);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  voxface::Log(voxface::LogLevel::kInfo,
+               "live: serving http://127.0.0.1:" + std::to_string(server.port()) + "/ (Ctrl-C to stop)");
+  server.Run([] { return g_stop.load(); });
+}
+
 void RunLive(const LiveArgs& a) {
   const voxface::Model model = a.model.empty() ? voxface::Model::Default() : voxface::Model::Load(a.model);
   const voxface::Animator animator(model, a.options);
+  if (a.serve >= 0) return Serve(animator, a);
   if (a.output != "-") CheckOutputPath(a.output, {a.input});
   voxface::live::PcmFormat format{voxface::live::ParseEncoding(a.format), a.rate, a.channels};
   auto input = voxface::live::AudioInput::Open(a.input, {a.realtime}, format);
@@ -138,6 +158,14 @@ RunFunction Setup(CLI::App* app) {
   app->add_flag("!--no-vrm-presets", a->vrm_presets,
                 "With --osc: leave out VRM's mouth presets A I U E O (sent from the visemes by default)")
       ->needs("--osc");
+  app->add_option("--serve", a->serve,
+                  "Serve the live page on http://127.0.0.1:PORT/ instead: the browser streams its microphone and "
+                  "draws the face (0: any free port)")
+      ->check(CLI::Range(0, 65535))
+      ->excludes("--input")
+      ->excludes("--osc")
+      ->excludes("--realtime")
+      ->excludes("--output");
   app->add_option("--model", a->model, "Model from voxface train (default: the embedded GRID speaker-1 model)");
   app->add_flag("--soft,!--hard", a->options.soft,
                 "--soft (the default): the posterior-weighted trajectory; --hard: eq. 3 through the fixed-lag "
