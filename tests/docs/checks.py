@@ -3,9 +3,11 @@
 A run passes when it exits 0, leaves every output it names (an output folder with the files the
 doc says are in it) and prints no NaN or Inf; a marked error example passes when it exits with
 the documented status, one line on stderr containing the documented text, and no output."""
+import os
 import pathlib
 import re
 import resource
+import signal
 import subprocess
 import time
 
@@ -27,18 +29,43 @@ def cpu_seconds():
     return r.ru_utime + r.ru_stime
 
 
-def execute(argv, cwd, env, shell=False):
+def execute(argv, cwd, env, shell=False, stdin=None):
+    """stdin: a file to read standard input from (`voxface live`'s raw PCM), else none."""
     t = time.monotonic()
     try:
-        r = subprocess.run(argv, cwd=cwd, env=env, capture_output=True, text=True, timeout=RUN_TIMEOUT_S,
-                           shell=shell, executable="/bin/bash" if shell else None)
-        rc, out, err = r.returncode, r.stdout, r.stderr
+        with open(stdin, "rb") if stdin else open(os.devnull, "rb") as source:
+            r = subprocess.run(argv, cwd=cwd, env=env, capture_output=True, timeout=RUN_TIMEOUT_S,
+                               shell=shell, executable="/bin/bash" if shell else None, stdin=source)
+        rc = r.returncode
+        out, err = r.stdout.decode(errors="replace"), r.stderr.decode(errors="replace")
     except subprocess.TimeoutExpired as e:
         rc, out, err = 124, e.stdout or "", f"timed out after {RUN_TIMEOUT_S} s"
         out = out.decode() if isinstance(out, bytes) else out
     except OSError as e:  # the binary itself could not be started
         rc, out, err = 127, "", f"cannot run {argv if shell else argv[0]}: {e}"
     return rc, out, err, time.monotonic() - t
+
+
+def execute_server(argv, cwd, env, banner, seconds=3.0):
+    """A command that serves until stopped (`voxface live --serve`): it must still be running
+    after `seconds` with `banner` on stderr; then it gets SIGINT and must exit 0."""
+    t = time.monotonic()
+    p = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        p.wait(timeout=seconds)
+        out, err = p.communicate()
+        return p.returncode or 1, out, f"exited before serving: {err}", time.monotonic() - t
+    except subprocess.TimeoutExpired:
+        p.send_signal(signal.SIGINT)
+        try:
+            out, err = p.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            out, err = p.communicate()
+            return 124, out, "did not stop on SIGINT", time.monotonic() - t
+    if banner not in err:
+        return 1, out, f"no '{banner}' on stderr: {err}", time.monotonic() - t
+    return p.returncode, out, err, time.monotonic() - t
 
 
 def _tail(text, n=3):

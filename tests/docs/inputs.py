@@ -56,6 +56,14 @@ class Inputs:
             self._made.add(key)
         return p
 
+    def raw(self, key, encoding="s16le", rate=16000, channels=1):
+        """The speech as raw PCM, what `voxface live` reads on stdin."""
+        p = self.path(f"{key}.{encoding}.{rate}.{channels}.raw")
+        if not p.exists():
+            _run(["ffmpeg", "-loglevel", "error", "-y", "-i", self.audio(key), "-f", encoding, "-ar", str(rate),
+                  "-ac", str(channels), p], self.dir, self.log)
+        return p
+
     def video(self, key):
         p = self.path(f"{key}.mp4")
         if p.name not in self._made:

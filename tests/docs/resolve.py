@@ -12,7 +12,11 @@ VALUES = {
     "--gain": "1.5", "--velocity-weight": "2", "--warp": "0.96", "--yaw": "15", "--phonetic-weight": "0.5",
     "--size": "320x256", "--seed": "2", "--states": "16", "--period": "40", "--frames": "50",
     "--augment": "speed=1.1",
+    # live: a receiver's address (UDP: nobody need listen), any free port for the page.
+    "--osc": "127.0.0.1:39540", "--serve": "0",
 }
+# `voxface live --input DEVICE:NAME`: a capture device every machine has, FFmpeg's generated one.
+LIVE_DEVICE = "lavfi:sine=frequency=220:sample_rate=16000:duration=1"
 AUDIO_EXT = (".wav", ".flac", ".mp3", ".ogg")
 VIDEO_EXT = (".mpg", ".mp4", ".avi", ".mov", ".mkv")
 # The videos each command's VIDEO placeholders take, in order: train learns from clip1 and clip2
@@ -22,8 +26,8 @@ DEFAULT_POOL = ["clip1", "clip2"]
 
 
 def is_placeholder(word):
-    """OUT, OUT.json, ADAPTED.vxf, DIR, G, WxH: capitals before any extension."""
-    return word == "WxH" or bool(re.match(r"^[A-Z][A-Z0-9_]*(\.[\w.]+)?$", word))
+    """OUT, OUT.json, ADAPTED.vxf, DIR, G, WxH, HOST:PORT: capitals before any extension."""
+    return word in ("WxH", "HOST:PORT") or bool(re.match(r"^[A-Z][A-Z0-9_]*(\.[\w.]+)?$", word))
 
 
 class Resolved:
@@ -84,7 +88,7 @@ class Resolver:
                 fmt = next((words[k + 1] for k in range(len(words) - 1) if words[k] in ("-f", "--exportFormat")), "tsv")
                 ext = "." + fmt
             else:
-                ext = ".json" if command == "animate" else ".csv"
+                ext = {"animate": ".json", "live": ".jsonl"}.get(command, ".csv")
         name = self._fresh(stem.lower(), ext)
         r.outputs.append((name, False))
         return name
@@ -103,6 +107,15 @@ class Resolver:
             return str(inp.transcript(key)) if is_placeholder(word) else None
         if flag == "--init":
             r.links[word] = inp.init_points()
+            return word
+        if flag == "--input" and command == "live":
+            if word == "DEVICE:NAME":
+                return LIVE_DEVICE
+            if word == "-":
+                return word  # stdin: the runner pipes raw PCM in
+            if is_placeholder(word):
+                return str(inp.audio("speech"))
+            r.links[word] = inp.audio("speech")
             return word
         return None
 

@@ -8,7 +8,7 @@ import pathlib
 import re
 
 import synopsis
-from checks import completeness, execute, judge_error, judge_success
+from checks import execute_server, completeness, execute, judge_error, judge_success
 from inputs import link
 from resolve import OUTPUT_FLAGS, Resolver, classify
 
@@ -58,6 +58,17 @@ class CommandRunner:
         else:
             self.log(f"ok   {c.where_text()}: `{c.text}` (a mention: its flags exist)")
 
+    def _live_stdin(self, path, argv):
+        """`voxface live` reading stdin (no --input, or --input -): the speech as the raw PCM its
+        --format, --rate and --channels describe."""
+        if path != ["live"]:
+            return None
+        value = lambda flag, default: argv[argv.index(flag) + 1] if flag in argv[:-1] else default
+        if value("--input", "-") != "-":
+            return None
+        return self.resolver.inputs.raw("speech", value("--format", "s16le"), int(value("--rate", "16000")),
+                                        int(value("--channels", "1")))
+
     def variant(self, c, words, binary, help_, path, cwd, outcome):
         """Runs one rendered line: (exit status or None when it could not be filled in, problems,
         the argv with its time, for the log)."""
@@ -72,7 +83,12 @@ class CommandRunner:
                 p.unlink()
         if r.problems:
             return None, r.problems, r.argv
-        rc, out, err, secs = execute(r.argv, cwd, self.env)
+        if path == ["live"] and "--serve" in own:
+            rc, out, err, secs = execute_server(r.argv, cwd, self.env, "live: serving http://127.0.0.1:")
+            outcome.runs += 1
+            outcome.seconds += secs
+            return rc, ([] if rc == 0 else [f"exit {rc}: {err.strip()[-300:]}"]), r.argv + [f"({secs:.1f} s)"]
+        rc, out, err, secs = execute(r.argv, cwd, self.env, stdin=self._live_stdin(path, r.argv))
         outcome.runs += 1
         outcome.seconds += secs
         if c.expect_error:
