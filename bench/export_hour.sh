@@ -12,15 +12,7 @@ set -euo pipefail
 new=$1
 old=${2:-}
 runs=${3:-2}
-shared=${SHARED:-../shared}
-[ -d "$shared/data/grid-s1/video" ] || { echo "export_hour: $shared/data/grid-s1/video not found (set SHARED=...)" >&2; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-for f in "$shared"/data/grid-s1/video/*.mpg; do
-  ffmpeg -v error -y -i "$f" -ac 1 -ar 16000 "$work/$(basename "$f" .mpg).wav"
-done
-sox $(ls "$work"/*.wav | sort) "$work/all.wav"
-sox $(for _ in $(seq 12); do echo "$work/all.wav"; done) "$work/hour.wav"
+. "$(dirname "$0")/grid_hour.sh"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "audio: $(soxi -D "$work/hour.wav") s"
 
