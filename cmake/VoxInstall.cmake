@@ -1,6 +1,7 @@
-# `cmake --install build --prefix P`: the two shared libraries, the CLI, the public headers, the
+# `cmake --install build --prefix P`: the three shared libraries, the CLI, the public headers, the
 # default model with its credit, and what lets other builds find libvoxface: a CMake package
-# (find_package(voxface) -> voxface::voxface, and voxface::train for the training API) and a
+# (find_package(voxface) -> voxface::voxface, voxface::train for the training API and
+# voxface::live for live.hpp) and a
 # pkg-config file (voxface.pc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -19,6 +20,10 @@ target_compile_features(voxface_train INTERFACE cxx_std_17)
 install(TARGETS voxface_runtime EXPORT voxfaceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS voxface_train EXPORT voxfaceTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# libvoxface_live (live.hpp: inputs, JSON lines, VMC OSC, the live page's server), beside them.
+set_target_properties(voxface_live PROPERTIES INSTALL_RPATH "$ORIGIN" EXPORT_NAME live)
+target_compile_features(voxface_live INTERFACE cxx_std_17)
+install(TARGETS voxface_live EXPORT voxfaceTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS voxface RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES
   ${PROJECT_SOURCE_DIR}/include/voxface/voxface.hpp
@@ -27,6 +32,7 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/include/voxface/features.hpp
   ${PROJECT_SOURCE_DIR}/include/voxface/lipsync.hpp
   ${PROJECT_SOURCE_DIR}/include/voxface/train.hpp
+  ${PROJECT_SOURCE_DIR}/include/voxface/live.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/voxface)
 # The embedded model's file too (for `voxface animate --model`, inspection, retraining), with the
 # licence notice and credit that must travel with it (CC BY 4.0).

@@ -31,6 +31,7 @@ const std::map<std::string, std::string>& BaseLines() {
       {"train", "train in.mp4 -o out.vxf"},
       {"eval", "eval --model m.vxf in.mp4"},
       {"adapt", "adapt in.wav -o out.vxf"},
+      {"live", "live --input in.wav"},
       {"demo figure8", "demo figure8 --out scratch-figure8"},
       {"options", "options"},
       {"version", "version"},

@@ -11,15 +11,16 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "consumer_test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$tmp/p" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "install failed"; }
-for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0 bin/voxface \
+for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0 \
+         lib/libvoxface_live.so.0 bin/voxface \
          include/voxface/voxface.hpp include/voxface/voxface.h include/voxface/export.h \
-         include/voxface/features.hpp include/voxface/lipsync.hpp include/voxface/train.hpp \
+         include/voxface/features.hpp include/voxface/lipsync.hpp include/voxface/train.hpp include/voxface/live.hpp \
          share/voxface/default.vxf share/voxface/ATTRIBUTION.md lib/cmake/voxface/voxfaceConfig.cmake \
          lib/cmake/voxface/voxfaceConfigVersion.cmake lib/cmake/voxface/voxfaceTargets.cmake lib/pkgconfig/voxface.pc; do
   [ -e "$tmp/p/$f" ] || fail "$f is not installed"
 done
 # Only the public headers: nothing of src/ leaks into include/.
-[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 6 ] || fail "include/voxface holds more than the 6 public headers"
+[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 7 ] || fail "include/voxface holds more than the 7 public headers"
 # What leaves the libraries (src/api/libvoxface.map): libvoxface's public API under VOXFACE_0 and
 # its runtime internals (vox::) only under VOXFACE_PRIVATE, for libvoxface_train; the training
 # library exports no vox:: at all, and no vox:: function is defined in both (one copy each).
@@ -40,7 +41,7 @@ both=$(defined "$rt" >"$tmp/rt.t"; defined "$tr" >"$tmp/tr.t"; comm -12 "$tmp/rt
 [ -z "$both" ] || fail "vox:: functions defined in both libraries: $(echo "$both" | head -3)"
 objdump -p "$tmp/p/lib/libvoxface.so.0.1.0" | grep -q 'SONAME *libvoxface.so.0$' || fail "libvoxface's SONAME is not libvoxface.so.0"
 # Nothing installed points back at the build tree (the build RPATH is stripped on install).
-for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0; do
+for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0 lib/libvoxface_live.so.0.1.0; do
   if objdump -p "$tmp/p/$f" | grep -E 'R(UN)?PATH' | grep -q "$build"; then fail "$f keeps the build tree in its RPATH"; fi
 done
 if grep -rq "$build" "$tmp/p/lib/cmake" "$tmp/p/lib/pkgconfig"; then fail "the package files name the build tree"; fi

@@ -5,6 +5,7 @@
 // serves the live page, which streams the browser's microphone. On the public API alone
 // (voxface.hpp's Stream, live.hpp's inputs and transports).
 #include <atomic>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -151,7 +152,19 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("-o,--output", a->output, "Where the JSON lines go: - (stdout) or a file")->capture_default_str();
   app->add_option("--osc", a->osc,
                   "Also send each frame's blendshapes as VMC-protocol OSC to HOST:PORT (VSeeFace, VNyan, Warudo: "
-                  "a Performer listens on 39540)");
+                  "a Performer listens on 39540)")
+      ->check(CLI::Validator(
+          [](const std::string& s) -> std::string {
+            const auto colon = s.rfind(':');
+            int port = 0;
+            const char* end = s.data() + s.size();
+            const auto r = colon == std::string::npos ? std::from_chars_result{s.data(), std::errc::invalid_argument}
+                                                      : std::from_chars(s.data() + colon + 1, end, port);
+            if (colon == std::string::npos || colon == 0 || r.ec != std::errc() || r.ptr != end || port < 1 || port > 65535)
+              return "'" + s + "' is not HOST:PORT with a port 1-65535 (e.g. 127.0.0.1:39540)";
+            return "";
+          },
+          "HOST:PORT"));
   app->add_option("--osc-map", a->osc_map,
                   "A file of 'ARKIT_NAME AVATAR_NAME' lines renaming blendshapes for the avatar (- drops one)")
       ->needs("--osc");
