@@ -8,29 +8,18 @@
 #include "api/internal.h"
 #include "audio/downmix.h"
 #include "audio/memory_source.h"
-#include "audio/resampler.h"
+#include "audio/stream_resampler.h"
 #include "controls/frame_controls.h"
 #include "features/video_alignment.h"
 
 namespace voxface {
 namespace {
 
-// A stream's resampler: soxr's low quality (16-bit, a wider roll-off: the top ~0.7 kHz of the
-// 8 kHz band attenuated, where speech has little the features weigh) with a minimum-phase filter
-// and small DFTs. It holds back ~8 ms at 48 -> 16 kHz where the offline high-quality one holds
-// back 30-37 ms, a frame's worth of look-ahead (measured: bench/RESULTS.md "Live").
-vox::audio::ResamplerOptions LowDelay() {
-  vox::audio::ResamplerOptions o;
-  o.quality_recipe = 1 | 0x30;  // SOXR_LQ | SOXR_MINIMUM_PHASE
-  o.log2_min_dft_size = 8;
-  return o;
-}
-
 // The most the resampler holds back, in seconds, fed 10 ms at a time (what a capture callback
 // gives): measured on a second of silence, past its start.
 double ResamplerDelay(int from, int to) {
   if (from == to) return 0;
-  vox::audio::Resampler r(from, to, LowDelay());
+  vox::audio::StreamResampler r(from, to);
   const auto piece = static_cast<std::size_t>(std::max(1, from / 100));
   const std::vector<float> zeros(piece, 0.0f);
   std::vector<float> out;
@@ -53,7 +42,7 @@ struct Stream::Impl {
   int rate = 0, channels = 0;
   FrameCallback on_frame;
   StreamOptions options;
-  std::optional<vox::audio::Resampler> resampler;
+  std::optional<vox::audio::StreamResampler> resampler;  // audio/stream_resampler.h: ~1 ms held back
   std::unique_ptr<vox::runtime::AnimationStream> stream;
   std::optional<vox::controls::FrameControls> controls;
   std::vector<float> mono, resampled;
@@ -147,7 +136,7 @@ Stream Animator::Start(int sample_rate, int channels, FrameCallback on_frame, co
     s->on_frame = std::move(on_frame);
     s->options = options;
     const int target = live.open_options().target_rate;
-    if (sample_rate != target) s->resampler.emplace(sample_rate, target, LowDelay());
+    if (sample_rate != target) s->resampler.emplace(sample_rate, target);
     s->delay = ResamplerDelay(sample_rate, target);
     Stream::Impl* raw = s.get();
     s->stream = std::make_unique<vox::runtime::AnimationStream>(

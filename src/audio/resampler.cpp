@@ -10,7 +10,6 @@ static_assert(SOXR_HQ == 4, "ResamplerOptions::quality_recipe default mirrors SO
 
 void ResamplerOptions::Validate() const {
   if (output_block == 0) FailOption("resampler: output_block must be positive");
-  if (log2_min_dft_size < 0 || log2_min_dft_size > 17) FailOption("resampler: log2_min_dft_size must be 0-17");
 }
 
 Resampler::Resampler(int input_rate, int output_rate, const ResamplerOptions& options)
@@ -24,8 +23,7 @@ Resampler::Resampler(int input_rate, int output_rate, const ResamplerOptions& op
   const soxr_quality_spec_t quality = soxr_quality_spec(options.quality_recipe, 0);
   // Single-threaded: benchmarks and CI run one core per job, and soxr's OpenMP split of a
   // mono stream buys nothing at speech rates.
-  soxr_runtime_spec_t runtime = soxr_runtime_spec(1);
-  if (options.log2_min_dft_size > 0) runtime.log2_min_dft_size = static_cast<unsigned>(options.log2_min_dft_size);
+  const soxr_runtime_spec_t runtime = soxr_runtime_spec(1);
   soxr_ = soxr_create(input_rate, output_rate, 1, &error, &io, &quality, &runtime);
   if (error != nullptr || soxr_ == nullptr)
     Fail("resampler: soxr_create {} -> {} Hz failed: {}", input_rate, output_rate,

@@ -15,9 +15,6 @@ struct ResamplerOptions {
   unsigned long quality_recipe = 4;  // == SOXR_HQ
   // Output samples produced per soxr_process call; bounds the scratch buffer (64 KiB floats).
   std::size_t output_block = 16384;
-  // soxr's smallest DFT, log2 (0: soxr's own, 10). Smaller holds back fewer samples between
-  // calls: a live stream's resampler (voxface::Stream) takes 8.
-  int log2_min_dft_size = 0;
 
   void Validate() const;  // throws vox::Error on a zero block
 };
