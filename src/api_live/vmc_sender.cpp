@@ -15,15 +15,14 @@ namespace {
 // VRM 0.x's mouth presets and the viseme each follows (OVRLipSync's names).
 constexpr std::pair<const char*, const char*> kVrmPresets[] = {{"A", "aa"}, {"I", "ih"}, {"U", "ou"}, {"E", "E"}, {"O", "oh"}};
 
-struct Target {
-  std::string name;
-  int index = 0;      // into the frame's blendshapes or visemes
-  bool viseme = false;
-};
-
 }  // namespace
 
 struct VmcSender::Impl {
+  struct Target {
+    std::string name;
+    int index = 0;      // into the frame's blendshapes or visemes
+    bool viseme = false;
+  };
   lo_address address = nullptr;
   std::string text;  // the address as given, for errors
   std::vector<Target> targets;
@@ -76,7 +75,7 @@ bool VmcSender::Send(const Frame& frame) {
   lo_message t = lo_message_new();
   lo_message_add_float(t, static_cast<float>(frame.time));
   add("/VMC/Ext/T", t);
-  for (const Target& target : impl_->targets) {
+  for (const Impl::Target& target : impl_->targets) {
     const int n = target.viseme ? frame.viseme_count : frame.blendshape_count;
     const double* v = target.viseme ? frame.visemes : frame.blendshapes;
     if (target.index >= n || !v) continue;
