@@ -101,9 +101,12 @@ TEST(LivePageBrowser, MouthMovesWithSpeechStillInSilenceLatencyShown) {
   nlohmann::json report;
   while (std::chrono::steady_clock::now() - start < std::chrono::seconds(25)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    // Before the parser has made the page's root element (the first polls of a loaded machine)
+    // there is no dataset to read: still loading.
     report = nlohmann::json::parse(browser.Evaluate(
-        "JSON.stringify(window.voxfaceLiveReport ? voxfaceLiveReport() : "
-        "{status: document.documentElement.dataset.liveStatus || 'loading', error: document.documentElement.dataset.liveError || ''})"));
+        "JSON.stringify(window.voxfaceLiveReport ? voxfaceLiveReport() : (d => "
+        "({status: (d && d.dataset.liveStatus) || 'loading', error: (d && d.dataset.liveError) || ''}))"
+        "(document.documentElement))"));
     ASSERT_EQ(report.value("error", ""), "") << report.dump().substr(0, 400);
     if (report.value("sent_seconds", 0.0) > file_seconds + 2) break;
   }
