@@ -402,6 +402,9 @@ Animation Animator::Decode(AnimateScratch& s) const {
     synthesizer_.Run(a.states, s.trajectory, s.positions);
   // PCA coefficients are deviations from the mean face: scaling them scales the motion about it.
   if (options_.gain != 1.0) s.positions *= options_.gain;
+  // The solver's packed factors (T x K(K+1)/2, ~100 MB an hour) are spent: released before the
+  // points (T x 2P, as large) are made, so the two never sit in memory together.
+  s.trajectory = {};
   a.points = model_.face_space.ToPoints(s.positions);
   a.coefficients = s.positions;
   if (!a.points.allFinite() || !a.confidence.allFinite())
