@@ -97,21 +97,28 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/api/default_model.cpp PROP
   OBJECT_DEPENDS ${VOX_DEFAULT_MODEL_FILE})
 add_library(voxface::voxface ALIAS voxface_runtime)
 
+# A shared library of src/FOLDER/*.cpp above libvoxface, named NAME (libNAME.so.MAJOR), with the
+# public headers: libvoxface_train and libvoxface_live.
+function(vox_api_library name folder)
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*.cpp)
+  add_library(${name} SHARED ${srcs})
+  set_target_properties(${name} PROPERTIES
+    OUTPUT_NAME ${name} VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  target_include_directories(${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${name} PRIVATE VOXFACE_BUILDING)
+  target_link_libraries(${name} PUBLIC voxface_runtime)
+endfunction()
+
 # The training library, libvoxface_train: the public training API (include/voxface/train.hpp)
 # over clips, tracking, video, rendering, training and evaluation, above libvoxface. It adds the
 # MP4 exporter to the registry when loaded. It holds the training stages' objects only and
 # calls the runtime stages in libvoxface (src/api/internal.h): one copy of every function, one
 # log and one temporaries registry per process.
-file(GLOB api_train_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api_train/*.cpp)
-add_library(voxface_train SHARED ${api_train_srcs})
-set_target_properties(voxface_train PROPERTIES
-  OUTPUT_NAME voxface_train VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-target_include_directories(voxface_train
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(voxface_train PRIVATE VOXFACE_BUILDING)
-target_link_libraries(voxface_train PUBLIC voxface_runtime
+vox_api_library(voxface_train api_train)
+target_link_libraries(voxface_train
   PRIVATE vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_augment_objects vox_pipeline_objects
           vox_preview_objects)
 add_library(voxface::train ALIAS voxface_train)
@@ -120,16 +127,8 @@ add_library(voxface::train ALIAS voxface_train)
 # file paced in real time, a capture device), each final frame out as a JSON line or VMC OSC, and
 # the local web server of the live page. Built on libvoxface's public API only (its sources
 # include no stage), like the CLI; its packages (liblo, libavdevice, Beast) stay out of libvoxface.
-file(GLOB api_live_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api_live/*.cpp)
-add_library(voxface_live SHARED ${api_live_srcs})
-set_target_properties(voxface_live PROPERTIES
-  OUTPUT_NAME voxface_live VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-target_include_directories(voxface_live
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(voxface_live PRIVATE VOXFACE_BUILDING)
-target_link_libraries(voxface_live PUBLIC voxface_runtime
+vox_api_library(voxface_live api_live)
+target_link_libraries(voxface_live
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::headers Threads::Threads PkgConfig::LIBLO
           PkgConfig::AVDEVICE PkgConfig::FFMPEG)
 add_library(voxface::live ALIAS voxface_live)

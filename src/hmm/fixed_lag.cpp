@@ -49,12 +49,12 @@ void FixedLagOptions::Validate() const {
 
 FixedLagDecoder::FixedLagDecoder(const Eigen::VectorXd& initial, const Eigen::MatrixXd& transition,
                                  FixedLagOptions options)
-    : options_(options), n_(initial.size()), initial_(initial), transition_(transition) {
+    : options_(options), n_(initial.size()) {
   options_.Validate();
   ValidateInferenceInputs(initial, transition, Eigen::MatrixXd::Zero(1, initial.size()));
-  log_a_ = transition_.unaryExpr([](double x) { return LagSafeLog(x); });
+  log_a_ = transition.unaryExpr([](double x) { return LagSafeLog(x); });
   log_a_rows_ = log_a_.transpose();  // column i = row i of log A, contiguous
-  log_initial_ = initial_.unaryExpr([](double x) { return LagSafeLog(x); });
+  log_initial_ = initial.unaryExpr([](double x) { return LagSafeLog(x); });
   const Eigen::Index capacity = static_cast<Eigen::Index>(options_.lag) + options_.block;
   log_alpha_.resize(n_, capacity);
   lb_.resize(n_, capacity);
@@ -77,17 +77,17 @@ bool FixedLagDecoder::Push(const double* log_b) {
     delta_ = next_;
     back_.col(k).setZero();
   } else {
-    const auto prev = k > 0 ? Eigen::VectorXd(log_alpha_.col(k - 1)) : alpha_prev_;
-    Eigen::VectorXd viterbi(n_);
+    if (k > 0) alpha_prev_ = log_alpha_.col(k - 1);  // else the last decided frame's, kept by Decide
+    viterbi_.resize(n_);
     for (Eigen::Index j = 0; j < n_; ++j) {
-      candidate_ = prev + log_a_.col(j);
+      candidate_ = alpha_prev_ + log_a_.col(j);
       next_(j) = LagLogSumExp(candidate_) + lb(j);
       candidate_ = delta_ + log_a_.col(j);
       Eigen::Index best = 0;
-      viterbi(j) = candidate_.maxCoeff(&best) + lb(j);
+      viterbi_(j) = candidate_.maxCoeff(&best) + lb(j);
       back_(j, k) = static_cast<int>(best);
     }
-    delta_.swap(viterbi);
+    delta_.swap(viterbi_);
   }
   const double total = LagLogSumExp(next_);
   if (!(total > kLagNegInf))

@@ -59,13 +59,14 @@ class FixedLagDecoder {
 
   FixedLagOptions options_;
   Eigen::Index n_;
-  Eigen::VectorXd initial_, log_initial_;
-  Eigen::MatrixXd transition_, log_a_, log_a_rows_;  // log A, and its transpose
+  Eigen::VectorXd log_initial_;
+  Eigen::MatrixXd log_a_, log_a_rows_;  // log A, and its transpose
   // Pending frames [first_, pushed_), column k = frame first_ + k (N x capacity, shifted down as
   // frames are decided): log alpha normalised per frame, the emissions, the back-pointers.
   Eigen::MatrixXd log_alpha_, lb_;
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> back_;
-  Eigen::VectorXd alpha_prev_, log_beta_, delta_, next_, candidate_, column_;
+  // alpha_prev_: the log alpha of the frame before the newest (the last decided one after Decide).
+  Eigen::VectorXd alpha_prev_, log_beta_, delta_, viterbi_, next_, candidate_, column_;
   std::int64_t first_ = 0, pushed_ = 0;
   DecodedWindow window_;
 };

@@ -49,11 +49,25 @@ void StreamOptions::Validate() const {
   if (block < 1 || block > 100'000) FailOption("live: the block must be 1-100000 frames, got {}", block);
 }
 
-double FeatureLookahead(const features::FeaturePipelineOptions& options, int sample_rate) {
-  features::FeaturePipeline pipeline(options, sample_rate, "<look-ahead>");
+double FeatureLookahead(const features::FeaturePipelineOptions& options, int sample_rate,
+                        const std::optional<Warp>& warp) {
+  features::FeaturePipelineOptions fo = options;
+  std::optional<audio::Resampler> resampler;
+  if (warp) {
+    resampler.emplace(warp->rate, warp->resampled_rate);
+    fo.fps = warp->Fps(options.fps);  // rows still stand for the input's frames, at options.fps
+  }
+  features::FeaturePipeline pipeline(fo, sample_rate, "<look-ahead>");
   RowCounter counter;
+  std::vector<float> out;
   return MeasureLookahead(sample_rate, options.fps, [&](const float* s, std::size_t n) {
-    pipeline.Push(s, n, &counter);
+    if (resampler) {
+      out.clear();
+      resampler->Process(s, n, out);
+      pipeline.Push(out.data(), out.size(), &counter);
+    } else {
+      pipeline.Push(s, n, &counter);
+    }
     return counter.rows;
   });
 }
@@ -122,15 +136,16 @@ AnimationStream::AnimationStream(const Animator& animator, StreamOptions options
     Fail("live: the animator normalises by the whole utterance (StreamingAnimator)");
   const int rate = animator_.open_options().target_rate;
   const double alpha = animator_.options_.warp != 1.0 ? animator_.options_.warp : StoredWarp(m);
-  if (alpha != 1.0) {
-    const Warp w = Warp::Of(alpha, rate);
-    if (!w.none()) {
-      warp_.emplace(w.rate, w.resampled_rate);
-      features_.fps = w.Fps(features_.fps);
-    }
-  }
+  std::optional<Warp> warp;
+  if (alpha != 1.0 && !Warp::Of(alpha, rate).none()) warp = Warp::Of(alpha, rate);
   features::FeaturePipelineOptions fo = features_;
   fo.normalize = false;  // the running form below, not the utterance's
+  // What the front end holds back, warp included: measured on a throwaway copy of it.
+  features_lookahead_ = FeatureLookahead(fo, rate, warp);
+  if (warp) {
+    warp_.emplace(warp->rate, warp->resampled_rate);
+    features_.fps = fo.fps = warp->Fps(features_.fps);
+  }
   const auto col = std::find(m.feature_columns.begin(), m.feature_columns.end(), "energy");
   energy_column_ = col == m.feature_columns.end() ? -1 : static_cast<int>(col - m.feature_columns.begin());
   sink_ = std::make_unique<Sink>(this, nullptr);
@@ -144,25 +159,6 @@ AnimationStream::AnimationStream(const Animator& animator, StreamOptions options
   }
   pipeline_ = std::make_unique<features::FeaturePipeline>(fo, rate, options_.name);
   if (energy_column_ >= 0) periodicity_.emplace(rate, features_.fps);
-  // What the front end holds back, warp included: measured on a throwaway copy of it.
-  std::optional<audio::Resampler> probe_warp;
-  if (warp_) {
-    const Warp w = Warp::Of(alpha, rate);
-    probe_warp.emplace(w.rate, w.resampled_rate);
-  }
-  features::FeaturePipeline probe(fo, rate, "<look-ahead>");
-  RowCounter counter;
-  std::vector<float> out;
-  features_lookahead_ = MeasureLookahead(rate, m.frame_rate, [&](const float* s, std::size_t n) {
-    if (!probe_warp) {
-      probe.Push(s, n, &counter);
-    } else {
-      out.clear();
-      probe_warp->Process(s, n, out);
-      probe.Push(out.data(), out.size(), &counter);
-    }
-    return counter.rows;
-  });
 }
 
 AnimationStream::~AnimationStream() = default;

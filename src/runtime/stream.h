@@ -31,6 +31,7 @@
 #include "features/running_normalizer.h"
 #include "hmm/fixed_lag.h"
 #include "runtime/animate.h"
+#include "runtime/warp.h"
 #include "synth/sliding_trajectory.h"
 
 namespace vox::runtime {
@@ -124,7 +125,9 @@ class AnimationStream {
 };
 
 // Seconds of audio past video frame t's time (t / fps) the feature pipeline needs before it
-// delivers frame t, in the steady state: measured by feeding it silence 1 ms at a time.
-double FeatureLookahead(const features::FeaturePipelineOptions& options, int sample_rate);
+// delivers frame t, in the steady state: measured by feeding it silence 1 ms at a time, through
+// the VTLN warp's resampler when there is one (runtime/warp.h).
+double FeatureLookahead(const features::FeaturePipelineOptions& options, int sample_rate,
+                        const std::optional<Warp>& warp = std::nullopt);
 
 }  // namespace vox::runtime

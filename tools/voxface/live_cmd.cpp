@@ -67,6 +67,13 @@ void Serve(const voxface::Animator& animator, const LiveArgs& a) {
   server.Run([] { return g_stop.load(); });
 }
 
+// One line out, flushed at once (a live reader waits for it); throws naming where it went.
+void WriteLine(std::FILE* out, const std::string& text, const std::string& output) {
+  if (std::fwrite(text.data(), 1, text.size(), out) != text.size() || std::fputc('\n', out) == EOF ||
+      std::fflush(out) != 0)
+    throw voxface::Error((output == "-" ? std::string("<stdout>") : output) + ": cannot write");
+}
+
 void RunLive(const LiveArgs& a) {
   const voxface::Model model = a.model.empty() ? voxface::Model::Default() : voxface::Model::Load(a.model);
   const voxface::Animator animator(model, a.options);
@@ -77,16 +84,11 @@ void RunLive(const LiveArgs& a) {
   voxface::StreamOptions so = a.stream;
   so.keep_motion = false;  // memory flat however long it runs
   so.name = input->name();
-  std::ofstream file;
   std::FILE* out = stdout;
   std::optional<voxface::live::VmcSender> vmc;
   bool warned = false;
-  std::string line;
   voxface::Stream stream = animator.Start(input->sample_rate(), input->channels(), [&](const voxface::Frame& f) {
-    line = voxface::live::FrameJson(f, voxface::live::Clock::Seconds());
-    line.push_back('\n');
-    if (std::fwrite(line.data(), 1, line.size(), out) != line.size() || std::fflush(out) != 0)
-      throw voxface::Error((a.output == "-" ? std::string("<stdout>") : a.output) + ": cannot write");
+    WriteLine(out, voxface::live::FrameJson(f, voxface::live::Clock::Seconds()), a.output);
     if (vmc && !vmc->Send(f) && !warned) {
       voxface::Log(voxface::LogLevel::kInfo, "live: --osc " + vmc->last_error() + " (still trying)");
       warned = true;
@@ -109,9 +111,7 @@ void RunLive(const LiveArgs& a) {
                    std::to_string(static_cast<int>(std::lround(info.lookahead_seconds * 1000))) + " ms (lag " +
                    std::to_string(a.stream.lag) + " frame(s))");
   try {
-    const std::string header = voxface::live::HeaderJson(info) + "\n";
-    if (std::fwrite(header.data(), 1, header.size(), out) != header.size() || std::fflush(out) != 0)
-      throw voxface::Error((a.output == "-" ? std::string("<stdout>") : a.output) + ": cannot write");
+    WriteLine(out, voxface::live::HeaderJson(info), a.output);
     // 10 ms pieces: a frame is never held back by the read size.
     const std::size_t piece = static_cast<std::size_t>(std::max(1, input->sample_rate() / 100));
     std::vector<float> buffer(piece * static_cast<std::size_t>(input->channels()));
