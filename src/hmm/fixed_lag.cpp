@@ -40,6 +40,35 @@ bool LagSoftMax(const Eigen::VectorXd& m, Eigen::VectorXd& out) {
   return true;
 }
 
+// Below this a sum of products may have lost a term to underflow (each exp(x - max) term is at
+// least e^-745 before it vanishes, and a product of two tiny probabilities may vanish too): the
+// sum is then taken again in logs. Far above DBL_MIN, so a lost term is below rounding anywhere else.
+constexpr double kLagRecheck = 1e-280;
+
+// out(c) = log sum_r exp(x(r)) m(r, c) for every column c of m (a probability matrix, log_m its
+// log): by the max-shifted product, one matrix-vector product where a log-sum-exp per column
+// costs N exponentials each; any column whose sum falls under kLagRecheck is redone in logs,
+// so a state e^-745 below the best still counts where nothing else does.
+void LagLogProduct(const Eigen::VectorXd& x, const Eigen::MatrixXd& m_t, const Eigen::MatrixXd& log_m,
+                   Eigen::VectorXd& p, Eigen::VectorXd& q, Eigen::VectorXd& candidate, Eigen::VectorXd& out) {
+  const double top = x.maxCoeff();
+  if (!(top > kLagNegInf)) {
+    out.setConstant(x.size(), kLagNegInf);
+    return;
+  }
+  p = LagExp(x.array() - top);
+  q.noalias() = m_t * p;
+  out.resize(q.size());
+  for (Eigen::Index c = 0; c < q.size(); ++c) {
+    if (q(c) >= kLagRecheck) {
+      out(c) = top + std::log(q(c));
+    } else {
+      candidate = x + log_m.col(c);
+      out(c) = LagLogSumExp(candidate);
+    }
+  }
+}
+
 }  // namespace
 
 void FixedLagOptions::Validate() const {
@@ -54,6 +83,8 @@ FixedLagDecoder::FixedLagDecoder(const Eigen::VectorXd& initial, const Eigen::Ma
   ValidateInferenceInputs(initial, transition, Eigen::MatrixXd::Zero(1, initial.size()));
   log_a_ = transition.unaryExpr([](double x) { return LagSafeLog(x); });
   log_a_rows_ = log_a_.transpose();  // column i = row i of log A, contiguous
+  a_ = transition;
+  a_t_ = transition.transpose();
   log_initial_ = initial.unaryExpr([](double x) { return LagSafeLog(x); });
   const Eigen::Index capacity = static_cast<Eigen::Index>(options_.lag) + options_.block;
   log_alpha_.resize(n_, capacity);
@@ -79,9 +110,10 @@ bool FixedLagDecoder::Push(const double* log_b) {
   } else {
     if (k > 0) alpha_prev_ = log_alpha_.col(k - 1);  // else the last decided frame's, kept by Decide
     viterbi_.resize(n_);
+    // log alpha_t(j) = logsumexp_i(log alpha_{t-1}(i) + log a_ij) + log b_t(j).
+    LagLogProduct(alpha_prev_, a_t_, log_a_, p_, q_, candidate_, next_);
+    next_ += lb;
     for (Eigen::Index j = 0; j < n_; ++j) {
-      candidate_ = alpha_prev_ + log_a_.col(j);
-      next_(j) = LagLogSumExp(candidate_) + lb(j);
       candidate_ = delta_ + log_a_.col(j);
       Eigen::Index best = 0;
       viterbi_(j) = candidate_.maxCoeff(&best) + lb(j);
@@ -124,10 +156,7 @@ void FixedLagDecoder::Decide(Eigen::Index count) {
     window_.gamma.row(k) = g.transpose();
     if (k == 0) break;
     column_ = lb_.col(k) + log_beta_;
-    for (Eigen::Index i = 0; i < n_; ++i) {
-      candidate_ = log_a_rows_.col(i) + column_;
-      next_(i) = LagLogSumExp(candidate_);
-    }
+    LagLogProduct(column_, a_, log_a_rows_, p_, q_, candidate_, next_);
     const double top = next_.maxCoeff();
     if (!(top > kLagNegInf))
       Fail("HMM inference: the sequence has probability 0 under the model (no state path can produce it)");

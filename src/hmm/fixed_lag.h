@@ -61,12 +61,13 @@ class FixedLagDecoder {
   Eigen::Index n_;
   Eigen::VectorXd log_initial_;
   Eigen::MatrixXd log_a_, log_a_rows_;  // log A, and its transpose
+  Eigen::MatrixXd a_, a_t_;              // A and its transpose (LagLogProduct)
   // Pending frames [first_, pushed_), column k = frame first_ + k (N x capacity, shifted down as
   // frames are decided): log alpha normalised per frame, the emissions, the back-pointers.
   Eigen::MatrixXd log_alpha_, lb_;
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> back_;
   // alpha_prev_: the log alpha of the frame before the newest (the last decided one after Decide).
-  Eigen::VectorXd alpha_prev_, log_beta_, delta_, viterbi_, next_, candidate_, column_;
+  Eigen::VectorXd alpha_prev_, log_beta_, delta_, viterbi_, next_, candidate_, column_, p_, q_;
   std::int64_t first_ = 0, pushed_ = 0;
   DecodedWindow window_;
 };

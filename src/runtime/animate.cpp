@@ -13,6 +13,7 @@
 #include "features/voice_pitch.h"
 #include "phonetic/phone_posteriors.h"
 #include "runtime/fmllr.h"
+#include "runtime/motion_decoder.h"
 #include "runtime/voice_adaptation.h"
 #include "runtime/warp.h"
 
@@ -310,35 +311,80 @@ void Animator::AdaptFeatures(Eigen::MatrixXd* features, const std::string& name)
   ApplyTransform(r.transform, features);
 }
 
+namespace {
+
+// Run's, RunFeatures' and Decode's sink: the blocks gathered into one Animation.
+class Gather final : public AnimationSink {
+ public:
+  explicit Gather(Animation* out) : out_(out) {}
+  void Begin(const Animation& head, std::int64_t frames) override {
+    *out_ = head;
+    frames_ = static_cast<Eigen::Index>(frames);
+    out_->states.resize(static_cast<std::size_t>(frames));
+    out_->confidence.resize(frames_);
+  }
+  void Block(const MotionBlock& b) override {
+    Animation& a = *out_;
+    if (a.points.rows() == 0) {
+      a.points.resize(frames_, b.points.cols());
+      a.coefficients.resize(frames_, b.coefficients.cols());
+    }
+    const auto t0 = static_cast<Eigen::Index>(b.first);
+    std::copy(b.states.begin(), b.states.end(), a.states.begin() + t0);
+    a.confidence.segment(t0, b.size()) = b.confidence;
+    a.points.middleRows(t0, b.size()) = b.points;
+    a.coefficients.middleRows(t0, b.size()) = b.coefficients;
+  }
+  void End() override {}
+
+ private:
+  Animation* out_;
+  Eigen::Index frames_ = 0;
+};
+
+}  // namespace
+
 Animation Animator::Run(audio::AudioSource& source, const ProgressReporter& progress) const {
-  Extracted x = Analyse(source, progress);
-  AdaptFeatures(&x.table.values, source.name());
-  AnimateScratch scratch;
-  Eigen::VectorXd energy;
-  const int64_t frames = x.table.values.rows();
-  Animation a = WithContext(source.name(), [&] {
-    // The columns are the model's (checked by Extract). The recursions and the trajectory solve
-    // are whole-utterance passes with nothing to count inside: told as they start and end.
-    progress.Report(kSynthesiseStage, "frames", 0, frames);
-    energy = x.energy.size() ? x.energy : EnergyColumn(x.table.values);
-    Emissions(x.table.values, scratch);
-    x.table.values.resize(0, 0);  // the features are spent: decode from log_b alone
-    return Decode(scratch);
-  });
-  progress.Report(kSynthesiseStage, "frames", frames, frames);
-  a.energy = std::move(energy);
-  a.periodicity = std::move(x.periodicity);
-  a.silence_energy = silence_energy_;
-  a.samples = x.samples;
-  a.sample_rate = source.sample_rate();
+  Animation a;
+  Gather gather(&a);
+  RunBlocks(source, gather, progress);
   return a;
 }
 
+void Animator::RunBlocks(audio::AudioSource& source, AnimationSink& sink, const ProgressReporter& progress) const {
+  Extracted x = Analyse(source, progress);
+  AdaptFeatures(&x.table.values, source.name());
+  Animation head;
+  head.frame_rate = model_.frame_rate;
+  head.point_names = model_.face_space.point_names();
+  head.energy = x.energy.size() ? std::move(x.energy) : EnergyColumn(x.table.values);
+  head.periodicity = std::move(x.periodicity);
+  head.silence_energy = silence_energy_;
+  head.samples = x.samples;
+  head.sample_rate = source.sample_rate();
+  AnimateScratch scratch;
+  DecodeBlocks(&x.table.values, source.name(), scratch, sink, head, progress);
+}
+
 Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& s) const {
-  Emissions(features, s);
-  Animation a = Decode(s);
-  a.energy = EnergyColumn(features);
-  a.silence_energy = silence_energy_;
+  Animation head;
+  head.frame_rate = model_.frame_rate;
+  head.point_names = model_.face_space.point_names();
+  head.energy = EnergyColumn(features);
+  head.silence_energy = silence_energy_;
+  Animation a;
+  Gather gather(&a);
+  DecodeBlocks(&features, "features", s, gather, head, {});
+  return a;
+}
+
+Animation Animator::Decode(AnimateScratch& s) const {
+  Animation head;
+  head.frame_rate = model_.frame_rate;
+  head.point_names = model_.face_space.point_names();
+  Animation a;
+  Gather gather(&a);
+  DecodeBlocks(nullptr, "emissions", s, gather, head, {});
   return a;
 }
 
@@ -350,66 +396,73 @@ Eigen::VectorXd Animator::EnergyColumn(const Eigen::MatrixXd& features) const {
   return features.col(col - columns.begin());
 }
 
-void Animator::Emissions(const Eigen::MatrixXd& features, AnimateScratch& s) const {
+namespace {
+
+void CheckFeatures(const Eigen::MatrixXd& features, Eigen::Index dims) {
   if (features.rows() == 0) Fail("no feature frames");
-  if (features.cols() != model_.vocal.Dims())
-    Fail("features have {} columns, the vocal HMM {}", features.cols(), model_.vocal.Dims());
+  if (features.cols() != dims) Fail("features have {} columns, the vocal HMM {}", features.cols(), dims);
   if (!features.allFinite()) Fail("features hold NaN or Inf");
-  // In blocks of frames, so the density scratch is block x D rather than T x D.
-  constexpr Eigen::Index kBlock = 4096;
+}
+
+// In blocks of frames, so the density scratch is block x D rather than T x D.
+constexpr Eigen::Index kEmissionBlock = 4096;
+
+}  // namespace
+
+void Animator::EmissionsBlock(const Eigen::MatrixXd& features, Eigen::Index t0, Eigen::Index n,
+                              AnimateScratch& s) const {
+  s.block = features.middleRows(t0, n);
+  emissions_.LogLikelihoods(s.block, s.block_log_b, s.emission);
+  if (acoustic_emissions_) {
+    // Multi-stream weighting (the stream exponents of HTK's multi-stream HMMs): the joint
+    // log-density is the acoustic one plus the phonetic stream's given the acoustic; that
+    // second term is scaled by the weight. log b = (1 - w) log b_acoustic + w log b_joint.
+    s.block_acoustic = s.block.leftCols(acoustic_dims_);
+    acoustic_emissions_->LogLikelihoods(s.block_acoustic, s.block_acoustic_log_b, s.emission);
+    const double w = options_.phonetic_weight;
+    s.block_log_b = w * s.block_log_b + (1.0 - w) * s.block_acoustic_log_b;
+  }
+}
+
+void Animator::Emissions(const Eigen::MatrixXd& features, AnimateScratch& s) const {
+  CheckFeatures(features, model_.vocal.Dims());
   const Eigen::Index t_total = features.rows();
   s.log_b.resize(t_total, model_.vocal.States());
-  for (Eigen::Index t0 = 0; t0 < t_total; t0 += kBlock) {
-    const Eigen::Index n = std::min(kBlock, t_total - t0);
-    s.block = features.middleRows(t0, n);
-    emissions_.LogLikelihoods(s.block, s.block_log_b, s.emission);
-    if (acoustic_emissions_) {
-      // Multi-stream weighting (the stream exponents of HTK's multi-stream HMMs): the joint
-      // log-density is the acoustic one plus the phonetic stream's given the acoustic; that
-      // second term is scaled by the weight. log b = (1 - w) log b_acoustic + w log b_joint.
-      s.block_acoustic = s.block.leftCols(acoustic_dims_);
-      acoustic_emissions_->LogLikelihoods(s.block_acoustic, s.block_acoustic_log_b, s.emission);
-      const double w = options_.phonetic_weight;
-      s.block_log_b = w * s.block_log_b + (1.0 - w) * s.block_acoustic_log_b;
-    }
+  for (Eigen::Index t0 = 0; t0 < t_total; t0 += kEmissionBlock) {
+    const Eigen::Index n = std::min(kEmissionBlock, t_total - t0);
+    EmissionsBlock(features, t0, n, s);
     s.log_b.middleRows(t0, n) = s.block_log_b;
   }
 }
 
-Animation Animator::Decode(AnimateScratch& s) const {
-  const hmm::GaussianHmm& vocal = model_.vocal;
-  const Eigen::Index frames = s.log_b.rows();
-  // TR-98-20 §2.3: the most probable facial state sequence under the vocal HMM...
-  hmm::Viterbi(vocal.initial, vocal.transition, s.log_b, s.path, s.viterbi);
-  // ... and the state posteriors, for the per-frame confidence (and the soft trajectory).
-  hmm::ForwardBackward(vocal.initial, vocal.transition, s.log_b, s.posteriors, s.forward_backward);
-  Animation a;
-  a.frame_rate = model_.frame_rate;
-  a.point_names = model_.face_space.point_names();
-  a.states = s.path.states;
-  a.confidence.resize(frames);
-  for (Eigen::Index t = 0; t < frames; ++t)
-    a.confidence(t) = s.posteriors.gamma(t, a.states[static_cast<std::size_t>(t)]);
-  // The recursions' T-sized buffers are not needed by the trajectory: release them before its
-  // block factors are allocated, to keep the peak low on long inputs.
-  s.forward_backward = {};
-  s.viterbi = {};
-  s.log_b.resize(0, 0);
-  // Eq. 3 through the facial outputs of those states.
-  if (options_.soft)
-    synthesizer_.RunSoft(s.posteriors.gamma, s.trajectory, s.positions);
-  else
-    synthesizer_.Run(a.states, s.trajectory, s.positions);
-  // PCA coefficients are deviations from the mean face: scaling them scales the motion about it.
-  if (options_.gain != 1.0) s.positions *= options_.gain;
-  // The solver's packed factors (T x K(K+1)/2, ~100 MB an hour) are spent: released before the
-  // points (T x 2P, as large) are made, so the two never sit in memory together.
-  s.trajectory = {};
-  a.points = model_.face_space.ToPoints(s.positions);
-  a.coefficients = s.positions;
-  if (!a.points.allFinite() || !a.confidence.allFinite())
-    Fail("the synthesised trajectory is not finite (ill-conditioned facial covariances)");
-  return a;
+void Animator::DecodeBlocks(const Eigen::MatrixXd* features, const std::string& name, AnimateScratch& s,
+                            AnimationSink& sink, const Animation& head, const ProgressReporter& progress) const {
+  const Eigen::Index frames = features ? features->rows() : s.log_b.rows();
+  WithContext(name, [&] {
+    if (features) CheckFeatures(*features, model_.vocal.Dims());
+    else if (frames == 0 || s.log_b.cols() != model_.vocal.States())
+      Fail("{} frames of {} emission log-likelihoods for {} states", frames, s.log_b.cols(), model_.vocal.States());
+  });
+  sink.Begin(head, frames);
+  progress.Report(kSynthesiseStage, "frames", 0, frames);
+  // TR-98-20 §2.3 (the Viterbi states, the posteriors, eq. 3), frame by frame over a window
+  // that reaches kOfflineLag frames past each decided one.
+  MotionDecoder decoder(*this, {kOfflineLag, kOfflineBlock}, name, [&](const MotionBlock& b) {
+    sink.Block(b);
+    progress.Report(kSynthesiseStage, "frames", b.first + b.size(), frames);
+  });
+  for (Eigen::Index t0 = 0; t0 < frames; t0 += kEmissionBlock) {
+    const Eigen::Index n = std::min(kEmissionBlock, frames - t0);
+    if (features) {
+      WithContext(name, [&] { EmissionsBlock(*features, t0, n, s); });
+      s.rows = s.block_log_b.transpose();
+    } else {
+      s.rows = s.log_b.middleRows(t0, n).transpose();
+    }
+    for (Eigen::Index k = 0; k < n; ++k) decoder.Push(s.rows.col(k).data());
+  }
+  decoder.Finish();
+  sink.End();
 }
 
 }  // namespace vox::runtime

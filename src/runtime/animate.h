@@ -22,9 +22,7 @@
 #include "audio/audio_source.h"
 #include "features/feature_pipeline.h"
 #include "features/frame_sink.h"
-#include "hmm/forward_backward.h"
 #include "hmm/gaussian_hmm.h"
-#include "hmm/viterbi.h"
 #include "model/voxface_model.h"
 #include "runtime/fmllr.h"
 #include "synth/trajectory_solver.h"
@@ -126,26 +124,43 @@ struct Animation {
   ~Animation();
 };
 
-// Caller-owned buffers, so that animating many files allocates each only once (all T-sized).
+// Caller-owned buffers, so that decoding many clips allocates each only once.
 struct AnimateScratch {
-  Eigen::MatrixXd log_b;                      // T x N emission log-likelihoods
+  Eigen::MatrixXd log_b;                      // T x N emission log-likelihoods (Emissions, Decode)
   Eigen::MatrixXd block, block_log_b, emission;  // one block of frames' features and densities
   Eigen::MatrixXd block_acoustic, block_acoustic_log_b;  // the same without the phonetic stream
-  hmm::ViterbiScratch viterbi;                // N x T back-pointers
-  hmm::ViterbiPath path;
-  hmm::ForwardBackwardScratch forward_backward;
-  hmm::Posteriors posteriors;                 // T x N gamma
-  synth::TrajectoryScratch trajectory;
-  Eigen::MatrixXd positions;                  // T x K PCA trajectory
+  Eigen::MatrixXd rows;                       // N x block: the block's log_b, a frame per column
   // Declared here and defined in animate.cpp, so the one definition of each is libvoxface's,
   // which libvoxface_train calls instead of compiling an inline copy of its own.
   AnimateScratch();
-  AnimateScratch(const AnimateScratch&) = delete;  // a member is not copyable
+  AnimateScratch(const AnimateScratch&) = delete;
   AnimateScratch(AnimateScratch&&) noexcept;
   AnimateScratch& operator=(const AnimateScratch&) = delete;
   AnimateScratch& operator=(AnimateScratch&&) noexcept;
   ~AnimateScratch();
 };
+
+struct MotionBlock;  // motion_decoder.h
+
+// Receives Animator::RunBlocks' motion: what is known of it as a whole, then its frames block
+// after block, in order, each final, then the end. An exception a call throws leaves RunBlocks.
+class AnimationSink {
+ public:
+  virtual ~AnimationSink() = default;
+  // `head`: the Animation without its per-frame motion (states, confidence, points and
+  // coefficients empty): frame rate, point names, every frame's energy and periodicity, the
+  // silence energy, the samples; `frames` the number of frames to come.
+  virtual void Begin(const Animation& head, std::int64_t frames) = 0;
+  virtual void Block(const MotionBlock& block) = 0;
+  virtual void End() = 0;
+};
+
+// Offline animation's window (MotionDecoder): a frame is final once 250 frames (10 s at 25 fps)
+// after it have been decoded, when the truncated future's influence on it has fallen to
+// rounding (docs/live.md "Offline"), and frames leave 1000 at a time, so each backward pass
+// serves 1000 frames for 1250 frames' work. An input up to 1250 frames (50 s) is decided whole:
+// the whole-utterance recursions and eq. 3 exactly.
+inline constexpr int kOfflineLag = 250, kOfflineBlock = 1000;
 
 class Animator {
  public:
@@ -170,6 +185,10 @@ class Animator {
   // hears kAnalyseStage, the phone decode (phonetic::kPhoneStage) and kSynthesiseStage, each in
   // the motion's frames (the analysis's total 0 when the source does not know its length).
   Animation Run(audio::AudioSource& source, const ProgressReporter& progress = {}) const;
+  // Run's motion handed to `sink` block by block as it is made (kOfflineLag, kOfflineBlock), not
+  // held whole: the features (T x D, normalised by the whole utterance) and the frames in the
+  // window are all it keeps. Errors as Run's; kSynthesiseStage is told per block.
+  void RunBlocks(audio::AudioSource& source, AnimationSink& sink, const ProgressReporter& progress = {}) const;
   // The model's features of `source` as Run analyses them (T x D, the warp or the adaptation
   // applied): for scoring other paths on the same front end (eval --adapt).
   Eigen::MatrixXd Features(audio::AudioSource& source) const;
@@ -180,7 +199,7 @@ class Animator {
   // From features already at the model's frame rate (T x D, the model's feature columns).
   Animation RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
   // The two halves of RunFeatures: emission log-likelihoods into scratch.log_b, then decoding
-  // and synthesis from them (Run frees the features in between).
+  // and synthesis from them (the same back half as Run's: MotionDecoder over kOfflineLag).
   void Emissions(const Eigen::MatrixXd& features, AnimateScratch& scratch) const;
   Animation Decode(AnimateScratch& scratch) const;
   // The model as this animator uses it (ModelFor), and Animation::silence_energy.
@@ -191,6 +210,7 @@ class Animator {
 
  private:
   friend class AnimationStream;  // runtime/stream.h: the same model, densities and solver, frame by frame
+  friend class MotionDecoder;    // runtime/motion_decoder.h: the back half both share
   struct Extracted;
   // Samples at `rate` in one frame of the model (rounded up): the shortest input it animates.
   int64_t OneFrame(int rate) const;
@@ -203,6 +223,11 @@ class Animator {
   void AdaptFeatures(Eigen::MatrixXd* features, const std::string& name) const;
   // Extract under the warp the options and the model give (chosen from the input with adapt).
   Extracted Analyse(audio::AudioSource& source, const ProgressReporter& progress = {}) const;
+  // The emission log-likelihoods of features' rows [t0, t0 + n) into s.block_log_b (n x N).
+  void EmissionsBlock(const Eigen::MatrixXd& features, Eigen::Index t0, Eigen::Index n, AnimateScratch& s) const;
+  // The back half over every frame, from `features` (T x D) or, when null, from s.log_b.
+  void DecodeBlocks(const Eigen::MatrixXd* features, const std::string& name, AnimateScratch& s,
+                    AnimationSink& sink, const Animation& head, const ProgressReporter& progress) const;
   model::VoxfaceModel model_;
   AnimateOptions options_;
   features::FeaturePipelineOptions features_;

@@ -127,8 +127,7 @@ AnimationStream::AnimationStream(const Animator& animator, StreamOptions options
       options_((options.Validate(), options)),
       on_frame_(std::move(on_frame)),
       features_(animator.features_),
-      decoder_(animator.model_.vocal.initial, animator.model_.vocal.transition, {options.lag, options.block}),
-      trajectory_(animator.synthesizer_) {
+      decoder_(animator, {options.lag, options.block}, options.name, [this](const MotionBlock& b) { Deliver(b); }) {
   const model::VoxfaceModel& m = animator_.model_;
   if (features_.phonetic)
     Fail("live: the animator uses the phonetic stream, which needs the whole utterance (StreamingAnimator)");
@@ -203,29 +202,19 @@ void AnimationStream::OnFeatures(std::int64_t index, const double* values, doubl
   last_energy_ = raw_energy;
   ++rows_;
   const Eigen::RowVectorXd lb = log_b_.row(0);
-  if (decoder_.Push(lb.data())) Deliver(decoder_.window());
+  decoder_.Push(lb.data());
 }
 
-void AnimationStream::Deliver(const hmm::DecodedWindow& w) {
+void AnimationStream::Deliver(const MotionBlock& b) {
   const model::VoxfaceModel& m = animator_.model_;
-  if (animator_.options_.soft) {
-    gamma_ = w.gamma;
-  } else {
-    gamma_.setZero(w.gamma.rows(), w.gamma.cols());
-    for (Eigen::Index k = 0; k < gamma_.rows(); ++k) gamma_(k, w.states[static_cast<std::size_t>(k)]) = 1.0;
-  }
-  trajectory_.Solve(w.first, gamma_, w.decided, y_);
-  if (animator_.options_.gain != 1.0) y_ *= animator_.options_.gain;
-  const Eigen::MatrixXd points = m.face_space.ToPoints(y_);
-  if (!points.allFinite()) Fail("{}: frame {}: the synthesised trajectory is not finite", options_.name, w.first);
-  for (Eigen::Index k = 0; k < w.decided; ++k) {
-    const std::int64_t t = w.first + k;
+  for (Eigen::Index k = 0; k < b.size(); ++k) {
+    const std::int64_t t = b.first + k;
     frame_.index = t;
     frame_.time = static_cast<double>(t) * m.frame_rate.den / m.frame_rate.num;
-    frame_.state = w.states[static_cast<std::size_t>(k)];
-    frame_.confidence = w.gamma(k, frame_.state);
-    frame_.coefficients = y_.row(k);
-    frame_.points = points.row(k);
+    frame_.state = b.states[static_cast<std::size_t>(k)];
+    frame_.confidence = b.confidence(k);
+    frame_.coefficients = b.coefficients.row(k);
+    frame_.points = b.points.row(k);
     frame_.energy.assign(energies_.begin() + k, energies_.end());
     frame_.periodicity.assign(frame_.energy.size(), kNaN);
     if (periodicity_) {
@@ -236,7 +225,7 @@ void AnimationStream::Deliver(const hmm::DecodedWindow& w) {
     ++delivered_;
     if (on_frame_) on_frame_(frame_);
   }
-  energies_.erase(energies_.begin(), energies_.begin() + w.decided);
+  energies_.erase(energies_.begin(), energies_.begin() + b.size());
 }
 
 void AnimationStream::Finish() {
@@ -262,7 +251,7 @@ void AnimationStream::Finish() {
       const std::vector<double> repeat = last_row_;
       OnFeatures(rows_, repeat.data(), last_energy_);
     }
-  if (decoder_.Finish()) Deliver(decoder_.window());
+  decoder_.Finish();
 }
 
 }  // namespace vox::runtime

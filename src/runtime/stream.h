@@ -2,8 +2,8 @@
 // frame delivered as soon as it is final, memory flat however long the stream runs.
 //   features, frame by frame (features/feature_pipeline.h) with the running normalisation
 //   (running_normalizer.h) in place of the utterance's -> the vocal HMM's emissions ->
-//   fixed-lag forward-backward and Viterbi (hmm/fixed_lag.h) -> eq. 3 over a sliding window
-//   (synth/sliding_trajectory.h) -> the frame's points.
+//   the runtime's back half (motion_decoder.h: fixed-lag forward-backward and Viterbi, eq. 3
+//   over a sliding window) -> the frame's points.
 // Frame t leaves once the features of frame t + lag have arrived: its look-ahead is the
 // features' own (their analysis window and deltas, measured: FeatureLookahead) plus `lag`
 // frames. A lag of at least the input's length delivers everything at Finish(): offline
@@ -29,10 +29,9 @@
 #include "features/feature_pipeline.h"
 #include "features/periodicity.h"
 #include "features/running_normalizer.h"
-#include "hmm/fixed_lag.h"
 #include "runtime/animate.h"
+#include "runtime/motion_decoder.h"
 #include "runtime/warp.h"
-#include "synth/sliding_trajectory.h"
 
 namespace vox::runtime {
 
@@ -98,7 +97,7 @@ class AnimationStream {
   class Sink;
   void Feed(const float* samples, std::size_t count);  // at the analysis rate, warped if so
   void OnFeatures(std::int64_t index, const double* values, double raw_energy);
-  void Deliver(const hmm::DecodedWindow& window);
+  void Deliver(const MotionBlock& block);
 
   const Animator& animator_;
   StreamOptions options_;
@@ -110,10 +109,9 @@ class AnimationStream {
   std::unique_ptr<Sink> tap_;                   // the raw energy, in front of normalizer_
   std::unique_ptr<features::FeaturePipeline> pipeline_;
   std::optional<features::FramePeriodicity> periodicity_;
-  hmm::FixedLagDecoder decoder_;
-  synth::SlidingTrajectory trajectory_;
+  MotionDecoder decoder_;
   std::deque<double> energies_;  // raw energies of the frames not yet delivered
-  Eigen::MatrixXd row_, log_b_, scratch_, gamma_, y_;
+  Eigen::MatrixXd row_, log_b_, scratch_;
   std::vector<float> warped_;
   std::vector<double> last_row_;  // the newest row, repeated to fit a warped input's frame count
   double last_energy_ = 0;

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -77,7 +78,12 @@ class VmcReceiver {
   static int OnVal(const char*, const char*, lo_arg** argv, int, lo_message, void* self) {
     auto* r = static_cast<VmcReceiver*>(self);
     const std::lock_guard lock(r->mutex_);
-    r->current_[&argv[0]->s] = argv[1]->f;
+    // liblo packs OSC arguments at 4-byte offsets, so a float or string argument may sit at an
+    // address that is not aligned for the 8-byte lo_arg union: read the bytes, not the member.
+    const char* name = reinterpret_cast<const char*>(argv[0]);
+    float value = 0;
+    std::memcpy(&value, argv[1], sizeof value);
+    r->current_[name] = value;
     return 0;
   }
   static int OnApply(const char*, const char*, lo_arg**, int, lo_message, void* self) {
