@@ -279,6 +279,8 @@ struct StreamOptions {
 };
 
 class Animator;
+class Exporter;
+struct ExportOutput;
 
 // Audio pushed in pieces, each frame delivered through the callback as soon as it is final
 // (StreamOptions::lag). A stream normalises the features by the audio so far (5 s memory) and
@@ -321,6 +323,15 @@ class VOXFACE_API Animator {
   // The same, reporting each stage as it goes (analysis, the phone decode, synthesis, in frames
   // of the motion).
   Motion AnimateFile(const std::string& path, const ProgressCallback& progress) const;
+  // Animates the file at `audio_path` and writes every output, each file whole or not at all.
+  // The built-in formats whose files grow frame by frame (json, csv, controls-json,
+  // controls-csv, visemes-csv and Rhubarb's cue files) are written as the motion is made,
+  // block by block, so the motion is never held whole: memory stays flat however long the
+  // input (an hour in ~110 MB). With any other output among them (html, glb, gltf, mp4, an
+  // application's exporter) the whole Motion is made first and each output written from it
+  // (Exporter::Write). The same bytes either way.
+  void AnimateFileTo(const std::string& audio_path, const std::vector<ExportOutput>& outputs,
+                     const ProgressCallback& progress = {}) const;
   // `count` float samples at `sample_rate` Hz, `channels` interleaved (downmixed and resampled to
   // the model's analysis rate). `name` is used in error messages.
   Motion Animate(const float* samples, std::size_t count, int sample_rate, int channels = 1,
@@ -393,6 +404,13 @@ VOXFACE_API void RegisterExporter(std::shared_ptr<const Exporter> exporter);
 // By name, or else by the extension of `name_or_path`; throws Error listing the known formats.
 VOXFACE_API std::shared_ptr<const Exporter> FindExporter(const std::string& name_or_path);
 VOXFACE_API std::vector<std::string> ExporterNames();
+// One output of Animator::AnimateFileTo.
+struct ExportOutput {
+  std::string path;
+  std::shared_ptr<const Exporter> exporter;  // FindExporter(path) when null
+  ExportContext context;
+};
+
 // FindExporter(format.empty() ? path : format)->Write(motion, context, path).
 VOXFACE_API void Export(const Motion& motion, const std::string& path, const ExportContext& context = {},
                         const std::string& format = "");

@@ -15,18 +15,8 @@ ExportNeeds PublicNeeds(const vox::exporting::Needs& n) {
 }
 
 vox::exporting::ExportRequest Request(const Motion& motion, const ExportContext& context) {
-  vox::exporting::ExportRequest r;
+  vox::exporting::ExportRequest r = detail::ContextRequest(context);
   r.animation = &motion.impl().animation;
-  r.model = context.model != nullptr ? &context.model->impl().model : nullptr;
-  r.audio_path = context.audio_path;
-  r.settings.view = context.view;
-  r.settings.yaw_degrees = context.yaw_degrees;
-  r.settings.width = context.width;
-  r.settings.height = context.height;
-  r.settings.extended_shapes = context.extended_shapes;
-  r.settings.dat_frame_rate = context.dat_frame_rate;
-  r.settings.dat_use_preston_blair = context.dat_use_preston_blair;
-  r.progress = detail::Reporter(context.progress);
   const Motion::Impl* impl = &motion.impl();
   r.controls = [impl](unsigned parts) -> const vox::controls::Controls& { return impl->Controls(parts); };
   return r;
@@ -39,6 +29,7 @@ class BuiltinExporter final : public Exporter {
   std::string name() const override { return format_->name(); }
   std::vector<std::string> extensions() const override { return format_->extensions(); }
   ExportNeeds needs() const override { return PublicNeeds(format_->needs()); }
+  const std::shared_ptr<const vox::exporting::Format>& format() const { return format_; }
   void Write(const Motion& motion, const ExportContext& context, const std::string& path) const override {
     detail::Guard([&] { format_->Write(Request(motion, context), path); });
   }
@@ -73,6 +64,26 @@ class ApplicationFormat final : public vox::exporting::Format {
 };
 
 }  // namespace
+
+vox::exporting::ExportRequest detail::ContextRequest(const ExportContext& context) {
+  vox::exporting::ExportRequest r;
+  r.model = context.model != nullptr ? &context.model->impl().model : nullptr;
+  r.audio_path = context.audio_path;
+  r.settings.view = context.view;
+  r.settings.yaw_degrees = context.yaw_degrees;
+  r.settings.width = context.width;
+  r.settings.height = context.height;
+  r.settings.extended_shapes = context.extended_shapes;
+  r.settings.dat_frame_rate = context.dat_frame_rate;
+  r.settings.dat_use_preston_blair = context.dat_use_preston_blair;
+  r.progress = detail::Reporter(context.progress);
+  return r;
+}
+
+std::shared_ptr<const vox::exporting::Format> detail::BuiltinFormat(const Exporter& exporter) {
+  const auto* builtin = dynamic_cast<const BuiltinExporter*>(&exporter);
+  return builtin != nullptr ? builtin->format() : nullptr;
+}
 
 Exporter::~Exporter() = default;
 

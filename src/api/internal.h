@@ -17,6 +17,7 @@
 #include "controls/controls.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "export/format.h"
 #include "model/voxface_model.h"
 #include "runtime/animate.h"
 #include "runtime/stream.h"
@@ -87,6 +88,12 @@ auto Guard(Body&& body) -> decltype(body()) {
 
 // The motion of `model`, its controls (controls/controls.h) computed when first asked for.
 Motion WrapMotion(vox::runtime::Animation animation, const Model& model);
+
+// The export request's model, audio path, settings and progress from a context (its animation
+// and controls left to the caller); and the export stage's format behind a built-in exporter,
+// null for an application's (src/api/exporters.cpp).
+vox::exporting::ExportRequest ContextRequest(const ExportContext& context);
+std::shared_ptr<const vox::exporting::Format> BuiltinFormat(const Exporter& exporter);
 
 // The public callback as the stages' reporter (one that reports nothing for an empty callback).
 // Inline: libvoxface_train needs it too, and src/api's own functions are not exported to it.

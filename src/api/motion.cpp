@@ -2,6 +2,7 @@
 #include <utility>
 
 #include "api/internal.h"
+#include "export/block_export.h"
 
 namespace voxface {
 namespace {
@@ -135,14 +136,10 @@ const vox::controls::Controls& Motion::Impl::Controls(unsigned parts) const {
   const std::lock_guard lock(mutex_);
   const unsigned missing = parts & ~computed_;
   if (missing == 0 || !model) return controls_;
-  // From the points and the audio's energy; the cues end with the audio.
-  const double duration =
-      animation.sample_rate > 0 ? static_cast<double>(animation.samples) / animation.sample_rate : 0.0;
-  vox::controls::ControlOptions options;
-  options.voicing.silence_energy = animation.silence_energy;  // digital silence is silent
-  const vox::controls::VoiceEvidence voice(animation.energy, animation.periodicity);
-  vox::controls::Controls c = vox::controls::ComputeControls(model->impl().model, animation.points, voice,
-                                                             animation.frame_rate.value(), options, duration, missing);
+  // From the points and the audio's energy, as the block-by-block writers (export/block_export.h).
+  vox::controls::Controls c = vox::controls::ComputeControls(
+      model->impl().model, animation.points, vox::exporting::MotionVoice(animation), animation.frame_rate.value(),
+      vox::exporting::MotionControlOptions(animation), vox::exporting::MotionDuration(animation), missing);
   if ((missing & vox::controls::kBlendshapes) != 0) {
     controls_.blendshapes = std::move(c.blendshapes);
     controls_.undriven = std::move(c.undriven);

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/fixed_format.h"
 
 namespace vox::exporting {
 namespace {
@@ -27,9 +27,11 @@ void Check(const controls::Controls& c) {
 
 // Four decimals: 1e-4 is below any visible change of a weight in [0, 1].
 void Row(std::string& out, const Eigen::MatrixXd& m, int t) {
-  auto it = std::back_inserter(out);
   out += '[';
-  for (Eigen::Index k = 0; k < m.cols(); ++k) fmt::format_to(it, "{}{:.4f}", k ? ", " : "", m(t, k) + 0.0);
+  for (Eigen::Index k = 0; k < m.cols(); ++k) {
+    if (k) out += ", ";
+    AppendFixed(out, m(t, k) + 0.0, 4);  // "{:.4f}", faster (core/fixed_format.h)
+  }
   out += ']';
 }
 
@@ -61,40 +63,56 @@ std::string FrameControlsJson(const controls::Controls& c, int t) {
   return out;
 }
 
-void WriteControlsJson(const controls::Controls& c, double fps, std::ostream& out) {
-  Check(c);
-  std::string buf = fmt::format("{{\"fps\": {}, {},\n{},\n\"frames\": [", fps, ControlNamesJson(c), MouthCuesJson(c));
-  auto it = std::back_inserter(buf);
-  for (int t = 0; t < c.opening.size(); ++t) {
-    fmt::format_to(it, "{}\n{{\"frame\": {}, \"time\": {:.6f}, {}}}", t ? "," : "", t, t / fps,
-                   FrameControlsJson(c, t));
-    if (buf.size() > (1 << 16)) {
-      out << buf;
-      buf.clear();
-    }
-  }
-  out << buf << "\n]}\n";
-}
-
 namespace {
 
+// The controls JSON block by block: the names with the first block, its frames, the cues last
+// (timed over every frame's shape).
+class ControlsJsonWriter final : public FrameWriter {
+ public:
+  ControlsJsonWriter(double fps, std::ostream& out) : fps_(fps), out_(out) {}
+  void Block(const ExportRequest& r, std::int64_t first) override { Rows(r.controls(controls::kAllControls), first); }
+  void Finish(const ExportRequest& end) override { End(end.controls(controls::kMouth)); }
+  void Rows(const controls::Controls& c, std::int64_t first) {
+    Check(c);
+    std::string buf;
+    if (first == 0) buf = fmt::format("{{\"fps\": {}, {},\n\"frames\": [", fps_, ControlNamesJson(c));
+    auto it = std::back_inserter(buf);
+    for (int k = 0; k < c.opening.size(); ++k) {
+      const std::int64_t t = first + k;
+      fmt::format_to(it, "{}\n{{\"frame\": {}, \"time\": {:.6f}, {}}}", t ? "," : "", t, static_cast<double>(t) / fps_,
+                     FrameControlsJson(c, k));
+      if (buf.size() > (1 << 16)) {
+        out_ << buf;
+        buf.clear();
+      }
+    }
+    out_ << buf;
+  }
+  void End(const controls::Controls& c) { out_ << "\n],\n" << MouthCuesJson(c) << "}\n"; }
+
+ private:
+  double fps_;
+  std::ostream& out_;
+};
+
 // "controls-json": every control alone (`-o x.controls.json`).
-class ControlsJsonFormat final : public Format {
+class ControlsJsonFormat final : public BlockFormat {
  public:
   std::string name() const override { return "controls-json"; }
   std::vector<std::string> extensions() const override { return {".controls.json"}; }
   Needs needs() const override { return {.controls = controls::kAllControls}; }
-  void Write(const ExportRequest& r, const std::filesystem::path& path) const override {
-    AtomicFile file(path);
-    Stream(r, file.stream());
-    file.Commit();
-  }
-  void Stream(const ExportRequest& r, std::ostream& out) const override {
-    WriteControlsJson(r.controls(controls::kAllControls), r.animation->frame_rate.value(), out);
+  std::unique_ptr<FrameWriter> Open(const ExportRequest& head, std::int64_t, std::ostream& out) const override {
+    return std::make_unique<ControlsJsonWriter>(head.animation->frame_rate.value(), out);
   }
 };
 
 }  // namespace
+
+void WriteControlsJson(const controls::Controls& c, double fps, std::ostream& out) {
+  ControlsJsonWriter w(fps, out);
+  w.Rows(c, 0);
+  w.End(c);
+}
 
 std::shared_ptr<const Format> MakeControlsJsonFormat() { return std::make_shared<ControlsJsonFormat>(); }
 

@@ -8,7 +8,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <cstdint>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,6 +59,20 @@ struct ExportRequest {
   ProgressReporter progress;
 };
 
+// One output written block by block as the motion is made (issue 24: an hour's motion is never
+// held whole); what Format::Open gives for a format whose file grows frame by frame.
+class FrameWriter {
+ public:
+  virtual ~FrameWriter();  // block_format.cpp: its one definition, libvoxface's
+  // The motion's next frames, in order: block.animation holds frames [first, first + frames())
+  // (its per-frame tables those rows; frame k of it is frame first + k of the motion),
+  // block.controls(parts) their controls (without cues).
+  virtual void Block(const ExportRequest& block, std::int64_t first) = 0;
+  // After the last block. end.controls(controls::kMouth) holds every frame's `shapes` and the
+  // motion's `cues` (its other tables may be empty); end.animation is the motion's head.
+  virtual void Finish(const ExportRequest& end) = 0;
+};
+
 class Format {
  public:
   virtual ~Format() = default;
@@ -70,6 +86,25 @@ class Format {
   // The same bytes to a stream, for text formats a caller pipes (`voxface lipsync` without -o
   // writes its cues to stdout, as Rhubarb does). By default: refused, naming the format.
   virtual void Stream(const ExportRequest& request, std::ostream& out) const;
+  // A writer of the same bytes block by block to `out`, for `frames` frames in all; `head` is
+  // the request with the motion's head (runtime::AnimationSink::Begin's: no per-frame motion).
+  // Null (the default) for a format that needs the whole motion at once (the player page, the
+  // glTF head, the MP4 previews): those are written by Write alone.
+  virtual std::unique_ptr<FrameWriter> Open(const ExportRequest& head, std::int64_t frames, std::ostream& out) const;
+  // Whether Open gives a writer (BlockFormat's), asked before the motion is made.
+  // Defined in block_format.cpp, so the one definition is libvoxface's (libvoxface_train's
+  // formats would otherwise compile an inline copy of their own).
+  virtual bool blockwise() const;
+};
+
+// A format written block by block: Write and Stream are Open's writer given the whole motion as
+// one block, so the two paths never write different bytes.
+class BlockFormat : public Format {
+ public:
+  void Write(const ExportRequest& request, const std::filesystem::path& path) const override;
+  void Stream(const ExportRequest& request, std::ostream& out) const override;
+  std::unique_ptr<FrameWriter> Open(const ExportRequest& head, std::int64_t frames, std::ostream& out) const override = 0;
+  bool blockwise() const override;
 };
 
 }  // namespace vox::exporting

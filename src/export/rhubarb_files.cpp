@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace vox::exporting {
@@ -119,12 +118,6 @@ RhubarbExportOptions RhubarbOptions(RhubarbFormat format, const ExportSettings& 
   return o;
 }
 
-void RhubarbCueFormat::Write(const ExportRequest& request, const std::filesystem::path& path) const {
-  AtomicFile file(path);
-  Stream(request, file.stream());
-  file.Commit();
-}
-
 std::vector<controls::MouthCue> RhubarbCues(const runtime::Animation& a, const std::vector<controls::MouthShape>& shapes,
                                             const RhubarbExportOptions& options) {
   controls::MouthCueOptions cue_options;
@@ -133,13 +126,26 @@ std::vector<controls::MouthCue> RhubarbCues(const runtime::Animation& a, const s
   return controls::TimedCues(shapes, a.frame_rate.value(), cue_options, duration);
 }
 
-void RhubarbCueFormat::Stream(const ExportRequest& request, std::ostream& out) const {
-  const RhubarbExportOptions options = RhubarbOptions(format_, request.settings);
-  const std::vector<controls::MouthCue> cues =
-      RhubarbCues(*request.animation, request.controls(controls::kMouth).shapes, options);
-  // No audio file given (a motion from samples in memory): the metadata's soundFile is empty, as
-  // Rhubarb's XML writes <soundFile/> for an empty name.
-  WriteRhubarb(cues, request.audio_path.empty() ? std::string() : RhubarbSoundFile(request.audio_path), options, out);
+std::unique_ptr<FrameWriter> RhubarbCueFormat::Open(const ExportRequest& head, std::int64_t, std::ostream& out) const {
+  // The cues time every frame's shape: all written at the end, from the shapes of all.
+  class Writer final : public FrameWriter {
+   public:
+    Writer(RhubarbExportOptions options, std::ostream& out) : options_(std::move(options)), out_(out) {}
+    void Block(const ExportRequest&, std::int64_t) override {}
+    void Finish(const ExportRequest& end) override {
+      const std::vector<controls::MouthCue> cues =
+          RhubarbCues(*end.animation, end.controls(controls::kMouth).shapes, options_);
+      // No audio file given (a motion from samples in memory): the metadata's soundFile is
+      // empty, as Rhubarb's XML writes <soundFile/> for an empty name.
+      WriteRhubarb(cues, end.audio_path.empty() ? std::string() : RhubarbSoundFile(end.audio_path), options_, out_);
+    }
+
+   private:
+    RhubarbExportOptions options_;
+    std::ostream& out_;
+  };
+  // The options first: a letter that names no shape fails before anything is written.
+  return std::make_unique<Writer>(RhubarbOptions(format_, head.settings), out);
 }
 
 }  // namespace vox::exporting

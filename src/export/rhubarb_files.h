@@ -70,15 +70,14 @@ std::vector<controls::MouthCue> RhubarbCues(const runtime::Animation& animation,
 // mouth group alone is computed) through Rhubarb's timing rules restricted to --extendedShapes
 // (controls/mouth_cues.h), ending with the audio, written by WriteRhubarb; the sound file in the
 // metadata is the request's audio path made absolute (RhubarbSoundFile).
-class RhubarbCueFormat final : public Format {
+class RhubarbCueFormat final : public BlockFormat {
  public:
   RhubarbCueFormat(RhubarbFormat format, std::string name, std::string extension)
       : format_(format), name_(std::move(name)), extension_(std::move(extension)) {}
   std::string name() const override { return name_; }
   std::vector<std::string> extensions() const override { return {extension_}; }
   Needs needs() const override { return {.controls = controls::kMouth}; }
-  void Write(const ExportRequest& request, const std::filesystem::path& path) const override;
-  void Stream(const ExportRequest& request, std::ostream& out) const override;
+  std::unique_ptr<FrameWriter> Open(const ExportRequest& head, std::int64_t frames, std::ostream& out) const override;
 
  private:
   RhubarbFormat format_;

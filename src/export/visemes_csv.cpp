@@ -14,49 +14,60 @@
 #include <fmt/format.h>
 
 #include "controls/visemes.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/fixed_format.h"
 #include "export/format.h"
 #include "runtime/animate.h"
 
 namespace vox::exporting {
 namespace {
 
-// Throws vox::Error when the weights are not frames x 15 or hold NaN or Inf.
-void WriteVisemesCsv(const controls::Controls& c, const runtime::Animation& a, std::ostream& out) {
-  const std::vector<std::string>& names = controls::VisemeNames();
-  if (c.visemes.rows() != a.frames() || c.visemes.cols() != static_cast<Eigen::Index>(names.size()))
-    Fail("visemes: {} x {} weights for {} frames of {} visemes", c.visemes.rows(), c.visemes.cols(), a.frames(),
-         names.size());
-  if (!c.visemes.allFinite()) Fail("visemes hold NaN or Inf");
-  std::string buf = "frame,time";
-  for (const std::string& n : names) buf += "," + n;
-  buf += '\n';
-  auto it = std::back_inserter(buf);
-  for (int t = 0; t < a.frames(); ++t) {
-    fmt::format_to(it, "{},{:.6f}", t, a.time(t));
-    for (Eigen::Index k = 0; k < c.visemes.cols(); ++k) fmt::format_to(it, ",{:.4f}", c.visemes(t, k) + 0.0);
-    buf += '\n';
-    if (buf.size() > (1 << 16)) {  // streamed: an hour is never held as text
-      out << buf;
-      buf.clear();
-    }
+// The header, then each block's rows. Throws vox::Error when a block's weights are not frames x 15
+// or hold NaN or Inf.
+class VisemesCsvWriter final : public FrameWriter {
+ public:
+  explicit VisemesCsvWriter(std::ostream& out) : out_(out) {
+    std::string header = "frame,time";
+    for (const std::string& n : controls::VisemeNames()) header += "," + n;
+    out_ << header << '\n';
   }
-  out << buf;
-}
+  void Block(const ExportRequest& r, std::int64_t first) override {
+    const controls::Controls& c = r.controls(controls::kMouth);
+    const runtime::Animation& a = *r.animation;
+    const std::vector<std::string>& names = controls::VisemeNames();
+    if (c.visemes.rows() != a.frames() || c.visemes.cols() != static_cast<Eigen::Index>(names.size()))
+      Fail("visemes: {} x {} weights for {} frames of {} visemes", c.visemes.rows(), c.visemes.cols(), a.frames(),
+           names.size());
+    if (!c.visemes.allFinite()) Fail("visemes hold NaN or Inf");
+    std::string buf;
+    auto it = std::back_inserter(buf);
+    for (int k = 0; k < a.frames(); ++k) {
+      fmt::format_to(it, "{},{:.6f}", first + k, a.time(first + k));
+      for (Eigen::Index j = 0; j < c.visemes.cols(); ++j) {
+        buf += ',';
+        AppendFixed(buf, c.visemes(k, j) + 0.0, 4);  // "{:.4f}", faster (core/fixed_format.h)
+      }
+      buf += '\n';
+      if (buf.size() > (1 << 16)) {  // streamed: an hour is never held as text
+        out_ << buf;
+        buf.clear();
+      }
+    }
+    out_ << buf;
+  }
+  void Finish(const ExportRequest&) override {}
 
-class VisemesCsvFormat final : public Format {
+ private:
+  std::ostream& out_;
+};
+
+class VisemesCsvFormat final : public BlockFormat {
  public:
   std::string name() const override { return "visemes-csv"; }
   std::vector<std::string> extensions() const override { return {".visemes.csv"}; }
   Needs needs() const override { return {.controls = controls::kMouth}; }
-  void Write(const ExportRequest& r, const std::filesystem::path& path) const override {
-    AtomicFile file(path);
-    Stream(r, file.stream());
-    file.Commit();
-  }
-  void Stream(const ExportRequest& r, std::ostream& out) const override {
-    WriteVisemesCsv(r.controls(controls::kMouth), *r.animation, out);
+  std::unique_ptr<FrameWriter> Open(const ExportRequest&, std::int64_t, std::ostream& out) const override {
+    return std::make_unique<VisemesCsvWriter>(out);
   }
 };
 

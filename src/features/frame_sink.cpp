@@ -62,22 +62,21 @@ int FeatureTable::Column(const std::string& name) const {
 void FeatureTable::Begin(const std::vector<std::string>& names) {
   columns = names;
   times.clear();
-  data_.clear();
+  values.resize(std::max<std::int64_t>(reserve_rows_, 0), static_cast<Eigen::Index>(names.size()));
+  times.reserve(static_cast<std::size_t>(values.rows()));
 }
 
 void FeatureTable::Row(std::int64_t index, double time, const double* row) {
   VOX_ASSERT(index == static_cast<std::int64_t>(times.size()));
+  const auto t = static_cast<Eigen::Index>(index);
+  if (t == values.rows()) values.conservativeResize(std::max<Eigen::Index>(1024, 2 * t), Eigen::NoChange);
+  values.row(t) = Eigen::Map<const Eigen::RowVectorXd>(row, values.cols());
   times.push_back(time);
-  data_.insert(data_.end(), row, row + columns.size());
 }
 
 void FeatureTable::End() {
   const auto rows = static_cast<Eigen::Index>(times.size());
-  const auto cols = static_cast<Eigen::Index>(columns.size());
-  values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      data_.data(), rows, cols);
-  data_.clear();
-  data_.shrink_to_fit();
+  if (rows != values.rows()) values.conservativeResize(rows, Eigen::NoChange);
 }
 
 void NormalizingSink::Begin(const std::vector<std::string>& columns) {

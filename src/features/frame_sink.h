@@ -73,7 +73,8 @@ struct FeatureTable : FrameSink {
   void Begin(const std::vector<std::string>& names) override;
   void Row(std::int64_t index, double time, const double* row) override;
   void End() override;
-
+  // Room for `rows` rows from the next Begin (the caller knows how many will come).
+  void Reserve(std::int64_t rows) { reserve_rows_ = rows; }
 
   // Declared here and defined in frame_sink.cpp, so the one definition of each is libvoxface's,
   // which libvoxface_train calls instead of compiling an inline copy of its own.
@@ -84,7 +85,10 @@ struct FeatureTable : FrameSink {
   FeatureTable& operator=(FeatureTable&&) noexcept;
   ~FeatureTable();
  private:
-  std::vector<double> data_;  // row-major staging until End()
+  // Rows go straight into `values`, whose row capacity doubles when full and is cut to the
+  // rows written by End(); with Reserve(exact count) nothing is ever copied, so an hour's table
+  // never stands in memory twice.
+  std::int64_t reserve_rows_ = 0;
 };
 
 class NormalizingSink : public FrameSink {

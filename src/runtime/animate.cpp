@@ -179,16 +179,18 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
   features::FrameSink* sink = &out.table;
   if (features_.normalize) {
     // The controls tell silence from speech by the log energy in its own units: taken before
-    // the per-utterance normalisation the model's features go through.
+    // the per-utterance normalisation the model's features go through. The running form
+    // normalises each row as it passes; the utterance's normalises the table in place once it is
+    // complete (NormalizingSink's values without its copy of the table).
+    features::FrameSink* next = &out.table;
     if (options_.running_normalization) {
       features::RunningNormalizationOptions r;
       r.normalization = features_.normalization;
       r.memory_frames = std::max(1, static_cast<int>(std::lround(kRunningMemorySeconds * model_.fps())));
       normalizing = std::make_unique<features::RunningNormalizingSink>(r, &out.table);
-    } else {
-      normalizing = std::make_unique<features::NormalizingSink>(features_.normalization, &out.table);
+      next = normalizing.get();
     }
-    raw_energy = std::make_unique<features::ColumnTap>("energy", normalizing.get());
+    raw_energy = std::make_unique<features::ColumnTap>("energy", next);
     sink = raw_energy.get();
   }
   features::FeaturePipeline pipeline(fo, rate, source.name());
@@ -203,6 +205,7 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
   // reads them at its own pace) against its length, when the source knows it.
   const int64_t length = source.length();
   const int64_t total = length > 0 ? features::NumVideoFrames(length, rate, model_.frame_rate) : 0;
+  out.table.Reserve(warped ? 0 : total);  // the pipeline's exact row count (a warp's may be one off)
   const auto frames_read = [&] {
     const int64_t read = warped ? warped->input_samples() : pushed;
     return read * model_.frame_rate.num / (static_cast<int64_t>(rate) * model_.frame_rate.den);
@@ -220,6 +223,8 @@ Animator::Extracted Animator::Extract(audio::AudioSource& whole, double warp_fac
          static_cast<double>(out.samples) / rate,
          static_cast<double>(model_.frame_rate.den) / model_.frame_rate.num, model_.fps());
   pipeline.Finish(sink);
+  if (features_.normalize && !options_.running_normalization)
+    features::NormalizeColumns(features_.normalization, &out.table.values);
   progress.Report(kAnalyseStage, "frames", out.table.values.rows(), out.table.values.rows());
   features::AppendPhonetic(held, rate, features_, source.name(), &out.table, options_.transcript, progress);
   if (out.table.columns != model_.feature_columns)
@@ -405,7 +410,7 @@ void CheckFeatures(const Eigen::MatrixXd& features, Eigen::Index dims) {
 }
 
 // In blocks of frames, so the density scratch is block x D rather than T x D.
-constexpr Eigen::Index kEmissionBlock = 4096;
+constexpr Eigen::Index kEmissionBlock = 1024;
 
 }  // namespace
 

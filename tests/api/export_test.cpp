@@ -166,5 +166,55 @@ TEST(ApiLog, CallbackReceivesTheDecodersMessage) {
   EXPECT_TRUE(messages.empty());
 }
 
+// 60 s of tone bursts (1500 frames: past one block of the offline window, so AnimateFileTo
+// writes two blocks) as a float WAV.
+std::string BurstsFile() {
+  std::vector<float> audio = testing::Tone(16000, 1, 60);
+  for (std::size_t i = 0; i < audio.size(); ++i)
+    if ((i / 24000) % 3 == 2) audio[i] *= 0.001f;  // 1 s on, 0.5 s near silence
+  const auto path = testing::Scratch() / "bursts.wav";
+  testing::WriteFloatWav(path, audio, 16000, 1);
+  return path.string();
+}
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+TEST(ApiExport, AnimateFileToWritesExportsBytesBlockByBlock) {
+  const std::string audio = BurstsFile();
+  const Model model = Model::Default();
+  const Animator animator(model);
+  const Motion motion = animator.AnimateFile(audio);
+  ASSERT_GT(motion.frames(), 1250);
+  const std::vector<std::string> names = {"m.json", "m.csv", "m.controls.json", "m.controls.csv", "m.visemes.csv",
+                                          "m.tsv",  "m.xml", "m.rhubarb.json",  "m.dat"};
+  const ExportContext context{&model, audio};
+  std::vector<ExportOutput> outputs;
+  for (const std::string& n : names) outputs.push_back({(testing::Scratch() / ("blocks." + n)).string(), nullptr, context});
+  animator.AnimateFileTo(audio, outputs);
+  for (const std::string& n : names) {
+    const auto whole = testing::Scratch() / ("whole." + n);
+    Export(motion, whole.string(), context);
+    const std::string a = Slurp(whole), b = Slurp(testing::Scratch() / ("blocks." + n));
+    EXPECT_FALSE(a.empty()) << n;
+    EXPECT_TRUE(a == b) << n << ": " << a.size() << " vs " << b.size() << " bytes";
+  }
+  // With a format that needs the whole motion among them, it is made whole first: the same files.
+  const auto page = testing::Scratch() / "mixed.html", json = testing::Scratch() / "mixed.json";
+  animator.AnimateFileTo(audio, {{page.string(), nullptr, context}, {json.string(), nullptr, context}});
+  EXPECT_TRUE(Slurp(json) == Slurp(testing::Scratch() / "whole.m.json"));
+  EXPECT_GT(std::filesystem::file_size(page), 0u);
+}
+
+TEST(ApiExport, AnimateFileToLeavesNoFileWhenTheInputFails) {
+  const Animator animator(Model::Default());
+  const auto out = testing::Scratch() / "never.json";
+  const std::string message = testing::ErrorOf([&] { animator.AnimateFileTo("/nonexistent/in.wav", {{out.string(), nullptr, {}}}); });
+  EXPECT_NE(message.find("/nonexistent/in.wav"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace voxface

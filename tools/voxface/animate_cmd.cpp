@@ -68,15 +68,17 @@ void RunAnimate(const AnimateArgs& args) {
                               " has no phonetic stream to align (train --phonetic)");
   const voxface::Animator animator(model, options);
   ProgressDisplay progress;  // the analysis's and every output's (docs/animate.md "Progress")
-  const voxface::Motion motion = animator.AnimateFile(args.input, progress.callback());
   const auto [width, height] = ParseSize(args.size);
+  std::vector<voxface::ExportOutput> outputs;
   for (std::size_t i = 0; i < args.outputs.size(); ++i) {
     voxface::ExportContext context{&model, args.input, args.view, 0, width, height};
     if (IsHeadVideo(args.outputs[i])) context.view = "3d";
     if (context.view == "3d") context.yaw_degrees = args.yaw;
     context.progress = progress.callback();
-    exporters[i]->Write(motion, context, args.outputs[i]);
+    outputs.push_back({args.outputs[i], exporters[i], context});
   }
+  // Written as the motion is made where every format allows (an hour is never held whole).
+  animator.AnimateFileTo(args.input, outputs, progress.callback());
 }
 
 RunFunction Setup(CLI::App* app) {
