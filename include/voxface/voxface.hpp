@@ -327,7 +327,7 @@ class VOXFACE_API Animator {
   // The built-in formats whose files grow frame by frame (json, csv, controls-json,
   // controls-csv, visemes-csv and Rhubarb's cue files) are written as the motion is made,
   // block by block, so the motion is never held whole: memory stays flat however long the
-  // input (an hour in ~110 MB). With any other output among them (html, glb, gltf, mp4, an
+  // input (an hour in under 140 MB). With any other output among them (html, glb, gltf, mp4, an
   // application's exporter) the whole Motion is made first and each output written from it
   // (Exporter::Write). The same bytes either way.
   void AnimateFileTo(const std::string& audio_path, const std::vector<ExportOutput>& outputs,
