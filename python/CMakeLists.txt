@@ -32,8 +32,9 @@ target_link_libraries(_voxface_track PRIVATE voxface_train)
 
 set_target_properties(_voxface _voxface_track PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${VOX_PYTHON_PACKAGE_DIR}
-  # The build tree's libvoxface*.so, found without LD_LIBRARY_PATH.
-  BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  # The build tree's libvoxface*.so, found without LD_LIBRARY_PATH; and, first, the module's own
+  # folder, where `pip install .` puts the libraries beside it (setup.py).
+  BUILD_RPATH "$ORIGIN;${CMAKE_BINARY_DIR}/lib")
 
 # The pure-Python part of the package, copied next to the extensions at build time.
 file(GLOB py_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxface/*.py)
@@ -51,11 +52,12 @@ if(VOX_BUILD_TESTS)
   # One CTest test per pytest case (python.FILE.CASE; a parametrised case runs all its parameters),
   # so that a case pytest skips (no espeak-ng, no ../shared) shows as skipped in CTest's summary
   # rather than inside one passing test. The cases are the module-level `def test_*` of each file,
-  # read here; a new file or case re-runs cmake. pytest -q ends a run whose every case was
+  # read here; a new file or case re-runs cmake. VOX_BUILD_DIR is the build tree `pip install .`
+  # takes the package from in test_pip_install (setup.py's VOXFACE_BUILD_DIR). pytest -q ends a run whose every case was
   # skipped with "N skipped in ..." on a line of its own ("1 passed, 1 skipped" otherwise), the
   # skip regex below. VOXFACE_CLI is the CLI they compare numbers with.
   file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
-  set(py_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VOXFACE_CLI=$<TARGET_FILE:voxface>;VOX_SHARED_DIR=${VOX_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
+  set(py_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VOXFACE_CLI=$<TARGET_FILE:voxface>;VOX_SHARED_DIR=${VOX_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1;VOX_BUILD_DIR=${CMAKE_BINARY_DIR}")
   foreach(f IN LISTS py_tests)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
     get_filename_component(stem ${f} NAME_WE)

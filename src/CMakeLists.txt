@@ -104,7 +104,10 @@ function(vox_api_library name folder)
   add_library(${name} SHARED ${srcs})
   set_target_properties(${name} PROPERTIES
     OUTPUT_NAME ${name} VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+    # libvoxface beside it wherever both are copied (the pip package: setup.py), besides the
+    # build tree's own folder that CMake adds.
+    BUILD_RPATH "$ORIGIN")
   target_include_directories(${name}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
