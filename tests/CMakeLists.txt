@@ -25,6 +25,7 @@ add_subdirectory(install)
 add_subdirectory(docs)
 add_subdirectory(live)
 add_subdirectory(live_web)
+add_subdirectory(blender)
 # The floors the build declares, checked against what every stage includes (scripts/check-layering):
 # an include of an undeclared stage, a declared stage never included, a back-arrow, libvoxface
 # including a training stage, or docs/DEVELOPING.md's floors out of date fail it.
