@@ -18,7 +18,7 @@
 namespace vox::exporting {
 namespace {
 
-const model::VoxfaceModel& DefaultModel() {
+const model::VoxfaceModel& BlockTestModel() {
   static const model::VoxfaceModel m = model::LoadModel(std::string(VOX_SOURCE_DIR) + "/models/default.vxf");
   return m;
 }
@@ -51,8 +51,8 @@ class IndexFormat final : public BlockFormat {
   std::int64_t fail_at_;
 };
 
-runtime::MotionBlock Still(std::int64_t first, Eigen::Index n) {
-  const model::VoxfaceModel& m = DefaultModel();
+runtime::MotionBlock StillBlock(std::int64_t first, Eigen::Index n) {
+  const model::VoxfaceModel& m = BlockTestModel();
   runtime::MotionBlock b;
   b.first = first;
   b.states.assign(static_cast<std::size_t>(n), 0);
@@ -62,22 +62,22 @@ runtime::MotionBlock Still(std::int64_t first, Eigen::Index n) {
   return b;
 }
 
-runtime::Animation Head(const model::VoxfaceModel& m) {
+runtime::Animation HeadOf(const model::VoxfaceModel& m) {
   runtime::Animation h;
   h.frame_rate = m.frame_rate;
   h.point_names = m.face_space.point_names();
   return h;
 }
 
-std::filesystem::path Path(const std::string& name) {
+std::filesystem::path ScratchPath(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("voxface_block_export_" + std::to_string(getpid()) + "_" + name);
 }
 
 TEST(BlockExport, WritesEveryBlockInOrder) {
-  const auto path = Path("ok.index");
-  BlockExport out(DefaultModel(), {{std::make_shared<IndexFormat>(-1), path, {}}});
-  out.Begin(Head(DefaultModel()), 50);
-  for (int k = 0; k < 10; ++k) out.Block(Still(5 * k, 5));
+  const auto path = ScratchPath("ok.index");
+  BlockExport out(BlockTestModel(), {{std::make_shared<IndexFormat>(-1), path, {}}});
+  out.Begin(HeadOf(BlockTestModel()), 50);
+  for (int k = 0; k < 10; ++k) out.Block(StillBlock(5 * k, 5));
   out.End();
   std::ifstream f(path);
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -88,11 +88,11 @@ TEST(BlockExport, WritesEveryBlockInOrder) {
 }
 
 TEST(BlockExport, AWritersErrorReachesTheCallerWithNoFileLeft) {
-  const auto path = Path("fails.index");
+  const auto path = ScratchPath("fails.index");
   try {
-    BlockExport out(DefaultModel(), {{std::make_shared<IndexFormat>(15), path, {}}});
-    out.Begin(Head(DefaultModel()), 50);
-    for (int k = 0; k < 10; ++k) out.Block(Still(5 * k, 5));
+    BlockExport out(BlockTestModel(), {{std::make_shared<IndexFormat>(15), path, {}}});
+    out.Begin(HeadOf(BlockTestModel()), 50);
+    for (int k = 0; k < 10; ++k) out.Block(StillBlock(5 * k, 5));
     out.End();
     FAIL() << "no error";
   } catch (const Error& e) {
