@@ -61,11 +61,6 @@ void BlockExport::Block(const runtime::MotionBlock& b) {
   p.block.confidence = b.confidence;
   p.block.points = b.points;
   p.block.coefficients = b.coefficients;
-  if (controls_) {
-    p.controls = controls_->Block(b.points, static_cast<Eigen::Index>(b.first), parts_);
-    if ((parts_ & controls::kMouth) != 0)
-      end_controls_.shapes.insert(end_controls_.shapes.end(), p.controls.shapes.begin(), p.controls.shapes.end());
-  }
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < kQueued || error_; });
   if (error_) {
@@ -88,6 +83,13 @@ void BlockExport::Write() {
       queue_.pop_front();
     }
     try {
+      // The controls here too: with the text they are half the writers' work (BlockControls is
+      // const, and the shapes are only read by End, after this thread has stopped).
+      if (controls_) {
+        p.controls = controls_->Block(p.block.points, static_cast<Eigen::Index>(p.first), parts_);
+        if ((parts_ & controls::kMouth) != 0)
+          end_controls_.shapes.insert(end_controls_.shapes.end(), p.controls.shapes.begin(), p.controls.shapes.end());
+      }
       for (std::size_t i = 0; i < outputs_.size(); ++i) {
         ExportRequest r = outputs_[i].request;
         r.animation = &p.block;

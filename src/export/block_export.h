@@ -3,10 +3,11 @@
 // output's FrameWriter (format.h) is given each block in turn, with the block's controls computed
 // once for all of them (controls::BlockControls: the voicing of every frame from the audio's
 // evidence first), every frame's mouth shape kept for the cues, which are timed at the end; each
-// file is written whole or not at all (vox::AtomicFile, committed by End). The writers run on a
-// thread of their own, up to two blocks behind the decoder: turning an hour's motion into 300 MB
-// of JSON is a third of the run, and on a second core the decoder need not wait for it. The bytes
-// do not depend on it (each file is written by one thread, in order).
+// file is written whole or not at all (vox::AtomicFile, committed by End). The controls and the
+// writers run on a thread of their own, up to two blocks behind the decoder: turning an hour's
+// motion into its controls and 300 MB of JSON is a third of the run, and on a second core the
+// decoder need not wait for it. The bytes do not depend on it (one thread writes each file, in
+// order).
 //
 //   exporting::BlockExport out(model, {{format, "x.json", request}});
 //   animator.RunBlocks(*source, out);
