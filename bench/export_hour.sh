@@ -9,21 +9,24 @@
 # `lipsync -o x.tsv`, which wrote the same bytes. FLAGS adds flags to every animate, e.g.
 # FLAGS=--no-phonetic for the acoustic path (the default model's phonetic stream decodes the whole
 # hour with pocketsphinx at 30-55x real time, which dominates everything else).
-# Usage: [FLAGS=...] bench/export_hour.sh NEW_CLI [OLD_CLI] [RUNS]
+# CORES=all runs on every core instead of one (the CLI writes its text on a second thread).
+# Usage: [FLAGS=...] [CORES=all] bench/export_hour.sh NEW_CLI [OLD_CLI] [RUNS]
 set -euo pipefail
 new=$1
 old=${2:-}
 runs=${3:-2}
 read -r -a flags <<<"${FLAGS:-}"
+pin=(taskset -c 0)
+[ "${CORES:-}" = all ] && pin=()
 . "$(dirname "$0")/grid_hour.sh"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "audio: $(soxi -D "$work/hour.wav") s; flags: ${flags[*]:-(none)}"
+echo "audio: $(soxi -D "$work/hour.wav") s; flags: ${flags[*]:-(none)}; cores: ${CORES:-one (taskset -c 0)}"
 
 # Best wall time of $runs runs, and that run's peak RSS in MB: "seconds MB".
 best() {
   local b="1e9 0"
   for _ in $(seq "$runs"); do
-    /usr/bin/time -f "%e %M" -o "$work/time.txt" taskset -c 0 "$@" > /dev/null 2>&1
+    /usr/bin/time -f "%e %M" -o "$work/time.txt" ${pin[@]+"${pin[@]}"} "$@" > /dev/null 2>&1
     b=$(echo "$(cat "$work/time.txt") $b" | awk '{ if ($1 < $3) print $1, int($2 / 1024); else print $3, $4 }')
   done
   echo "$b"
