@@ -28,9 +28,13 @@ void AppendUnsigned(std::string& out, std::uint64_t v) {
 }  // namespace
 
 void AppendFixed(std::string& out, double x, int decimals) {
+  if (decimals < 1 || decimals > 9) {
+    fmt::format_to(std::back_inserter(out), "{:.{}f}", x, decimals);
+    return;
+  }
   const double scale = kPow10[decimals];
   const double scaled = x * scale;
-  if (!(std::fabs(scaled) < kExactLimit) || decimals < 1 || decimals > 9) {
+  if (!(std::fabs(scaled) < kExactLimit)) {
     fmt::format_to(std::back_inserter(out), "{:.{}f}", x, decimals);
     return;
   }
