@@ -109,9 +109,8 @@ class Job:
         self.mapping = [(m.arkit, m.shape_key) for m in s.mapping]
         self.actions = {a.shape: a.action for a in s.shape_actions}
         self.target, self.mode = s.target, s.mode
-        if self.target is not None and self.mode == "SHAPE_KEYS" and not keying.matched_shape_keys(self.target, self.mapping):
-            raise keying.KeyingError(f"{self.target.name}: no shape key named as an ARKit blendshape (jawOpen, "
-                                     "mouthClose, ...) or as the mapping gives: add them, or edit the mapping")
+        if self.target is not None and self.mode == "SHAPE_KEYS":
+            keying.check_shape_keys(self.target, self.mapping)  # before the work, not after it
         self.cli = cli_path(context)
         self.head = os.path.join(tempfile.mkdtemp(prefix="voxface-head-"), "voxface_head.glb") if self.target is None else None
         self.name = "voxface " + os.path.basename(self.sound)
@@ -129,7 +128,7 @@ class Job:
         if self.mode == "SHAPE_KEYS":
             action = keying.key_blendshapes(self.target, result, self.mapping, fps, self.start, self.name)
             return f"keyed {len(action.fcurves)} shape keys of {self.target.name}, {len(result.values)} frames"
-        action = keying.key_mouth_shapes(self.target, result.cues, self.actions, fps, self.start, self.name)
+        keying.key_mouth_shapes(self.target, result.cues, self.actions, fps, self.start, self.name)
         return f"keyed {len(result.cues)} mouth cues onto {self.target.name}"
 
     def _import_head(self, result):

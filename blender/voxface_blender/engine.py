@@ -21,10 +21,6 @@ class Result:
         self.fps, self.names, self.values, self.cues, self.head = fps, names, values, cues, head
 
     @property
-    def duration(self):
-        return self.cues[-1][1] if self.cues else len(self.values) / self.fps
-
-    @property
     def silent(self):
         """No cue but X (Rhubarb's rest shape): the sound holds no speech the model hears."""
         return all(shape == "X" for _, _, shape in self.cues)

@@ -38,12 +38,27 @@ def matched_shape_keys(obj, mapping):
     return [(arkit, key) for arkit, key in mapping if key and key in blocks]
 
 
-def key_blendshapes(obj, result, mapping, fps, start, name):
-    """Keys every mapped shape key of `obj` at each scene frame the sound spans; returns the action."""
+def check_shape_keys(obj, mapping):
+    """The mapped (ARKit name, shape key) pairs of `obj`; KeyingError when there are none."""
     pairs = matched_shape_keys(obj, mapping)
     if not pairs:
         raise KeyingError(f"{obj.name}: no shape key named as an ARKit blendshape (jawOpen, mouthClose, ...) "
                           "or as the mapping gives: add them, or edit the mapping")
+    return pairs
+
+
+def _curve(action, path, index, points, interpolation):
+    """An f-curve of `action` through (frame, value) `points`; interpolation 0 CONSTANT, 1 LINEAR."""
+    curve = action.fcurves.new(data_path=path, index=index, action_group="voxface")
+    curve.keyframe_points.add(len(points))
+    curve.keyframe_points.foreach_set("co", [v for p in points for v in p])
+    curve.keyframe_points.foreach_set("interpolation", [interpolation] * len(points))
+    curve.update()
+
+
+def key_blendshapes(obj, result, mapping, fps, start, name):
+    """Keys every mapped shape key of `obj` at each scene frame the sound spans; returns the action."""
+    pairs = check_shape_keys(obj, mapping)
     column = {n: i for i, n in enumerate(result.names)}
     frames = int(math.ceil(len(result.values) / result.fps * fps))
     action = bpy.data.actions.new(name)
@@ -51,14 +66,8 @@ def key_blendshapes(obj, result, mapping, fps, start, name):
         for arkit, key in pairs:
             if arkit not in column:
                 continue
-            curve = action.fcurves.new(data_path=f'key_blocks["{key}"].value', action_group="voxface")
-            curve.keyframe_points.add(frames)
-            co = []
-            for k in range(frames):
-                co += [start + k, _weight_at(result.values, column[arkit], k / fps * result.fps)]
-            curve.keyframe_points.foreach_set("co", co)
-            curve.keyframe_points.foreach_set("interpolation", [1] * frames)  # LINEAR
-            curve.update()
+            points = [(start + k, _weight_at(result.values, column[arkit], k / fps * result.fps)) for k in range(frames)]
+            _curve(action, f'key_blocks["{key}"].value', 0, points, 1)
         keys = obj.data.shape_keys
         if keys.animation_data is None:
             keys.animation_data_create()
@@ -98,13 +107,8 @@ def key_mouth_shapes(obj, cues, actions, fps, start, name):
     try:
         for path, index in channels:
             points = [(f, poses[s][(path, index)]) for f, s in sorted(at.items()) if (path, index) in poses[s]]
-            if not points:
-                continue
-            curve = action.fcurves.new(data_path=path, index=index, action_group="voxface")
-            curve.keyframe_points.add(len(points))
-            curve.keyframe_points.foreach_set("co", [v for p in points for v in p])
-            curve.keyframe_points.foreach_set("interpolation", [0] * len(points))  # CONSTANT
-            curve.update()
+            if points:
+                _curve(action, path, index, points, 0)
         if obj.animation_data is None:
             obj.animation_data_create()
         obj.animation_data.action = action

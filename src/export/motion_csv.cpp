@@ -27,10 +27,13 @@ class MotionCsvWriter final : public FrameWriter {
     for (const std::string& n : head.point_names) fmt::format_to(it, ",{},{}", CsvCell(n + "_x"), CsvCell(n + "_y"));
     out_ << header << '\n';
   }
-  void Block(const ExportRequest& r, std::int64_t first) override { Rows(*r.animation, first); }
+  void Block(const ExportRequest& r, std::int64_t first) override {
+    CheckMotion(*r.animation);
+    Rows(*r.animation, first);
+  }
   void Finish(const ExportRequest&) override {}
+  // `a` already through CheckMotion.
   void Rows(const runtime::Animation& a, std::int64_t first) {
-    CheckMotion(a);
     if (a.point_names.size() != points_) Fail("motion: {} point names, the head's {}", a.point_names.size(), points_);
     std::string buf;
     auto it = std::back_inserter(buf);

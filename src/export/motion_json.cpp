@@ -43,8 +43,8 @@ class MotionJsonWriter {
     buf_ += "],\n";
     for (const std::string& n : head.point_names) keys_.push_back(Quoted(n));
   }
+  // `a` already through CheckMotion (by the caller, before its controls are computed from it).
   void Block(const runtime::Animation& a, std::int64_t first, const controls::Controls* c) {
-    CheckMotion(a);
     if (with_controls_ && (c == nullptr || c->opening.size() != a.frames()))
       Fail("motion: {} frames of controls for {} frames of points", c ? c->opening.size() : 0, a.frames());
     if (a.point_names.size() != keys_.size()) Fail("motion: {} point names, the head's {}", a.point_names.size(), keys_.size());

@@ -359,9 +359,7 @@ Animation Animator::Run(audio::AudioSource& source, const ProgressReporter& prog
 void Animator::RunBlocks(audio::AudioSource& source, AnimationSink& sink, const ProgressReporter& progress) const {
   Extracted x = Analyse(source, progress);
   AdaptFeatures(&x.table.values, source.name());
-  Animation head;
-  head.frame_rate = model_.frame_rate;
-  head.point_names = model_.face_space.point_names();
+  Animation head = Head();
   head.energy = x.energy.size() ? std::move(x.energy) : EnergyColumn(x.table.values);
   head.periodicity = std::move(x.periodicity);
   head.silence_energy = silence_energy_;
@@ -372,9 +370,7 @@ void Animator::RunBlocks(audio::AudioSource& source, AnimationSink& sink, const 
 }
 
 Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch& s) const {
-  Animation head;
-  head.frame_rate = model_.frame_rate;
-  head.point_names = model_.face_space.point_names();
+  Animation head = Head();
   head.energy = EnergyColumn(features);
   head.silence_energy = silence_energy_;
   Animation a;
@@ -384,13 +380,17 @@ Animation Animator::RunFeatures(const Eigen::MatrixXd& features, AnimateScratch&
 }
 
 Animation Animator::Decode(AnimateScratch& s) const {
+  Animation a;
+  Gather gather(&a);
+  DecodeBlocks(nullptr, "emissions", s, gather, Head(), {});
+  return a;
+}
+
+Animation Animator::Head() const {
   Animation head;
   head.frame_rate = model_.frame_rate;
   head.point_names = model_.face_space.point_names();
-  Animation a;
-  Gather gather(&a);
-  DecodeBlocks(nullptr, "emissions", s, gather, head, {});
-  return a;
+  return head;
 }
 
 Eigen::VectorXd Animator::EnergyColumn(const Eigen::MatrixXd& features) const {

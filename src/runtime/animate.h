@@ -225,6 +225,8 @@ class Animator {
   Extracted Analyse(audio::AudioSource& source, const ProgressReporter& progress = {}) const;
   // The emission log-likelihoods of features' rows [t0, t0 + n) into s.block_log_b (n x N).
   void EmissionsBlock(const Eigen::MatrixXd& features, Eigen::Index t0, Eigen::Index n, AnimateScratch& s) const;
+  // An Animation with this model's frame rate and point names and nothing else: a head.
+  Animation Head() const;
   // The back half over every frame, from `features` (T x D) or, when null, from s.log_b.
   void DecodeBlocks(const Eigen::MatrixXd* features, const std::string& name, AnimateScratch& s,
                     AnimationSink& sink, const Animation& head, const ProgressReporter& progress) const;

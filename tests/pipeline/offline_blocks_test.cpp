@@ -110,8 +110,9 @@ TEST(OfflineBlocks, ControlsBlockByBlockAreTheWholesControls) {
     EXPECT_EQ(c.opening, whole.opening.segment(t0, n)) << t0;
     EXPECT_EQ(c.voiced, whole.voiced.segment(t0, n)) << t0;
     ASSERT_EQ(c.action_unit_values.cols(), whole.action_unit_values.cols());
-    if (c.action_unit_values.size() > 0)  // the test face has no eye corners: no action units
+    if (c.action_unit_values.size() > 0) {  // the test face has no eye corners: no action units
       EXPECT_LT((c.action_unit_values - whole.action_unit_values.middleRows(t0, n)).cwiseAbs().maxCoeff(), 1e-12);
+    }
     EXPECT_TRUE(c.cues.empty());
     shapes.insert(shapes.end(), c.shapes.begin(), c.shapes.end());
   }
