@@ -67,6 +67,17 @@ pkg_check_modules(AVFILTER REQUIRED IMPORTED_TARGET libavfilter)
 pkg_check_modules(AVDEVICE REQUIRED IMPORTED_TARGET libavdevice)
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 find_package(Threads REQUIRED)
+# Open MPI (Debian: libopenmpi-dev, openmpi-bin) for training and batch jobs across processes
+# and machines (libvoxface_cluster, docs/scale-out.md). On when it is found; without it every
+# command runs as one process, and libvoxface (the runtime) never links MPI either way.
+# The C API, called from C++ (not MPI's deprecated C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+option(VOX_WITH_MPI "Share training and batch jobs among MPI ranks (needs Open MPI)" ${MPI_CXX_FOUND})
+if(VOX_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "VOX_WITH_MPI is on but no MPI was found: install libopenmpi-dev openmpi-bin, or -DVOX_WITH_MPI=OFF")
+endif()
+message(STATUS "voxface: MPI ${VOX_WITH_MPI} (MPI ${MPI_CXX_VERSION})")
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -1,7 +1,7 @@
-# `cmake --install build --prefix P`: the three shared libraries, the CLI, the public headers, the
+# `cmake --install build --prefix P`: the four shared libraries, the CLI, the public headers, the
 # default model with its credit, and what lets other builds find libvoxface: a CMake package
 # (find_package(voxface) -> voxface::voxface, voxface::train for the training API and
-# voxface::live for live.hpp) and a
+# voxface::live for live.hpp, voxface::cluster for cluster.hpp) and a
 # pkg-config file (voxface.pc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -19,6 +19,10 @@ target_compile_features(voxface_train INTERFACE cxx_std_17)
 
 install(TARGETS voxface_runtime EXPORT voxfaceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# libvoxface_cluster (cluster.hpp: MPI ranks and batch jobs), which libvoxface_train links.
+set_target_properties(voxface_cluster PROPERTIES INSTALL_RPATH "$ORIGIN" EXPORT_NAME cluster)
+target_compile_features(voxface_cluster INTERFACE cxx_std_17)
+install(TARGETS voxface_cluster EXPORT voxfaceTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS voxface_train EXPORT voxfaceTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # libvoxface_live (live.hpp: inputs, JSON lines, VMC OSC, the live page's server), beside them.
 set_target_properties(voxface_live PROPERTIES INSTALL_RPATH "$ORIGIN" EXPORT_NAME live)
@@ -33,6 +37,7 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/include/voxface/lipsync.hpp
   ${PROJECT_SOURCE_DIR}/include/voxface/train.hpp
   ${PROJECT_SOURCE_DIR}/include/voxface/live.hpp
+  ${PROJECT_SOURCE_DIR}/include/voxface/cluster.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/voxface)
 # The embedded model's file too (for `voxface animate --model`, inspection, retraining), with the
 # licence notice and credit that must travel with it (CC BY 4.0).

@@ -115,6 +115,17 @@ function(vox_api_library name folder)
   target_link_libraries(${name} PUBLIC voxface_runtime)
 endfunction()
 
+# The cluster library, libvoxface_cluster (include/voxface/cluster.hpp): the job's processes (the
+# MPI world under mpirun or srun, or this process alone) and batch jobs on threads and ranks. The
+# one library that links MPI (VOX_WITH_MPI), so libvoxface stays free of it.
+vox_api_library(voxface_cluster api_cluster)
+target_link_libraries(voxface_cluster PRIVATE Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+if(VOX_WITH_MPI)
+  target_compile_definitions(voxface_cluster PRIVATE VOX_WITH_MPI)
+  target_link_libraries(voxface_cluster PRIVATE MPI::MPI_CXX)
+endif()
+add_library(voxface::cluster ALIAS voxface_cluster)
+
 # The training library, libvoxface_train: the public training API (include/voxface/train.hpp)
 # over clips, tracking, video, rendering, training and evaluation, above libvoxface. It adds the
 # MP4 exporter to the registry when loaded. It holds the training stages' objects only and
@@ -122,6 +133,7 @@ endfunction()
 # log and one temporaries registry per process.
 vox_api_library(voxface_train api_train)
 target_link_libraries(voxface_train
+  PUBLIC voxface_cluster
   PRIVATE vox_video_objects vox_track_objects vox_render_objects vox_eval_objects vox_augment_objects vox_pipeline_objects
           vox_preview_objects)
 add_library(voxface::train ALIAS voxface_train)
@@ -148,4 +160,5 @@ if(NOT VOX_SANITIZE AND NOT VOX_FUZZ)
   target_link_options(voxface_runtime PRIVATE -Wl,--no-undefined)
   target_link_options(voxface_train PRIVATE -Wl,--no-undefined)
   target_link_options(voxface_live PRIVATE -Wl,--no-undefined)
+  target_link_options(voxface_cluster PRIVATE -Wl,--no-undefined)
 endif()

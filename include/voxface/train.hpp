@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "voxface/cluster.hpp"
 #include "voxface/export.h"
 #include "voxface/voxface.hpp"
 
@@ -189,6 +190,14 @@ struct TrainResult {
 // re-maps it to the voice. Throws Error naming the clip or option at fault.
 VOXFACE_API TrainResult Train(const std::vector<ClipInput>& clips, const TrainOptions& options = {},
                               const TrainProgress& progress = {});
+// The same as one job of `cluster`'s ranks (voxface/cluster.hpp; docs/scale-out.md): every rank
+// calls it with the same clips and options. The ranks track their shares of the clips and share
+// every EM iteration; each returns the same model, byte for byte the model one process trains
+// (save it on rank 0). Progress is reported on rank 0 only. An error in any clip is thrown on
+// every rank alike. With options' "checkpoint" set, the loaded clips and each EM iteration are
+// kept there and a rerun goes on from them.
+VOXFACE_API TrainResult Train(const std::vector<ClipInput>& clips, const TrainOptions& options,
+                              const TrainProgress& progress, const Cluster& cluster);
 
 // `voxface eval`'s options.
 struct EvaluateOptions {

@@ -1,6 +1,7 @@
 #include "hmm/baum_welch.h"
 
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "hmm/kmeans_init.h"
@@ -25,12 +26,16 @@ struct LoopState {
   ForwardBackwardScratch scratch;
 };
 
-void Evaluate(LoopState& s, const std::vector<Eigen::MatrixXd>& data) {
+// Each rank evaluates the emissions of the sequences it owns (the E-step's shard); the others'
+// are T_s x 0, so every rank still sees each sequence's length (the shard's weights).
+void Evaluate(LoopState& s, const std::vector<Eigen::MatrixXd>& data, const Collective& ranks) {
   const EmissionModel em(s.model);
   s.log_b.resize(data.size());
+  for (size_t i = 0; i < data.size(); ++i) s.log_b[i].resize(data[i].rows(), 0);
+  const Shard mine = SequenceShard(data, ranks);
   Eigen::MatrixXd scratch;
-  for (size_t i = 0; i < data.size(); ++i) em.LogLikelihoods(data[i], s.log_b[i], scratch);
-  RunEStep(s.model, s.log_b, s.stats, s.scratch);
+  for (size_t i = mine.begin; i < mine.end; ++i) em.LogLikelihoods(data[i], s.log_b[i], scratch);
+  RunEStep(s.model, s.log_b, s.stats, s.scratch, ranks);
 }
 
 bool Converged(const std::vector<IterationRecord>& h, const TrainOptions& o) {
@@ -46,13 +51,16 @@ bool Converged(const std::vector<IterationRecord>& h, const TrainOptions& o) {
 
 }  // namespace
 
+EmCheckpoint::~EmCheckpoint() = default;
+
 TrainResult TrainHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options,
-                     const ProgressCallback& progress) {
-  return TrainHmmFrom(InitialHmm(data, options), data, options, progress);
+                     const ProgressCallback& progress, const Collective& ranks, EmCheckpoint* checkpoint) {
+  return TrainHmmFrom(InitialHmm(data, options), data, options, progress, ranks, checkpoint);
 }
 
 TrainResult TrainHmmFrom(const GaussianHmm& start, const std::vector<Eigen::MatrixXd>& data,
-                         const TrainOptions& options, const ProgressCallback& progress) {
+                         const TrainOptions& options, const ProgressCallback& progress,
+                         const Collective& ranks, EmCheckpoint* checkpoint) {
   options.Validate();
   start.Validate();
   ValidateSequences(data, start.Dims());
@@ -67,10 +75,21 @@ TrainResult TrainHmmFrom(const GaussianHmm& start, const std::vector<Eigen::Matr
   const bool entropic = options.estimator == Estimator::kEntropic;
   LoopState s;
   s.model = start;
-  for (int k = 0;; ++k) {
+  int first = 0;
+  if (checkpoint)
+    if (std::optional<EmState> saved = checkpoint->Resume()) {
+      // The loop's whole state at the top of an iteration: the rest follows from it and the data.
+      saved->model.Validate();
+      s.model = std::move(saved->model);
+      result.report.history = std::move(saved->history);
+      first = saved->next_iteration;
+      if (first < 0 || static_cast<size_t>(first) != result.report.history.size())
+        Fail("EM checkpoint: iteration {} with {} recorded", first, result.report.history.size());
+    }
+  for (int k = first;; ++k) {
     const double z = options.ZAt(k);
     const bool trimming = entropic && options.trimming && z > 0;
-    Evaluate(s, data);
+    Evaluate(s, data, ranks);
     IterationRecord rec;
     rec.iteration = k;
     rec.z = z;
@@ -78,11 +97,11 @@ TrainResult TrainHmmFrom(const GaussianHmm& start, const std::vector<Eigen::Matr
         s.stats.log_likelihood + LogPrior(s.model, z, options.covariance_prior);
     if (trimming && k % options.trim_interval == 0 && s.model.States() > 1) {
       const StateTrimResult st = TrimStates(s.model, s.log_b, s.stats.occupancy,
-                                            {z, options.covariance_prior, 1e-6}, s.scratch);
+                                            {z, options.covariance_prior, 1e-6}, s.scratch, ranks);
       rec.states_trimmed = st.trimmed;
       rec.states_unused_removed = st.unused_removed;
       if (st.trimmed + st.unused_removed > 0) {
-        RunEStep(s.model, s.log_b, s.stats, s.scratch);
+        RunEStep(s.model, s.log_b, s.stats, s.scratch, ranks);
         if (st.unused_removed > 0) rec.log_posterior_before_trim = st.log_posterior_before;
       }
     }
@@ -94,7 +113,7 @@ TrainResult TrainHmmFrom(const GaussianHmm& start, const std::vector<Eigen::Matr
       const int count = TrimModelParameters(trimmed, s.stats, z);
       if (count > 0) {
         EStepStats stats;
-        RunEStep(trimmed, s.log_b, stats, s.scratch);
+        RunEStep(trimmed, s.log_b, stats, s.scratch, ranks);
         const double lp = stats.log_likelihood + LogPrior(trimmed, z, options.covariance_prior);
         if (lp >= log_post) {
           s.model = std::move(trimmed);
@@ -122,8 +141,9 @@ TrainResult TrainHmmFrom(const GaussianHmm& start, const std::vector<Eigen::Matr
     m.z = z;
     m.covariance_prior = options.covariance_prior;
     m.variance_floor = result.report.variance_floor_absolute;
-    s.model = MStep(s.model, s.stats, data, m);
+    s.model = MStep(s.model, s.stats, data, m, ranks);
     AssertFiniteModel(s.model);  // no parameter is ever NaN (checked every iteration)
+    if (checkpoint) checkpoint->Save({k + 1, s.model, result.report.history});
   }
   result.model = std::move(s.model);
   return result;

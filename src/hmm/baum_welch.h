@@ -9,10 +9,12 @@
 // At fixed Z the recorded log-posterior never decreases (MAP-EM plus posterior-raising trims).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/collective.h"
 #include "hmm/gaussian_hmm.h"
 #include "hmm/train_options.h"
 
@@ -31,15 +33,36 @@ struct TrainResult {
   ~TrainResult();
 };
 
+// EM's state at the top of an iteration, all the loop needs to go on from there: a job stopped
+// after any iteration and resumed from its last saved state ends with the same model, bit for
+// bit, as one that ran through (its test: tests/hmm/em_checkpoint_test.cpp).
+struct EmState {
+  int next_iteration = 0;             // the iteration to run next (history.size())
+  GaussianHmm model;                  // theta at that iteration
+  std::vector<IterationRecord> history;
+};
+// Where EM keeps that state (pipeline/checkpoint.h: a file per job, written by rank 0).
+class EmCheckpoint {
+ public:
+  virtual ~EmCheckpoint();
+  virtual std::optional<EmState> Resume() = 0;  // the saved state, if any (same on every rank)
+  virtual void Save(const EmState& state) = 0;  // after each M-step
+};
+
 // Trains from the seeded initial model InitialHmm (k-means++ by default, or the random start of
 // options.initialisation), so the entropic and the ML estimator start identical for the same
 // options.seed and initialisation. data: one T_s x D matrix per sequence.
 // Throws vox::Error on bad data (empty/NaN sequences, fewer frames than states) or options.
+// Under MPI every rank calls it with all the data; the E-step's forward-backward is shared by
+// sequence and the M-step's Gaussians by state, and the model is the same bytes on any number
+// of ranks (core/collective.h). `checkpoint` (optional) saves each iteration and resumes.
 TrainResult TrainHmm(const std::vector<Eigen::MatrixXd>& data, const TrainOptions& options,
-                     const ProgressCallback& progress = {});
+                     const ProgressCallback& progress = {}, const Collective& ranks = SingleProcess(),
+                     EmCheckpoint* checkpoint = nullptr);
 
 // Same from a given starting model (options.states and the initialisation fields are ignored).
 TrainResult TrainHmmFrom(const GaussianHmm& start, const std::vector<Eigen::MatrixXd>& data,
-                         const TrainOptions& options, const ProgressCallback& progress = {});
+                         const TrainOptions& options, const ProgressCallback& progress = {},
+                         const Collective& ranks = SingleProcess(), EmCheckpoint* checkpoint = nullptr);
 
 }  // namespace vox::hmm

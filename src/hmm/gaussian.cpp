@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/error.h"
+#include "core/pack.h"
 #include "core/numeric.h"
 
 namespace vox::hmm {
@@ -72,7 +73,7 @@ Eigen::MatrixXd FloorCovariance(const Eigen::MatrixXd& k, double floor) {
 std::vector<Gaussian> FitGaussians(const std::vector<Eigen::MatrixXd>& data,
                                    const std::vector<Eigen::MatrixXd>& weights,
                                    const GaussianFitOptions& options,
-                                   const std::vector<Gaussian>& fallback) {
+                                   const std::vector<Gaussian>& fallback, const Collective& ranks) {
   options.Validate();
   if (data.empty()) Fail("Gaussian fit: no sequences");
   if (weights.size() != data.size())
@@ -93,15 +94,13 @@ std::vector<Gaussian> FitGaussians(const std::vector<Eigen::MatrixXd>& data,
     total += weights[s].colwise().sum().transpose();
     first.noalias() += weights[s].transpose() * data[s];
   }
-  std::vector<Gaussian> out(static_cast<size_t>(n));
   Eigen::MatrixXd centred;
-  for (Eigen::Index i = 0; i < n; ++i) {
+  auto fit = [&](Eigen::Index i) {
     if (total(i) < options.min_weight) {
       if (fallback.empty())
         Fail("Gaussian fit: state {} has total weight {} (< {}); it cannot be estimated", i,
              total(i), options.min_weight);
-      out[i] = fallback[i];
-      continue;
+      return fallback[i];
     }
     const Eigen::VectorXd mean = first.row(i).transpose() / total(i);
     Eigen::MatrixXd scatter = Eigen::MatrixXd::Zero(d, d);
@@ -117,8 +116,26 @@ std::vector<Gaussian> FitGaussians(const std::vector<Eigen::MatrixXd>& data,
     // §1.9: the entropic prior |K|^{-z/2} adds z to the denominator. For z < 0 a state with
     // total <= -z would have an unbounded optimum; keep the denominator at least half the ML one.
     const double denom = std::max(total(i) + options.z, 0.5 * total(i));
-    out[i].mean = mean;
-    out[i].covariance = FloorCovariance(scatter / denom, options.variance_floor);
+    return Gaussian{mean, FloorCovariance(scatter / denom, options.variance_floor)};
+  };
+  std::vector<Gaussian> out(static_cast<size_t>(n));
+  if (ranks.size() == 1) {
+    for (Eigen::Index i = 0; i < n; ++i) out[i] = fit(i);
+    return out;
+  }
+  // The scatters (most of the cost: T D^2 per state) shared among the ranks by state; every
+  // state's fit is the same arithmetic on every rank count.
+  const std::vector<std::string> packed = GatherItems(ranks, static_cast<size_t>(n), [&](size_t i) {
+    const Gaussian g = fit(static_cast<Eigen::Index>(i));
+    Packer p;
+    p.Vector(g.mean);
+    p.Matrix(g.covariance);
+    return p.Take();
+  });
+  for (size_t i = 0; i < out.size(); ++i) {
+    Unpacker u(packed[i], "Gaussian fit");
+    out[i].mean = u.Vector();
+    out[i].covariance = u.Matrix();
   }
   return out;
 }

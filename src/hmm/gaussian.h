@@ -10,6 +10,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "core/collective.h"
+
 namespace vox::hmm {
 
 // One Gaussian N(mean, covariance); covariance full, symmetric positive definite.
@@ -62,10 +64,12 @@ struct GaussianFitOptions {
 // K_i = sum_t w_ti (x_t - mu_i)(x_t - mu_i)^T / (sum_t w_ti + z), eigenvalues floored.
 // data[s] is T_s x D, weights[s] is T_s x N (soft posteriors gamma or one-hot Viterbi paths).
 // States with weight < min_weight get fallback[i] (if fallback is non-empty) else throw.
+// The ranks of an MPI job (core/collective.h) each fit a share of the states, given all the data.
 std::vector<Gaussian> FitGaussians(const std::vector<Eigen::MatrixXd>& data,
                                    const std::vector<Eigen::MatrixXd>& weights,
                                    const GaussianFitOptions& options,
-                                   const std::vector<Gaussian>& fallback = {});
+                                   const std::vector<Gaussian>& fallback = {},
+                                   const Collective& ranks = SingleProcess());
 
 // Same with hard state paths (path[s][t] in 0..states-1), e.g. a Viterbi alignment.
 std::vector<Gaussian> FitGaussiansFromPaths(const std::vector<Eigen::MatrixXd>& data,

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/pack.h"
 #include "hmm/entropic_map.h"
 #include "hmm/parameter_trimming.h"
 
@@ -21,31 +22,90 @@ Eigen::VectorXd MapRow(const Eigen::VectorXd& omega, const Eigen::VectorXd& prev
 
 }  // namespace
 
+namespace {
+
+// Every sequence's posteriors, in sequence order, on every rank: each rank runs forward-backward
+// on the sequences it owns (SequenceShard) and the gather hands them round (core/collective.h).
+std::vector<Posteriors> AllPosteriors(const GaussianHmm& model, const std::vector<Eigen::MatrixXd>& log_b,
+                                      ForwardBackwardScratch& scratch, const Collective& ranks) {
+  std::vector<Posteriors> all(log_b.size());
+  auto run = [&](size_t s) {
+    WithContext(fmt::format("sequence {}", s), [&] {
+      ForwardBackward(model.initial, model.transition, log_b[s], all[s], scratch);
+    });
+  };
+  if (ranks.size() == 1) {
+    for (size_t s = 0; s < log_b.size(); ++s) run(s);
+    return all;
+  }
+  const std::vector<std::string> packed = GatherItems(
+      ranks, log_b.size(),
+      [&](size_t s) {
+        run(s);
+        Packer p;
+        p.Matrix(all[s].gamma);
+        p.Matrix(all[s].xi_sum);
+        p.Double(all[s].log_likelihood);
+        return p.Take();
+      },
+      SequenceWeights(log_b));
+  for (size_t s = 0; s < log_b.size(); ++s) {
+    Unpacker u(packed[s], "posteriors");
+    all[s].gamma = u.Matrix();
+    all[s].xi_sum = u.Matrix();
+    all[s].log_likelihood = u.Double();
+  }
+  return all;
+}
+
+}  // namespace
+
+std::vector<double> SequenceWeights(const std::vector<Eigen::MatrixXd>& sequences) {
+  std::vector<double> w;
+  w.reserve(sequences.size());
+  for (const Eigen::MatrixXd& x : sequences) w.push_back(static_cast<double>(x.rows()));
+  return w;
+}
+
+Shard SequenceShard(const std::vector<Eigen::MatrixXd>& sequences, const Collective& ranks) {
+  return ShardByWeight(SequenceWeights(sequences), ranks.rank(), ranks.size());
+}
+
 void RunEStep(const GaussianHmm& model, const std::vector<Eigen::MatrixXd>& log_b,
-              EStepStats& out, ForwardBackwardScratch& scratch) {
+              EStepStats& out, ForwardBackwardScratch& scratch, const Collective& ranks) {
   const int n = model.States();
+  std::vector<Posteriors> post = AllPosteriors(model, log_b, scratch, ranks);
   out.gamma.resize(log_b.size());
   out.transition_counts = Eigen::MatrixXd::Zero(n, n);
   out.initial_counts = Eigen::VectorXd::Zero(n);
   out.occupancy = Eigen::VectorXd::Zero(n);
   out.log_likelihood = 0;
-  Posteriors post;
+  // Summed in sequence order, whatever rank computed each: the same sums on 1 rank or many.
   for (size_t s = 0; s < log_b.size(); ++s) {
-    WithContext(fmt::format("sequence {}", s), [&] {
-      ForwardBackward(model.initial, model.transition, log_b[s], post, scratch);
-    });
-    out.transition_counts += post.xi_sum;
-    out.initial_counts += post.gamma.row(0).transpose();
-    out.occupancy += post.gamma.colwise().sum().transpose();
-    out.log_likelihood += post.log_likelihood;
-    out.gamma[s] = std::move(post.gamma);
+    out.transition_counts += post[s].xi_sum;
+    out.initial_counts += post[s].gamma.row(0).transpose();
+    out.occupancy += post[s].gamma.colwise().sum().transpose();
+    out.log_likelihood += post[s].log_likelihood;
+    out.gamma[s] = std::move(post[s].gamma);
   }
 }
 
 double TotalLogLikelihood(const GaussianHmm& model, const std::vector<Eigen::MatrixXd>& log_b,
-                          ForwardBackwardScratch& scratch) {
+                          ForwardBackwardScratch& scratch, const Collective& ranks) {
   double total = 0;
-  for (const auto& lb : log_b) total += ForwardLogLikelihood(model.initial, model.transition, lb, scratch);
+  if (ranks.size() == 1) {
+    for (const auto& lb : log_b) total += ForwardLogLikelihood(model.initial, model.transition, lb, scratch);
+    return total;
+  }
+  const std::vector<std::string> packed = GatherItems(
+      ranks, log_b.size(),
+      [&](size_t s) {
+        Packer p;
+        p.Double(ForwardLogLikelihood(model.initial, model.transition, log_b[s], scratch));
+        return p.Take();
+      },
+      SequenceWeights(log_b));
+  for (const std::string& b : packed) total += Unpacker(b, "log-likelihood").Double();
   return total;
 }
 
@@ -67,7 +127,8 @@ double LogPrior(const GaussianHmm& model, double z, bool covariance_prior) {
 }
 
 GaussianHmm MStep(const GaussianHmm& model, const EStepStats& stats,
-                  const std::vector<Eigen::MatrixXd>& data, const MStepOptions& options) {
+                  const std::vector<Eigen::MatrixXd>& data, const MStepOptions& options,
+                  const Collective& ranks) {
   const int n = model.States();
   GaussianHmm out;
   out.initial = MapRow(stats.initial_counts, model.initial, options.z);
@@ -80,7 +141,7 @@ GaussianHmm MStep(const GaussianHmm& model, const EStepStats& stats,
   GaussianFitOptions fit;
   fit.z = options.covariance_prior ? options.z : 0.0;
   fit.variance_floor = options.variance_floor;
-  out.outputs = FitGaussians(data, stats.gamma, fit, model.outputs);
+  out.outputs = FitGaussians(data, stats.gamma, fit, model.outputs, ranks);
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/collective.h"
 #include "hmm/forward_backward.h"
 #include "hmm/gaussian_hmm.h"
 
@@ -21,14 +22,21 @@ struct EStepStats {
   double log_likelihood = 0;           // sum_s log P(X_s | model)
 };
 
-// Forward-backward on every sequence; log_b[s] is T_s x N. Throws vox::Error if a sequence is
-// impossible under the model.
-void RunEStep(const GaussianHmm& model, const std::vector<Eigen::MatrixXd>& log_b,
-              EStepStats& out, ForwardBackwardScratch& scratch);
+// The ranks of an MPI job share the sequences by frames (SequenceShard): a rank needs log_b only
+// for the sequences it owns (the others may be T_s x 0: their rows are the shard's weights),
+// and every rank gets every result.
+std::vector<double> SequenceWeights(const std::vector<Eigen::MatrixXd>& sequences);
+Shard SequenceShard(const std::vector<Eigen::MatrixXd>& sequences, const Collective& ranks);
 
-// Sum over sequences of the forward log-likelihood (-inf if any is impossible).
+// Forward-backward on every sequence; log_b[s] is T_s x N. Throws vox::Error if a sequence is
+// impossible under the model. The sums are taken in sequence order on every rank, so `out` is
+// the same bytes whatever the number of ranks.
+void RunEStep(const GaussianHmm& model, const std::vector<Eigen::MatrixXd>& log_b,
+              EStepStats& out, ForwardBackwardScratch& scratch, const Collective& ranks = SingleProcess());
+
+// Sum over sequences of the forward log-likelihood (-inf if any is impossible), in sequence order.
 double TotalLogLikelihood(const GaussianHmm& model, const std::vector<Eigen::MatrixXd>& log_b,
-                          ForwardBackwardScratch& scratch);
+                          ForwardBackwardScratch& scratch, const Collective& ranks = SingleProcess());
 
 // log P(theta) up to a constant: -Z [H(pi) + sum_j H(a_j.) + sum_i H(N(mu_i, K_i))] in nats.
 // With the Gaussian entropy 1/2 log|2 pi e K_i| this equals the §1.11 step-2 prior
@@ -48,8 +56,10 @@ struct MStepOptions {
 
 // Step 4: a_j. <- EntropicMap(sum_t xi_t(j, .), Z), pi <- EntropicMap(gamma_0, Z), Gaussians by
 // §1.9. Rows (and states) with no evidence keep their previous values.
+// The Gaussians' scatters are shared among `ranks` by state (FitGaussians).
 GaussianHmm MStep(const GaussianHmm& model, const EStepStats& stats,
-                  const std::vector<Eigen::MatrixXd>& data, const MStepOptions& options);
+                  const std::vector<Eigen::MatrixXd>& data, const MStepOptions& options,
+                  const Collective& ranks = SingleProcess());
 
 // Step 3, §1.7: extinguishes transitions and initial probabilities of `model` (in place) whose
 // test theta < exp(-(1/Z) dlogP/dtheta) fires, with the gradients xi/a and gamma_0/pi of the

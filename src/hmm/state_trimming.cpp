@@ -10,17 +10,18 @@
 namespace vox::hmm {
 namespace {
 
+// Under MPI a rank holds only its own sequences' columns; the others are T_s x 0 and stay so.
 std::vector<Eigen::MatrixXd> KeepAll(const std::vector<Eigen::MatrixXd>& log_b,
                                      const std::vector<bool>& keep) {
   std::vector<Eigen::MatrixXd> out;
   out.reserve(log_b.size());
-  for (const auto& lb : log_b) out.push_back(KeepColumns(lb, keep));
+  for (const auto& lb : log_b) out.push_back(lb.cols() == 0 ? lb : KeepColumns(lb, keep));
   return out;
 }
 
 double LogPosterior(const GaussianHmm& m, const std::vector<Eigen::MatrixXd>& log_b,
-                    const StateTrimOptions& o, ForwardBackwardScratch& scratch) {
-  return TotalLogLikelihood(m, log_b, scratch) + LogPrior(m, o.z, o.covariance_prior);
+                    const StateTrimOptions& o, ForwardBackwardScratch& scratch, const Collective& ranks) {
+  return TotalLogLikelihood(m, log_b, scratch, ranks) + LogPrior(m, o.z, o.covariance_prior);
 }
 
 }  // namespace
@@ -37,7 +38,7 @@ Eigen::MatrixXd KeepColumns(const Eigen::MatrixXd& log_b, const std::vector<bool
 
 StateTrimResult TrimStates(GaussianHmm& model, std::vector<Eigen::MatrixXd>& log_b,
                            const Eigen::VectorXd& occupancy, const StateTrimOptions& options,
-                           ForwardBackwardScratch& scratch) {
+                           ForwardBackwardScratch& scratch, const Collective& ranks) {
   VOX_ASSERT(occupancy.size() == model.States());
   StateTrimResult result;
   // Trivial case of §1.8: no occupancy -> remove outright (at most all but one state).
@@ -62,7 +63,7 @@ StateTrimResult TrimStates(GaussianHmm& model, std::vector<Eigen::MatrixXd>& log
       if (keep[i]) kept.push_back(occ[i]);
     occ = kept;
   }
-  double current = LogPosterior(model, log_b, options, scratch);
+  double current = LogPosterior(model, log_b, options, scratch, ranks);
   result.log_posterior_before = current;
   // Candidates from the least occupied up (the likeliest to be redundant); `ids` tracks the
   // current index of each original candidate as earlier deletions renumber the survivors.
@@ -79,7 +80,7 @@ StateTrimResult TrimStates(GaussianHmm& model, std::vector<Eigen::MatrixXd>& log
     if (!CanRemoveStates(model, drop)) continue;
     GaussianHmm pruned = RemoveStates(model, drop);
     std::vector<Eigen::MatrixXd> pruned_b = KeepAll(log_b, drop);
-    const double candidate = LogPosterior(pruned, pruned_b, options, scratch);
+    const double candidate = LogPosterior(pruned, pruned_b, options, scratch, ranks);
     if (std::isfinite(candidate) && candidate > current) {
       model = std::move(pruned);
       log_b = std::move(pruned_b);

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "core/collective.h"
 #include "hmm/forward_backward.h"
 #include "hmm/gaussian_hmm.h"
 
@@ -36,7 +37,8 @@ struct StateTrimResult {
 // Never removes the last state, and skips deletions that would leave a row without mass.
 StateTrimResult TrimStates(GaussianHmm& model, std::vector<Eigen::MatrixXd>& log_b,
                            const Eigen::VectorXd& occupancy, const StateTrimOptions& options,
-                           ForwardBackwardScratch& scratch);
+                           ForwardBackwardScratch& scratch,
+                           const Collective& ranks = SingleProcess());
 
 // log_b with the columns of states whose keep[i] is false removed.
 Eigen::MatrixXd KeepColumns(const Eigen::MatrixXd& log_b, const std::vector<bool>& keep);

@@ -12,6 +12,7 @@
 #include "augment/perturbation.h"
 #include "features/phonetic_stream.h"
 #include "pipeline/clip_audio.h"
+#include "pipeline/clip_pack.h"
 #include "core/error.h"
 #include "track/face_template.h"
 #include "track/registration.h"
@@ -209,17 +210,39 @@ void RecentreOnFace(const Eigen::RowVectorXd& reference, ClipData* clip) {
 }
 
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
-                                const ClipProgress& progress) {
+                                const ClipProgress& progress, const Collective& ranks) {
   if (inputs.empty()) Fail("no clips given");
   options.Validate();
-  // One tracker for every clip: the landmark backends load their model (~1 s) once.
+  // Each rank tracks its share of the clips (most of a training job's time), weighted by file
+  // size so ranks finish together when clips differ in length; every rank then holds them all.
+  std::vector<double> weights;
+  for (const ClipInput& in : inputs) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(in.video, ec);
+    weights.push_back(ec ? 1.0 : static_cast<double>(bytes));
+  }
+  // One tracker per rank for its clips: the landmark backends load their model (~1 s) once.
   std::unique_ptr<track::Tracker> tracker;
-  for (const ClipInput& in : inputs)
-    if (in.tracks.empty() && !tracker) tracker = track::MakeTracker(options.track);
+  std::vector<ClipData> mine(inputs.size());
+  int done = 0;
+  const std::vector<std::string> packed = GatherItems(
+      ranks, inputs.size(),
+      [&](size_t i) {
+        if (inputs[i].tracks.empty() && !tracker) tracker = track::MakeTracker(options.track);
+        mine[i] = LoadOne(inputs[i], options, tracker.get());
+        return ranks.size() == 1 ? std::string() : PackClip(mine[i]);
+      },
+      weights,
+      [&](size_t i) {
+        // Rank 0 reports every rank's clips as they finish; the others tell it theirs.
+        if (!ranks.root()) return ranks.Tell(1);
+        done += 1 + ranks.Drain();
+        if (progress) progress(static_cast<size_t>(done - 1), inputs.size(), mine[i]);
+      });
   std::vector<ClipData> clips;
   clips.reserve(inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
-    clips.push_back(LoadOne(inputs[i], options, tracker.get()));
+    clips.push_back(packed[i].empty() ? std::move(mine[i]) : UnpackClip(packed[i], "clip " + inputs[i].video));
     const ClipData& c = clips.back();
     const ClipData& first = clips.front();
     if (c.point_names != first.point_names)
@@ -230,7 +253,6 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
            first.frame_rate.num, first.frame_rate.den);
     if (c.feature_columns != first.feature_columns)
       Fail("clip {}: audio feature columns differ from {}'s", c.name, first.name);
-    if (progress) progress(i, inputs.size(), c);
   }
   if (FloorsPending(options.features)) ScaleClips(&clips);
   const Eigen::RowVectorXd reference = MeanFace(clips.front());

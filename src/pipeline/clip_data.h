@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "core/collective.h"
 #include "core/rational.h"
 #include "core/mesh_edge.h"
 #include "features/feature_pipeline.h"
@@ -128,8 +129,11 @@ using ClipProgress = std::function<void(size_t index, size_t count, const ClipDa
 // in another recording would otherwise dominate the face space with between-clip offsets. Then
 // every clip is re-centred on the first clip's mean face (RecentreOnFace), for the offsets that
 // no head pose explains.
+// Under MPI (`ranks` of several processes) each rank loads its share of the clips and every rank
+// returns them all, the same bytes as one process loads; `progress` is then called on rank 0 as
+// any rank's clip finishes (its index counts them all; the clip is rank 0's latest).
 std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const ClipDataOptions& options,
-                                const ClipProgress& progress = {});
+                                const ClipProgress& progress = {}, const Collective& ranks = SingleProcess());
 
 // Each clip followed by one clip per audio copy (the same face, the copy's features, named
 // "clip [recipe]"): what the audio side of training learns from (the vocal remap, eval's ridge

@@ -30,14 +30,15 @@ std::vector<Eigen::MatrixXd> FacialObservations(const face::FaceSpace& space,
 
 hmm::TrainResult TrainFacialHmm(const std::vector<Eigen::MatrixXd>& observations,
                                 const hmm::TrainOptions& options,
-                                const hmm::ProgressCallback& progress) {
+                                const hmm::ProgressCallback& progress, const Collective& ranks,
+                                hmm::EmCheckpoint* checkpoint) {
   long frames = 0;
   for (const Eigen::MatrixXd& o : observations) frames += static_cast<long>(o.rows());
   if (frames < options.states)
     Fail("training data: {} frames in {} clip(s) is fewer than the {} HMM states; give more video "
          "or fewer --states",
          frames, observations.size(), options.states);
-  return hmm::TrainHmm(observations, options, progress);
+  return hmm::TrainHmm(observations, options, progress, ranks, checkpoint);
 }
 
 std::vector<Eigen::MatrixXd> ClipFeatures(const std::vector<ClipData>& clips) {
@@ -101,7 +102,8 @@ std::vector<std::string> DataCredits(const std::vector<ClipData>& clips) {
 }
 
 TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOptions& options,
-                        const hmm::ProgressCallback& progress) {
+                        const hmm::ProgressCallback& progress, const Collective& ranks,
+                        hmm::EmCheckpoint* checkpoint) {
   options.Validate();
   if (clips.empty()) Fail("train: no clips");
   TrainedModel out;
@@ -116,7 +118,7 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
   const std::vector<Eigen::MatrixXd> observations = m.face_space.Observations(points);
   for (const Eigen::MatrixXd& o : observations) out.frames += static_cast<int>(o.rows());
 
-  hmm::TrainResult trained = TrainFacialHmm(observations, options.hmm, progress);
+  hmm::TrainResult trained = TrainFacialHmm(observations, options.hmm, progress, ranks, checkpoint);
   m.facial = std::move(trained.model);
   out.report = std::move(trained.report);
   out.diagnostics = hmm::DiagnoseHmm(m.facial, observations, options.hmm.ZAt(options.hmm.max_iterations),

@@ -40,6 +40,10 @@ struct TrainModelOptions {
   hmm::TrainOptions hmm;
   // Hard (Viterbi path) remap as in TR-98-20 §2.2; soft is Voice Puppetry's.
   synth::VocalRemapOptions remap;
+  // A folder where the job keeps its loaded clips and EM's state after every iteration
+  // (pipeline/checkpoint.h), so a job stopped part way and run again goes on from there and
+  // ends with the same model. Empty: none. Not recorded in the model (where, not what).
+  std::string checkpoint;
   void Validate() const;  // throws vox::Error
 };
 
@@ -58,16 +62,21 @@ std::vector<Eigen::MatrixXd> FacialObservations(const face::FaceSpace& space,
                                                 const std::vector<ClipData>& clips);
 hmm::TrainResult TrainFacialHmm(const std::vector<Eigen::MatrixXd>& observations,
                                 const hmm::TrainOptions& options,
-                                const hmm::ProgressCallback& progress = {});
+                                const hmm::ProgressCallback& progress = {},
+                                const Collective& ranks = SingleProcess(),
+                                hmm::EmCheckpoint* checkpoint = nullptr);
 
 // Audio feature matrices and clip names, in clip order.
 std::vector<Eigen::MatrixXd> ClipFeatures(const std::vector<ClipData>& clips);
 std::vector<std::string> ClipNames(const std::vector<ClipData>& clips);
 
 // Trains the model from loaded clips (LoadClips with options.clips). Deterministic: the same
-// clips and options (seed included) give the same model.
+// clips and options (seed included) give the same model. Under MPI every rank calls it with all
+// the clips and gets the same model, whatever the number of ranks (EM is shared among them:
+// hmm/baum_welch.h); `checkpoint` saves EM's state each iteration and resumes from it.
 TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOptions& options,
-                        const hmm::ProgressCallback& progress = {});
+                        const hmm::ProgressCallback& progress = {}, const Collective& ranks = SingleProcess(),
+                        hmm::EmCheckpoint* checkpoint = nullptr);
 
 // The provenance JSON written into every model: clips (video, tracks file, frames), options,
 // diagnostics, and the data credit found next to the clips (an ATTRIBUTION.md in a clip's

@@ -122,6 +122,15 @@ std::vector<TrainOptionField> MakeFields() {
       "Most frames the video and its audio may disagree by and be mended (1: an audio track a few ms "
       "short or long)",
       VOX_FIELD(clips.max_frame_mismatch)));
+  TrainOptionField checkpoint = PlainField<Options>(
+      "checkpoint", "--checkpoint",
+      "Folder for the job's checkpoint: the loaded clips once tracked, then the EM state after every "
+      "iteration. Run the same command again after a stop (a killed rank, a node lost, a time limit) "
+      "and it goes on from there, with the same model as a run that never stopped; another job's "
+      "checkpoint is refused. Empty: none",
+      VOX_FIELD(checkpoint));
+  checkpoint.recorded = false;  // where the job keeps its state, not how the model was made
+  fields.push_back(std::move(checkpoint));
   return fields;
 }
 

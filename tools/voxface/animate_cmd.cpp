@@ -14,6 +14,7 @@
 
 #include "command.h"
 #include "option_flags.h"
+#include "batch.h"
 #include "output_check.h"
 #include "progress.h"
 #include "voice_flags.h"
@@ -27,6 +28,8 @@ struct AnimateArgs {
   std::vector<std::string> outputs;
   double yaw = 0;
   voxface::AnimateOptions options;
+  BatchArgs batch;
+  std::string format = "json";  // --format: a batch's outputs, as an -o file's extension
 };
 
 bool EndsWithNoCase(const std::string& path, const std::string& suffix) {
@@ -51,7 +54,21 @@ std::pair<int, int> ParseSize(const std::string& s) {
   return {w, h};
 }
 
+// --batch: the model loaded once, every input to DIR/NAME.FORMAT (batch.h).
+void RunAnimateBatch(const AnimateArgs& args) {
+  const std::shared_ptr<const voxface::Exporter> exporter = voxface::FindExporter("x." + args.format);
+  const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
+  const voxface::Animator animator(model, args.options);
+  const auto [width, height] = ParseSize(args.size);
+  RunBatchCommand(args.batch, args.outputs.front(), args.format, "animate", [&](const std::string& in, const std::string& out) {
+    voxface::ExportContext context{&model, in, IsHeadVideo(out) ? "3d" : args.view, 0, width, height};
+    if (context.view == "3d") context.yaw_degrees = args.yaw;
+    animator.AnimateFileTo(in, {{out, exporter, context}});
+  });
+}
+
 void RunAnimate(const AnimateArgs& args) {
+  if (!args.batch.list.empty()) return RunAnimateBatch(args);
   // Every output's format and folder first, so a typo in the last one costs nothing.
   std::vector<std::shared_ptr<const voxface::Exporter>> exporters;
   std::set<std::string> seen;
@@ -83,8 +100,7 @@ void RunAnimate(const AnimateArgs& args) {
 
 RunFunction Setup(CLI::App* app) {
   auto args = std::make_shared<AnimateArgs>();
-  app->add_option("audio", args->input, "Speech audio (WAV, FLAC, MP3, a video's sound, ...)")
-      ->required();
+  app->add_option("audio", args->input, "Speech audio (WAV, FLAC, MP3, a video's sound, ...)");
   app->add_option("-o,--output", args->outputs,
                   "Repeatable; by extension: OUT.json / OUT.csv (points; the JSON with controls), OUT.controls.json / "
                   "OUT.controls.csv (ARKit, Live Link Face), OUT.visemes.csv (OVRLipSync visemes), OUT.tsv / .xml / "
@@ -140,13 +156,25 @@ RunFunction Setup(CLI::App* app) {
                 "instead of by the whole recording's");
   // A flag that would change nothing is a command-line mistake, reported with the others: a turn
   // without a 3D head to turn, a picture or size without a video to draw.
-  app->parse_complete_callback([args] {
+  AddBatchFlags(app, &args->batch);
+  app->add_option("--format", args->format,
+                  "With --batch: what to write for each input, as an -o file's extension (json, csv, controls.csv, "
+                  "tsv, glb, mp4, ...)")
+      ->type_name("EXT")
+      ->capture_default_str();
+  app->parse_complete_callback([args, app] {
+    if (args->input.empty() && args->batch.list.empty()) throw CLI::RequiredError("audio");
+    CheckBatchArgs(args->batch, args->outputs, !args->input.empty());
+    if (app->count("--format") && args->batch.list.empty())
+      throw CLI::ValidationError("--format", "names a batch's outputs; without --batch the -o names say it");
+    const std::vector<std::string> named =
+        args->batch.list.empty() ? args->outputs : std::vector<std::string>{"x." + args->format};
     bool head = args->view == "3d", video = false;
-    for (const std::string& out : args->outputs) {
+    for (const std::string& out : named) {
       try {
         voxface::FindExporter(out);  // a name no exporter writes is a typo on the line
       } catch (const voxface::Error& e) {
-        throw CLI::ValidationError("--output", e.what());
+        throw CLI::ValidationError(args->batch.list.empty() ? "--output" : "--format", e.what());
       }
       head = head || IsHeadVideo(out);
       video = video || IsVideo(out);

@@ -26,8 +26,12 @@ std::vector<CommandSpec>& Commands();
 // Thrown by a command that has already reported its failure in its own format (lipsync
 // --machineReadable's JSON "failure" line): main exits 1 without printing a second line.
 struct AlreadyReported : std::runtime_error {
-  explicit AlreadyReported(const std::string& what, int status_ = 1) : std::runtime_error(what), status(status_) {}
+  explicit AlreadyReported(const std::string& what, int status_ = 1, bool every_rank_ = false)
+      : std::runtime_error(what), status(status_), every_rank(every_rank_) {}
   int status;  // the exit status: 1 the work failed, 2 a usage error
+  // Every MPI rank of the job ends with this status (a batch's summary): no rank need stop the
+  // others, so each exits normally.
+  bool every_rank;
 };
 
 struct CommandRegistrar {

@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "batch.h"
 #include "command.h"
 #include "rhubarb_link.h"
 #include "rhubarb_session.h"
@@ -28,6 +29,7 @@ namespace {
 
 struct LipsyncArgs {
   RhubarbJob job;
+  BatchArgs batch;  // --batch LIST -o DIR: voxface's, not Rhubarb's
   // As typed, checked after parsing (so that --machineReadable can report a mistake as JSON).
   std::string format = "tsv", dat_frame_rate = "24", threads, console_level, log_level, recognizer = "pocketSphinx";
   std::vector<std::string> extras;   // what CLI11 did not recognise
@@ -42,7 +44,7 @@ std::string LowerCase(std::string s) {
 // Everything Rhubarb's parser refuses, into args.job; throws naming the flag.
 void ReadFlags(LipsyncArgs& a) {
   if (!a.extras.empty()) throw voxface::Error("The following arguments were not expected: " + a.extras.front());
-  if (a.job.input.empty()) throw voxface::Error("input is required (the speech audio)");
+  if (a.job.input.empty() && a.batch.list.empty()) throw voxface::Error("input is required (the speech audio)");
   const std::string format = LowerCase(a.format);
   if (format != "tsv" && format != "xml" && format != "json" && format != "dat")
     throw voxface::Error("--exportFormat: " + NotARhubarbValue(a.format, "ExportFormat", "tsv, xml, json or dat"));
@@ -85,7 +87,19 @@ void CheckValues(const RhubarbJob& job) {
   }
 }
 
+// --batch: the model loaded once, every input's cues to DIR/NAME.FORMAT (batch.h).
+void RunLipsyncBatch(const LipsyncArgs& a) {
+  const RhubarbJob& job = a.job;
+  voxface::CheckLipsyncOptions(job.options);
+  const voxface::Model model = job.model.empty() ? voxface::Model::Default() : voxface::Model::Load(job.model);
+  const voxface::Animator animator(model, job.animate);
+  RunBatchCommand(a.batch, job.output, job.options.format, "lipsync", [&](const std::string& in, const std::string& out) {
+    voxface::WriteLipsyncFile(animator.AnimateFile(in), in, job.options, out);
+  });
+}
+
 void RunLipsync(const LipsyncArgs& a) {
+  if (!a.batch.list.empty()) return RunLipsyncBatch(a);
   if (a.error) {
     voxface::LipsyncEvents(std::cerr).Failure(InvalidCommandLine(*a.error));
     throw AlreadyReported(*a.error);
@@ -147,6 +161,7 @@ RunFunction Setup(CLI::App* app) {
   app->add_option("--model", job.model, "Model from voxface train (default: the embedded GRID speaker-1 model)")
       ->type_name("FILE");
   AddVoiceFlags(app, &job.animate);
+  AddBatchFlags(app, &a->batch);
   app->allow_extras();
   // Rhubarb's option values are checked once parsed: a wrong one is a usage error (exit 2), or
   // under --machineReadable a JSON failure event (the parser's mistakes) or the run's (the
@@ -161,6 +176,14 @@ RunFunction Setup(CLI::App* app) {
       return;
     }
     if (a->job.machine_readable) return;
+    if (!a->batch.list.empty()) {
+      if (a->job.output.empty()) throw CLI::ValidationError("--batch", "writes into one folder: give it as -o DIR");
+      if (!a->job.dialog.empty())
+        throw CLI::ValidationError("--dialogFile", "is one recording's words; a --batch has many recordings");
+      if (!a->job.log_file.empty()) throw CLI::ValidationError("--logFile", "is one run's log; not with --batch");
+    }
+    CheckBatchArgs(a->batch, a->batch.list.empty() ? std::vector<std::string>{} : std::vector<std::string>{a->job.output},
+                   !a->job.input.empty());
     try {
       CheckValues(a->job);
     } catch (const std::exception& e) {

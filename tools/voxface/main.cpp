@@ -1,15 +1,18 @@
 // voxface: learn how a face moves when its owner speaks, then animate it from new audio.
 // main() only dispatches to the registered subcommands and turns any error chain into one line.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "command.h"
 #include "rhubarb_link.h"
+#include "voxface/cluster.hpp"
 #include "voxface/lipsync.hpp"
 #include "voxface/voxface.hpp"
 
@@ -36,6 +39,26 @@ int UsageError(const std::string& command, const std::string& message) {
   const std::string help = command.empty() ? "voxface --help" : "voxface " + command + " --help";
   std::fprintf(stderr, "voxface: usage error: %s (see %s)\n", message.c_str(), help.c_str());
   return 2;
+}
+
+// An error ends the command. On one process: the line, and the status. Among MPI ranks the
+// others may be waiting in an exchange this rank will never join, so the job is ended
+// (MPI_Abort). Most errors (a bad clip, an option) reach every rank alike; rank 0 reports those
+// and ends the job at once. A rank other than 0 waits a moment first, and reports only if the job
+// is still running then: an error it met alone (rank 0 did not end the job).
+int Failed(const voxface::Cluster& cluster, int status, const std::string& line) {
+  if (cluster.size() > 1 && !cluster.root()) std::this_thread::sleep_for(std::chrono::seconds(3));
+  if (!line.empty()) {
+    if (cluster.size() > 1 && !cluster.root())
+      std::fprintf(stderr, "voxface: error: rank %d: %s\n", cluster.rank(), line.c_str());
+    else
+      std::fprintf(stderr, "voxface: error: %s\n", line.c_str());
+  }
+  if (cluster.size() > 1) {
+    std::fflush(stderr);
+    cluster.Abort(status);
+  }
+  return status;
 }
 
 }  // namespace
@@ -110,18 +133,26 @@ int main(int argc, char** argv) {
   }
   voxface::SetLogLevel(quiet ? voxface::LogLevel::kQuiet
                              : verbose ? voxface::LogLevel::kDebug : voxface::LogLevel::kInfo);
+  const voxface::Cluster* cluster = &voxface::Cluster::Solo();
+  // A failure under MPI: see Failed.
+  auto failed = [&](int status, const std::string& line) { return Failed(*cluster, status, line); };
   try {
+    // The MPI world when mpirun or srun started this process (docs/scale-out.md); the other
+    // ranks print errors only, rank 0 speaks for the job.
+    cluster = &voxface::Cluster::Join();
+    if (!cluster->root()) voxface::SetLogLevel(voxface::LogLevel::kQuiet);
     for (auto& [sub, run] : runs)
       if (sub->parsed() && run) run();
   } catch (const AlreadyReported& e) {
-    return e.status;
+    if (e.every_rank) return e.status;
+    return failed(e.status, "");
   } catch (const voxface::UsageError& e) {
     // A mistake the library's own checks caught (an option only the model can judge).
+    if (cluster->size() > 1) return failed(2, e.what());
     return UsageError(command, e.what());
   } catch (const std::exception& e) {
     // The library's errors arrive as voxface::Error with their context chained in one line.
-    std::fprintf(stderr, "voxface: error: %s\n", e.what());
-    return 1;
+    return failed(1, e.what());
   }
   return 0;
 }

@@ -15,6 +15,7 @@
 #include "option_flags.h"
 #include "output_check.h"
 #include "progress.h"
+#include "voxface/cluster.hpp"
 #include "voxface/train.hpp"
 
 namespace vox::cli {
@@ -53,7 +54,11 @@ void RunTrain(const TrainArgs& a) {
                      "states {}  transitions {}",
                      it.iteration, it.z, it.log_posterior, it.log_likelihood, it.states, it.transitions));
   };
-  const voxface::TrainResult trained = voxface::Train(clips, options, progress);
+  const voxface::Cluster& cluster = voxface::Cluster::Join();
+  if (cluster.size() > 1) Info(fmt::format("train: training on {} ranks", cluster.size()));
+  const voxface::TrainResult trained = voxface::Train(clips, options, progress, cluster);
+  // Every rank holds the same model; rank 0 writes it (atomically: a temporary renamed).
+  if (!cluster.root()) return;
   trained.model.Save(a.output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const voxface::TrainSummary& s = trained.summary;

@@ -1,0 +1,176 @@
+// The MPI world as a vox::Collective (Open MPI; built when VOX_WITH_MPI is on). Without MPI the
+// same functions say there is no world, and refuse a job a launcher started on several ranks.
+#include <cstdlib>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "api_cluster/cluster_impl.h"
+#include "core/error.h"
+
+#ifdef VOX_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace vox::cluster {
+
+namespace {
+
+int EnvInt(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atoi(v) : 0;
+}
+
+}  // namespace
+
+bool LaunchedByMpi(int* world_size) {
+  // Open MPI's mpirun, then PMIx (srun --mpi=pmix, Open MPI 4+), then PMI (MPICH, Slurm's pmi2).
+  for (const char* rank : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (std::getenv(rank)) {
+      *world_size = 0;
+      for (const char* size : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"})
+        if (EnvInt(size) > 0) {
+          *world_size = EnvInt(size);
+          break;
+        }
+      return true;
+    }
+  return false;
+}
+
+#ifdef VOX_WITH_MPI
+
+bool BuiltWithMpi() { return true; }
+
+namespace {
+
+constexpr int kProgressTag = 7;
+
+[[noreturn]] void FailMpi(const char* call, int code) {
+  char text[MPI_MAX_ERROR_STRING];
+  int length = 0;
+  MPI_Error_string(code, text, &length);
+  Fail("MPI: {} failed ({}); another rank of the job has probably stopped", call, std::string(text, length));
+}
+
+void Check(const char* call, int code) {
+  if (code != MPI_SUCCESS) FailMpi(call, code);
+}
+
+class MpiWorld final : public Collective {
+ public:
+  MpiWorld() {
+    Check("MPI_Comm_dup", MPI_Comm_dup(MPI_COMM_WORLD, &comm_));
+    // Progress messages on a communicator of their own, so they never meet a collective's.
+    Check("MPI_Comm_dup", MPI_Comm_dup(MPI_COMM_WORLD, &progress_));
+    MPI_Comm_set_errhandler(comm_, MPI_ERRORS_RETURN);
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+  }
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+
+  std::vector<std::string> AllGather(const std::string& bytes) const override {
+    long long mine = static_cast<long long>(bytes.size());
+    std::vector<long long> sizes(static_cast<size_t>(size_));
+    Check("MPI_Allgather", MPI_Allgather(&mine, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, comm_));
+    std::vector<int> counts(sizes.size()), displs(sizes.size());
+    long long total = 0;
+    for (size_t r = 0; r < sizes.size(); ++r) {
+      counts[r] = static_cast<int>(sizes[r]);
+      displs[r] = static_cast<int>(total);
+      total += sizes[r];
+    }
+    // MPI counts are ints: one exchange carries at most 2 GiB (an hour of video's posteriors
+    // are ~35 MB).
+    if (total > 0x7fffffffLL) Fail("MPI: one exchange of {} bytes is over MPI's 2 GiB", total);
+    std::string all(static_cast<size_t>(total), '\0');
+    Check("MPI_Allgatherv", MPI_Allgatherv(bytes.data(), static_cast<int>(mine), MPI_BYTE, all.data(), counts.data(),
+                                           displs.data(), MPI_BYTE, comm_));
+    std::vector<std::string> out(sizes.size());
+    for (size_t r = 0; r < sizes.size(); ++r) out[r] = all.substr(static_cast<size_t>(displs[r]), sizes[r]);
+    return out;
+  }
+
+  std::string Broadcast(const std::string& bytes, int root) const override {
+    long long n = static_cast<long long>(bytes.size());
+    Check("MPI_Bcast", MPI_Bcast(&n, 1, MPI_LONG_LONG, root, comm_));
+    if (n > 0x7fffffffLL) Fail("MPI: a broadcast of {} bytes is over MPI's 2 GiB", n);
+    std::string out = rank_ == root ? bytes : std::string(static_cast<size_t>(n), '\0');
+    Check("MPI_Bcast", MPI_Bcast(out.data(), static_cast<int>(n), MPI_BYTE, root, comm_));
+    return out;
+  }
+
+  void Tell(int count) const override {
+    if (rank_ == 0 || count <= 0) return;
+    sent_.push_back(count);  // a deque: the buffer stays put until the send is done
+    MPI_Request request;
+    Check("MPI_Isend", MPI_Isend(&sent_.back(), 1, MPI_INT, 0, kProgressTag, progress_, &request));
+    MPI_Request_free(&request);
+  }
+
+  int Drain() const override {
+    if (rank_ != 0) return 0;
+    int total = 0;
+    for (;;) {
+      int waiting = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, kProgressTag, progress_, &waiting, &status);
+      if (!waiting) return total;
+      int count = 0;
+      MPI_Recv(&count, 1, MPI_INT, status.MPI_SOURCE, kProgressTag, progress_, MPI_STATUS_IGNORE);
+      total += count;
+    }
+  }
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL, progress_ = MPI_COMM_NULL;
+  int rank_ = 0, size_ = 1;
+  mutable std::deque<int> sent_;
+};
+
+void Finish() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Finalize();
+}
+
+}  // namespace
+
+std::unique_ptr<Collective> JoinMpiWorld(int* local_size) {
+  int world = 0;
+  if (!LaunchedByMpi(&world)) return nullptr;
+  int provided = 0;
+  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+    Fail("MPI: MPI_Init_thread failed; is this job started by mpirun or srun of the same MPI?");
+  std::atexit(Finish);
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  *local_size = std::max(1, EnvInt("OMPI_COMM_WORLD_LOCAL_SIZE"));
+  return std::make_unique<MpiWorld>();
+}
+
+void AbortMpi(int code) {
+  int started = 0;
+  MPI_Initialized(&started);
+  if (started) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+#else
+
+bool BuiltWithMpi() { return false; }
+
+std::unique_ptr<Collective> JoinMpiWorld(int*) {
+  int world = 0;
+  if (LaunchedByMpi(&world) && world > 1)
+    Fail("this voxface was built without MPI (VOX_WITH_MPI=OFF), so its {} ranks cannot share the work and "
+         "each would do the whole job; rebuild with libopenmpi-dev installed, or run one process",
+         world);
+  return nullptr;
+}
+
+void AbortMpi(int code) { std::exit(code); }
+
+#endif
+
+}  // namespace vox::cluster
