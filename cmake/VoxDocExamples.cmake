@@ -1,6 +1,6 @@
 # Every C++ block in docs/api.md that follows an `<!-- example: NAME -->` line becomes an
-# executable linked to libvoxface alone (or, when it includes voxface/train.hpp, to the training
-# library above it) and a CTest test DocExample.NAME, so the page's examples cannot rot. Re-extracted whenever the page changes (CMAKE_CONFIGURE_DEPENDS).
+# executable linked to libvoxface alone (or, when it includes voxface/train.hpp or cluster.hpp,
+# to the training or the cluster library above it) and a CTest test DocExample.NAME, so the page's examples cannot rot. Re-extracted whenever the page changes (CMAKE_CONFIGURE_DEPENDS).
 function(vox_doc_examples doc)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${doc})
   file(READ ${doc} text)
@@ -17,7 +17,9 @@ function(vox_doc_examples doc)
     file(WRITE ${src}.new "${code}")
     file(COPY_FILE ${src}.new ${src} ONLY_IF_DIFFERENT)
     add_executable(doc_example_${name} ${src})
-    if(code MATCHES "voxface/train.hpp")
+    if(code MATCHES "voxface/cluster.hpp")
+      target_link_libraries(doc_example_${name} PRIVATE voxface::cluster)
+    elseif(code MATCHES "voxface/train.hpp")
       target_link_libraries(doc_example_${name} PRIVATE voxface::train)
     else()
       target_link_libraries(doc_example_${name} PRIVATE voxface::voxface)

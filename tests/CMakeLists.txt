@@ -31,3 +31,4 @@ add_subdirectory(blender)
 # including a training stage, or docs/DEVELOPING.md's floors out of date fail it.
 add_test(NAME Layering COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-layering ${PROJECT_SOURCE_DIR})
 set_tests_properties(Layering PROPERTIES LABELS layering)
+add_subdirectory(cluster)

@@ -1,12 +1,15 @@
 // The MPI world as a vox::Collective (Open MPI; built when VOX_WITH_MPI is on). Without MPI the
 // same functions say there is no world, and refuse a job a launcher started on several ranks.
+#include <algorithm>
 #include <cstdlib>
+#include <memory>
 #include <deque>
 #include <string>
 #include <vector>
 
 #include "api_cluster/cluster_impl.h"
 #include "core/error.h"
+#include "core/log.h"
 
 #ifdef VOX_WITH_MPI
 #include <mpi.h>
@@ -70,7 +73,16 @@ class MpiWorld final : public Collective {
   int rank() const override { return rank_; }
   int size() const override { return size_; }
 
+  // What the exchanges moved and cost, for docs/scale-out.md's cost model: `voxface -v` prints it
+  // on rank 0 when MPI ends (Finish).
+  ~MpiWorld() override {
+    if (rank_ == 0)
+      LogDebug("MPI: {} exchanges on {} ranks moved {:.1f} MB in all (the largest {:.2f} MB) in {:.3f} s",
+               exchanges_, size_, bytes_ / 1e6, largest_ / 1e6, seconds_);
+  }
+
   std::vector<std::string> AllGather(const std::string& bytes) const override {
+    const double start = MPI_Wtime();
     long long mine = static_cast<long long>(bytes.size());
     std::vector<long long> sizes(static_cast<size_t>(size_));
     Check("MPI_Allgather", MPI_Allgather(&mine, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, comm_));
@@ -89,6 +101,10 @@ class MpiWorld final : public Collective {
                                            displs.data(), MPI_BYTE, comm_));
     std::vector<std::string> out(sizes.size());
     for (size_t r = 0; r < sizes.size(); ++r) out[r] = all.substr(static_cast<size_t>(displs[r]), sizes[r]);
+    ++exchanges_;
+    bytes_ += static_cast<double>(total);
+    largest_ = std::max(largest_, static_cast<double>(total));
+    seconds_ += MPI_Wtime() - start;
     return out;
   }
 
@@ -127,6 +143,8 @@ class MpiWorld final : public Collective {
   MPI_Comm comm_ = MPI_COMM_NULL, progress_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
   mutable std::deque<int> sent_;
+  mutable long long exchanges_ = 0;
+  mutable double bytes_ = 0, largest_ = 0, seconds_ = 0;
 };
 
 void Finish() {

@@ -62,6 +62,7 @@ const std::map<std::string, std::string> kTrainDefaults = {
     {"track_passes", "3"},
     {"cascades", ""},
     {"max_frame_mismatch", "1"},
+    {"checkpoint", ""},
 };
 
 template <typename Options>

@@ -116,6 +116,11 @@ def completeness(help_, words):
     roles = classify(help_, words)
     given = sum(1 for _, role, _ in roles if role == "positional")
     need = [name for name, _, _ in help_.positionals]
+    flags = {w.split("=")[0] for w, role, _ in roles if role == "flag"}
+    if "--batch" in flags:
+        need = []  # a batch's inputs are its list's; its -o folder it cannot do without
+        if not flags & {"-o", "--output"}:
+            return ["-o DIR"]
     missing = [f"the {name} argument" for name in need[given:]] if given < len(need) else []
     flags_given = {w.split("=")[0] for w, role, _ in roles if role == "flag"}
     for f in help_.required_flags():

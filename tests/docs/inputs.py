@@ -78,6 +78,21 @@ class Inputs:
             self._made.add(p.name)
         return p
 
+    def batch(self, folder):
+        """A batch's inputs (animate/lipsync --batch): a folder of two recordings, or a list file
+        naming them."""
+        d = self.path("batch")
+        if "batch" not in self._made:
+            d.mkdir(exist_ok=True)
+            for key in ("speech", "clip1"):
+                target = d / f"{key}.wav"
+                if not target.exists():
+                    shutil.copyfile(self.audio(key), target)
+            # Absolute: the list is linked into each run's folder, and relative paths are the list's.
+            (self.dir / "batch.txt").write_text(f"{d / 'speech.wav'}\n{d / 'clip1.wav'}\n")
+            self._made.add("batch")
+        return d if folder else self.dir / "batch.txt"
+
     def transcript(self, key):
         p = self.path(f"{key}.txt")
         p.write_text(SENTENCES[key] + "\n")

@@ -6,7 +6,9 @@ import re
 
 from synopsis import ELIDED
 
-OUTPUT_FLAGS = {"-o", "--output", "--report", "--overlay", "--out"}
+OUTPUT_FLAGS = {"-o", "--output", "--report", "--overlay", "--out", "--checkpoint"}
+# Outputs that are folders: a placeholder there gets a fresh name (no extension).
+OUTPUT_DIR_FLAGS = {"--out", "--checkpoint"}
 # Values for placeholders of numbers, each valid and not the default, so the flag does something.
 VALUES = {
     "--gain": "1.5", "--velocity-weight": "2", "--warp": "0.96", "--yaw": "15", "--phonetic-weight": "0.5",
@@ -71,12 +73,13 @@ class Resolver:
         return f"{stem}{self.counter}{ext}"
 
     def _output(self, r, flag, word, command, words):
+        batch = "--batch" in words and flag in ("-o", "--output")  # -o is the batch's folder
         if not is_placeholder(word) and word != ELIDED:
-            r.outputs.append((word, flag == "--out"))
+            r.outputs.append((word, flag in OUTPUT_DIR_FLAGS or batch))
             return word
         stem, _, ext = word.partition(".")
         ext = "." + ext if ext else ""
-        if flag == "--out":
+        if flag in OUTPUT_DIR_FLAGS or batch:
             name = self._fresh(stem.lower(), "")
             r.dirs[word] = name
             r.outputs.append((name, True))
@@ -107,6 +110,12 @@ class Resolver:
             return str(inp.transcript(key)) if is_placeholder(word) else None
         if flag == "--init":
             r.links[word] = inp.init_points()
+            return word
+        if flag == "--batch":  # a list file, or a folder when the doc writes one (`dialogue/`)
+            target = inp.batch(folder=word.endswith("/") or "." not in word)
+            if is_placeholder(word):
+                return str(target)
+            r.links[word.rstrip("/")] = target
             return word
         if flag == "--input" and command == "live":
             if word == "DEVICE:NAME":

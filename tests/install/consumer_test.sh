@@ -20,7 +20,7 @@ for f in lib/libvoxface.so lib/libvoxface.so.0 lib/libvoxface.so.0.1.0 lib/libvo
   [ -e "$tmp/p/$f" ] || fail "$f is not installed"
 done
 # Only the public headers: nothing of src/ leaks into include/.
-[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 7 ] || fail "include/voxface holds more than the 7 public headers"
+[ "$(ls "$tmp/p/include/voxface" | wc -l)" -eq 8 ] || fail "include/voxface holds more than the 8 public headers"
 # What leaves the libraries (src/api/libvoxface.map): libvoxface's public API under VOXFACE_0 and
 # its runtime internals (vox::) only under VOXFACE_PRIVATE, for libvoxface_train; the training
 # library exports no vox:: at all, and no vox:: function is defined in both (one copy each).
@@ -31,8 +31,10 @@ leaked=$(grep ' vox::' "$tmp/rt.syms" | grep -v '@@VOXFACE_PRIVATE$' || true)
 [ -z "$leaked" ] || fail "libvoxface exports vox:: outside VOXFACE_PRIVATE: $(echo "$leaked" | head -3)"
 grep -q ' voxface::Model::Load(.*@@VOXFACE_0$' "$tmp/rt.syms" || fail "libvoxface's public API is not under VOXFACE_0"
 grep -q ' vf_model_load@@VOXFACE_0$' "$tmp/rt.syms" || fail "libvoxface's C API is not under VOXFACE_0"
-leaked=$(nm -D --defined-only "$tr" | c++filt | grep ' vox::' || true)
-[ -z "$leaked" ] || fail "libvoxface_train exports internal symbols: $(echo "$leaked" | head -3)"
+for lib in "$tr" "$tmp/p/lib/libvoxface_cluster.so.0.1.0"; do
+  leaked=$(nm -D --defined-only "$lib" | c++filt | grep ' vox::' || true)
+  [ -z "$leaked" ] || fail "$(basename "$lib") exports internal symbols: $(echo "$leaked" | head -3)"
+done
 # Functions of vox:: defined in both libraries, of any kind (T, and the t / W copies C++ makes of
 # inline functions and implicit special members wherever they are used): none, one copy each
 # (docs/DEVELOPING.md "Symbol visibility": declare special members and define them in a .cpp).
@@ -41,7 +43,8 @@ both=$(defined "$rt" >"$tmp/rt.t"; defined "$tr" >"$tmp/tr.t"; comm -12 "$tmp/rt
 [ -z "$both" ] || fail "vox:: functions defined in both libraries: $(echo "$both" | head -3)"
 objdump -p "$tmp/p/lib/libvoxface.so.0.1.0" | grep -q 'SONAME *libvoxface.so.0$' || fail "libvoxface's SONAME is not libvoxface.so.0"
 # Nothing installed points back at the build tree (the build RPATH is stripped on install).
-for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0 lib/libvoxface_live.so.0.1.0; do
+for f in bin/voxface lib/libvoxface.so.0.1.0 lib/libvoxface_train.so.0.1.0 lib/libvoxface_live.so.0.1.0 \
+         lib/libvoxface_cluster.so.0.1.0; do
   if objdump -p "$tmp/p/$f" | grep -E 'R(UN)?PATH' | grep -q "$build"; then fail "$f keeps the build tree in its RPATH"; fi
 done
 if grep -rq "$build" "$tmp/p/lib/cmake" "$tmp/p/lib/pkgconfig"; then fail "the package files name the build tree"; fi
