@@ -22,12 +22,13 @@ done
 sox $(ls "$work"/in/*.wav) "$work/long.wav"
 # Three damaged among them: random bytes, an empty file, a header cut short.
 files=($(ls "$work"/in/*.wav))
+total=$(soxi -D "$work/long.wav")
+lost=0
+for k in 100 500 900; do lost=$(echo "$lost + $(soxi -D "${files[$k]}")" | bc); done
+good=$(echo "$total - $lost" | bc)
 head -c 5000 /dev/urandom > "${files[100]}"
 : > "${files[500]}"
 head -c 300 "$work/long.wav" > "${files[900]}"
-total=$(soxi -D "$work/long.wav")
-good=0
-for f in "$work"/in/*.wav; do d=$(soxi -D "$f" 2>/dev/null || echo 0); good=$(echo "$good + $d" | bc); done
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "files: ${#files[@]} ($total s; $good s readable); long file: $total s"
 secs() { local s; s=$(date +%s.%N); "$@" > /dev/null 2>"$work/err.txt" || true; echo "$(date +%s.%N) - $s" | bc; }

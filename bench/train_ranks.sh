@@ -21,11 +21,11 @@ at() { awk -v pat="$2" 'index($0, pat) { print $1; exit }' "$1"; }
 run() {
   local name=$1; shift
   local start; start=$(date +%s.%N)
-  "$@" -v train "${clips[@]}" --seed 1 --phonetic -o "$work/$name.vxf" 2>&1 |
+  "$@" "$vox" -v train "${clips[@]}" --seed 1 --phonetic -o "$work/$name.vxf" 2>&1 |
     while IFS= read -r line; do echo "$(date +%s.%N) $line"; done > "$work/$name.log"
   local end; end=$(date +%s.%N)
   local loaded; loaded=$(awk -v n="clip ${#clips[@]}/${#clips[@]}" 'index($0, n) { print $1; exit }' "$work/$name.log")
-  local iters; iters=$(grep -c "EM iteration" "$work/$name.log" || true)
+  local iters; iters=$(grep -c "train: EM iteration" "$work/$name.log" || true)
   printf "%-9s %7.1f s total  %6.1f s to the last clip  %3d EM iterations  md5 %s\n" "$name" \
     "$(echo "$end - $start" | bc)" "$(echo "$loaded - $start" | bc)" "$iters" "$(md5sum < "$work/$name.vxf" | cut -c1-12)"
   grep "MPI:" "$work/$name.log" | cut -d' ' -f2- || true

@@ -48,6 +48,8 @@ bool BuiltWithMpi() { return true; }
 namespace {
 
 constexpr int kProgressTag = 7;
+// The most one MPI_Allgatherv round moves in all: 1 GiB, within MPI's int counts (AllGather).
+constexpr long long kRoundTotal = 1LL << 30;
 
 [[noreturn]] void FailMpi(const char* call, int code) {
   char text[MPI_MAX_ERROR_STRING];
@@ -69,6 +71,9 @@ class MpiWorld final : public Collective {
     MPI_Comm_set_errhandler(comm_, MPI_ERRORS_RETURN);
     MPI_Comm_rank(comm_, &rank_);
     MPI_Comm_size(comm_, &size_);
+    // VOXFACE_MPI_ROUND_BYTES: smaller rounds, so a test sees many on a small job.
+    if (const char* r = std::getenv("VOXFACE_MPI_ROUND_BYTES"); r && std::atoll(r) > 0)
+      round_total_ = std::min(kRoundTotal, std::atoll(r));
   }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
@@ -84,23 +89,33 @@ class MpiWorld final : public Collective {
   std::vector<std::string> AllGather(const std::string& bytes) const override {
     const double start = MPI_Wtime();
     long long mine = static_cast<long long>(bytes.size());
-    std::vector<long long> sizes(static_cast<size_t>(size_));
+    std::vector<long long> sizes(static_cast<size_t>(size_), 0);
     Check("MPI_Allgather", MPI_Allgather(&mine, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, comm_));
-    std::vector<int> counts(sizes.size()), displs(sizes.size());
     long long total = 0;
-    for (size_t r = 0; r < sizes.size(); ++r) {
-      counts[r] = static_cast<int>(sizes[r]);
-      displs[r] = static_cast<int>(total);
-      total += sizes[r];
-    }
-    // MPI counts are ints: one exchange carries at most 2 GiB (an hour of video's posteriors
-    // are ~35 MB).
-    if (total > 0x7fffffffLL) Fail("MPI: one exchange of {} bytes is over MPI's 2 GiB", total);
-    std::string all(static_cast<size_t>(total), '\0');
-    Check("MPI_Allgatherv", MPI_Allgatherv(bytes.data(), static_cast<int>(mine), MPI_BYTE, all.data(), counts.data(),
-                                           displs.data(), MPI_BYTE, comm_));
     std::vector<std::string> out(sizes.size());
-    for (size_t r = 0; r < sizes.size(); ++r) out[r] = all.substr(static_cast<size_t>(displs[r]), sizes[r]);
+    for (size_t r = 0; r < sizes.size(); ++r) {
+      total += sizes[r];
+      out[r].resize(static_cast<size_t>(sizes[r]));
+    }
+    // MPI counts are ints: the exchange goes in rounds of at most kRoundTotal bytes (the loaded
+    // clips of ten hours of video are ~4 GB), each rank sending its next piece in each.
+    const long long per_rank = std::max(1LL, round_total_ / size_);
+    std::vector<int> counts(sizes.size()), displs(sizes.size());
+    for (long long offset = 0;; offset += per_rank) {
+      long long round_total = 0;
+      for (size_t r = 0; r < sizes.size(); ++r) {
+        counts[r] = static_cast<int>(std::clamp(sizes[r] - offset, 0LL, per_rank));
+        displs[r] = static_cast<int>(round_total);
+        round_total += counts[r];
+      }
+      if (round_total == 0) break;
+      std::string round(static_cast<size_t>(round_total), '\0');
+      const int own = counts[static_cast<size_t>(rank_)];
+      Check("MPI_Allgatherv", MPI_Allgatherv(bytes.data() + std::min<long long>(offset, mine), own, MPI_BYTE,
+                                             round.data(), counts.data(), displs.data(), MPI_BYTE, comm_));
+      for (size_t r = 0; r < sizes.size(); ++r)
+        std::copy_n(round.data() + displs[r], counts[r], out[r].data() + offset);
+    }
     ++exchanges_;
     bytes_ += static_cast<double>(total);
     largest_ = std::max(largest_, static_cast<double>(total));
@@ -143,6 +158,7 @@ class MpiWorld final : public Collective {
   MPI_Comm comm_ = MPI_COMM_NULL, progress_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
   mutable std::deque<int> sent_;
+  long long round_total_ = kRoundTotal;
   mutable long long exchanges_ = 0;
   mutable double bytes_ = 0, largest_ = 0, seconds_ = 0;
 };

@@ -241,6 +241,8 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
       });
   std::vector<ClipData> clips;
   clips.reserve(inputs.size());
+  // Rank 0's count may lag the others' last notes: the last line says all are in.
+  const bool report_all = ranks.root() && progress && done < static_cast<int>(inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
     clips.push_back(packed[i].empty() ? std::move(mine[i]) : UnpackClip(packed[i], "clip " + inputs[i].video));
     const ClipData& c = clips.back();
@@ -254,6 +256,7 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
     if (c.feature_columns != first.feature_columns)
       Fail("clip {}: audio feature columns differ from {}'s", c.name, first.name);
   }
+  if (report_all) progress(inputs.size() - 1, inputs.size(), clips.back());
   if (FloorsPending(options.features)) ScaleClips(&clips);
   const Eigen::RowVectorXd reference = MeanFace(clips.front());
   for (size_t i = 1; i < clips.size(); ++i) {

@@ -17,7 +17,9 @@ fail() { echo "FAIL: $*"; exit 1; }
 mpirun -np 2 "$vox" train $clips -o "$out/two.vxf" > "$out/two.log" 2>&1 || { cat "$out/two.log"; fail "train on 2 ranks"; }
 grep -q "train: training on 2 ranks" "$out/two.log" || fail "no 'training on 2 ranks' line"
 cmp "$out/one.vxf" "$out/two.vxf" || fail "2 ranks trained another model"
-mpirun --oversubscribe -np 4 "$vox" -q train $clips -o "$out/four.vxf" || fail "train on 4 ranks"
+# Exchanges in rounds of 64 kB (1 GiB in a real job): the clips' gather takes hundreds of them.
+VOXFACE_MPI_ROUND_BYTES=65536 mpirun --oversubscribe -x VOXFACE_MPI_ROUND_BYTES -np 4 "$vox" -q train $clips \
+  -o "$out/four.vxf" || fail "train on 4 ranks"
 cmp "$out/one.vxf" "$out/four.vxf" || fail "4 ranks trained another model"
 echo "1, 2 and 4 ranks: $(md5sum < "$out/one.vxf")"
 

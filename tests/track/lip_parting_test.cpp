@@ -170,7 +170,9 @@ Parting Measure(const Tracker& tracker, const Scene& scene, bool cavity, double 
   return {open_held / n_held - open_rest / n_rest, d};
 }
 
-TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
+// One tracker's readings of the parting on every scene (a test per tracker, so the three run side
+// by side: each is about a minute).
+void CheckLipParting(const char* tracker_name) {
   SetVerbosity(Verbosity::kQuiet);
   // Every eighth clip of the sorted list: 13 speakers' sessions spread over the corpus.
   const std::vector<std::string> all = testing::GridClips();
@@ -178,7 +180,7 @@ TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
   std::vector<std::string> clips;
   for (size_t i = 0; i < all.size(); i += 8) clips.push_back(all[i]);
   std::vector<std::pair<std::string, std::unique_ptr<Tracker>>> trackers;
-  for (const char* name : {"dlib", "mesh", "hybrid"}) {
+  for (const char* name : {tracker_name}) {
     TrackVideoOptions o;
     o.tracker = name;
     o.Get<MeshOptions>().track.passes = 1;  // 30 frames: the springs' statistics would come from the test itself
@@ -232,6 +234,10 @@ TEST(KnownMotionShared, LipPartingOfKnownSizeIsRead) {
         }
       }
 }
+
+TEST(KnownMotionShared, LipPartingOfKnownSizeIsReadByDlib) { CheckLipParting("dlib"); }
+TEST(KnownMotionShared, LipPartingOfKnownSizeIsReadByTheMesh) { CheckLipParting("mesh"); }
+TEST(KnownMotionShared, LipPartingOfKnownSizeIsReadByTheHybrid) { CheckLipParting("hybrid"); }
 
 }  // namespace
 }  // namespace vox::track
