@@ -128,7 +128,7 @@ TrainedModel TrainModel(const std::vector<ClipData>& clips, const TrainModelOpti
   // HMM's densities then cover the voices and channels the copies stand for.
   const std::vector<ClipData> heard = WithAudioCopies(clips);
   const synth::VocalRemapResult vocal = synth::RemapVocalHmm(
-      m.facial, FacialObservations(m.face_space, heard), ClipFeatures(heard), options.remap, ClipNames(heard));
+      m.facial, FacialObservations(m.face_space, heard), ClipFeatures(heard), options.remap, ClipNames(heard), ranks);
   m.vocal = vocal.vocal;
   m.remap = synth::RemapModeName(options.remap.mode);
   features::FeaturePipelineOptions used = options.clips.features;

@@ -69,7 +69,7 @@ VocalRemapResult RemapVocalHmm(const hmm::GaussianHmm& facial,
                                const std::vector<Eigen::MatrixXd>& face,
                                const std::vector<Eigen::MatrixXd>& audio,
                                const VocalRemapOptions& options,
-                               const std::vector<std::string>& clip_names) {
+                               const std::vector<std::string>& clip_names, const Collective& ranks) {
   options.Validate();
   WithContext("vocal remap: facial HMM", [&] { facial.Validate(); });
   CheckClips(facial, face, audio, clip_names);
@@ -126,7 +126,7 @@ VocalRemapResult RemapVocalHmm(const hmm::GaussianHmm& facial,
   result.occupancy = Eigen::VectorXd::Zero(n);
   for (const Eigen::MatrixXd& w : weights) result.occupancy += w.colwise().sum().transpose();
   const std::vector<hmm::Gaussian> fitted =
-      hmm::FitGaussians(z, weights, fit, std::vector<hmm::Gaussian>(static_cast<std::size_t>(n), global));
+      hmm::FitGaussians(z, weights, fit, std::vector<hmm::Gaussian>(static_cast<std::size_t>(n), global), ranks);
   result.vocal.initial = facial.initial;
   result.vocal.transition = facial.transition;
   result.vocal.outputs.resize(static_cast<std::size_t>(n));

@@ -56,11 +56,13 @@ struct VocalRemapResult {
 // face[c] is clip c's facial observation matrix (T_c x facial.Dims()), audio[c] its audio
 // features at the video frame rate (T_c x D_a, same T_c). clip_names name clips in errors
 // (empty: "clip <c>"). Throws vox::Error naming the clip on a frame-count or width mismatch,
-// an empty clip, or non-finite data.
+// an empty clip, or non-finite data. Under MPI every rank calls it with all the clips; the
+// states' audio Gaussians are shared among `ranks` (hmm::FitGaussians), the result the same.
 VocalRemapResult RemapVocalHmm(const hmm::GaussianHmm& facial,
                                const std::vector<Eigen::MatrixXd>& face,
                                const std::vector<Eigen::MatrixXd>& audio,
                                const VocalRemapOptions& options,
-                               const std::vector<std::string>& clip_names = {});
+                               const std::vector<std::string>& clip_names = {},
+                               const Collective& ranks = SingleProcess());
 
 }  // namespace vox::synth
