@@ -61,6 +61,12 @@ if command -v mpirun >/dev/null && [ -z "${ASAN_OPTIONS:-}" ]; then
   grep -q "lipsync: 8 inputs on 2 ranks" "$out/ranks.log" || fail "no ranks line"
   for f in "$out"/ranks/*.tsv; do cmp "$f" "$out/cues/$(basename "$f")" || fail "2 ranks wrote another $(basename "$f")"; done
   [ "$(ls "$out/ranks" | wc -l)" -eq 8 ] || fail "2 ranks wrote $(ls "$out/ranks" | wc -l) files"
+  # A command that does not share its work is refused on several ranks, not run twice.
+  mpirun --oversubscribe -np 2 "$vox" animate "$out/in/line1.wav" -o "$out/twice.json" > "$out/twice.log" 2>&1 &&
+    fail "animate without --batch ran on 2 ranks"
+  grep -q "usage error: 2 ranks: only .train. and .animate|lipsync --batch. share their work" "$out/twice.log" ||
+    { cat "$out/twice.log"; fail "no message for a command that does not share its work"; }
+  [ ! -e "$out/twice.json" ] || fail "animate on 2 ranks wrote its output"
 fi
 
 # Usage mistakes: exit 2, one line.

@@ -43,7 +43,7 @@ void RunBatchCommand(const BatchArgs& a, const std::string& dir, const std::stri
   const voxface::Cluster& cluster = voxface::Cluster::Join();
   const std::vector<std::string> inputs = voxface::BatchInputs(a.list);
   std::error_code ec;
-  if (cluster.root()) fs::create_directories(dir, ec);
+  fs::create_directories(dir, ec);  // on every rank: none may write before the folder is there
   if (ec) throw voxface::Error(fmt::format("{}: cannot make the output folder ({})", dir, ec.message()));
   std::vector<voxface::BatchItem> items;
   std::map<std::string, std::string> named;  // output -> the input it is for

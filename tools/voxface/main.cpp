@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "command.h"
 #include "rhubarb_link.h"
 #include "voxface/cluster.hpp"
@@ -110,6 +112,8 @@ int main(int argc, char** argv) {
                               "; voxface help COMMAND)");
 
   // Before parsing, which consumes `args`.
+  const bool batch = std::any_of(args.begin(), args.end(),
+                                 [](const std::string& a) { return a == "--batch" || a.rfind("--batch=", 0) == 0; });
   const bool machine_readable =
       command == "lipsync" && std::find(args.begin(), args.end(), "--machineReadable") != args.end();
   try {
@@ -141,6 +145,14 @@ int main(int argc, char** argv) {
     // ranks print errors only, rank 0 speaks for the job.
     cluster = &voxface::Cluster::Join();
     if (!cluster->root()) voxface::SetLogLevel(voxface::LogLevel::kQuiet);
+    // Only training and batches share their work; any other command on N ranks would do the
+    // same work N times, racing to write the same files.
+    if (cluster->size() > 1 && command != "train" && !((command == "animate" || command == "lipsync") && batch)) {
+      if (cluster->root())
+        UsageError(command, fmt::format("{} ranks: only `train` and `animate|lipsync --batch` share their work among "
+                                        "MPI ranks; run `{}` as one process", cluster->size(), command));
+      return 2;  // every rank alike, so none need stop the others
+    }
     for (auto& [sub, run] : runs)
       if (sub->parsed() && run) run();
   } catch (const AlreadyReported& e) {
