@@ -2,8 +2,8 @@
 
 `pip install .` configures and builds the bindings in build-pip/ (the `voxface_python` target:
 the two extension modules and the libraries they load), then installs python/voxface/ with the
-modules and libvoxface.so.0 / libvoxface_train.so.0 beside them: the modules and
-libvoxface_train find their libraries through RUNPATH $ORIGIN, so `import voxface` works from any
+modules and libvoxface.so.0 / libvoxface_train.so.0 / libvoxface_cluster.so.0 beside them: the
+modules and libvoxface_train find their libraries through RUNPATH $ORIGIN, so `import voxface` works from any
 folder with no environment variable, and the default model is inside libvoxface. VOXFACE_BUILD_DIR
 names an already configured build tree to build and take them from instead (the test does, to
 reuse the suite's build). Dependencies are the Debian packages of scripts/install-deps.
@@ -19,7 +19,10 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = pathlib.Path(__file__).resolve().parent
-LIBRARIES = ("libvoxface.so.0", "libvoxface_train.so.0")
+# libvoxface_train links libvoxface_cluster (MPI ranks; docs/scale-out.md). The package's own build
+# leaves MPI out (-DVOX_WITH_MPI=OFF): a Python user's process is one process, and the package then
+# needs no Open MPI runtime on the machine it is installed on.
+LIBRARIES = ("libvoxface.so.0", "libvoxface_train.so.0", "libvoxface_cluster.so.0")
 # The credits of what libvoxface embeds, which travel with it: the default model's training data
 # (GRID, CC BY 4.0) and the 3D head's mesh (MediaPipe, Apache 2.0).
 CREDITS = {"models/ATTRIBUTION.md": "ATTRIBUTION.md", "assets/mediapipe-canonical-face/LICENSE": "MEDIAPIPE-LICENSE"}
@@ -43,6 +46,7 @@ class CMakeBuild(build_ext):
         if not given:
             subprocess.check_call(["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
                                    "-DVOX_BUILD_PYTHON=ON", "-DVOX_BUILD_TESTS=OFF", "-DVOX_BUILD_BENCHMARKS=OFF",
+                                   "-DVOX_WITH_MPI=OFF",
                                    f"-DPython3_EXECUTABLE={sys.executable}"])
         subprocess.check_call(["cmake", "--build", str(build), "-j", str(os.cpu_count() or 2),
                                "--target", "voxface_python"])

@@ -42,8 +42,12 @@ def test_pip_install_into_a_venv_runs_the_readme_example(tmp_path, speech_wav):
     package = pathlib.Path(where.strip())
     assert package.is_relative_to(venv), package
     assert (package / "ATTRIBUTION.md").is_file()  # the default model's credit ships with it
-    # The training module loads from the package too (libvoxface_train beside it).
+    # The training module loads from the package too (libvoxface_train and libvoxface_cluster,
+    # which it links, beside it: found there, not in the build tree).
     run([python, "-c", "import voxface._voxface_track"], elsewhere, env)
+    resolved = run(["ldd", package / "libvoxface_train.so.0"], elsewhere, env)
+    cluster = [line for line in resolved.splitlines() if "libvoxface_cluster.so.0" in line]
+    assert cluster and str(package) in cluster[0], resolved
 
     run([pip, "uninstall", "-y", "voxface"], tmp_path, env)
     gone = subprocess.run([str(python), "-c", "import voxface"], cwd=elsewhere, env=env, capture_output=True)
