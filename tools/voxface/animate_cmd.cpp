@@ -59,9 +59,10 @@ void RunAnimateBatch(const AnimateArgs& args) {
   const std::shared_ptr<const voxface::Exporter> exporter = voxface::FindExporter("x." + args.format);
   const voxface::Model model = args.model.empty() ? voxface::Model::Default() : voxface::Model::Load(args.model);
   const voxface::Animator animator(model, args.options);
-  const auto [width, height] = ParseSize(args.size);
+  // Not a structured binding: clang 14 (the sanitizer build's) cannot capture one in a lambda.
+  const std::pair<int, int> size = ParseSize(args.size);
   RunBatchCommand(args.batch, args.outputs.front(), args.format, "animate", [&](const std::string& in, const std::string& out) {
-    voxface::ExportContext context{&model, in, IsHeadVideo(out) ? "3d" : args.view, 0, width, height};
+    voxface::ExportContext context{&model, in, IsHeadVideo(out) ? "3d" : args.view, 0, size.first, size.second};
     if (context.view == "3d") context.yaw_degrees = args.yaw;
     animator.AnimateFileTo(in, {{out, exporter, context}});
   });
