@@ -55,7 +55,7 @@ cmp "$out/line5.controls.csv" "$out/motion/line5.controls.csv" || fail "animate 
 
 # Not under ASan (Open MPI's allocations at exit read as leaks): there the threads alone.
 if command -v mpirun >/dev/null && [ -z "${ASAN_OPTIONS:-}" ]; then
-  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
   mpirun --oversubscribe -np 2 "$vox" lipsync --batch "$out/in" -o "$out/ranks" > "$out/ranks.log" 2>&1 ||
     { cat "$out/ranks.log"; fail "lipsync --batch on 2 ranks"; }
   grep -q "lipsync: 8 inputs on 2 ranks" "$out/ranks.log" || fail "no ranks line"

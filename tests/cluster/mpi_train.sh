@@ -9,7 +9,7 @@ vox=$1 shared=$2 out=$3
 command -v mpirun >/dev/null || { echo "mpirun not installed (openmpi-bin): skipped"; exit 77; }
 [ -d "$shared/data/grid-s1/video" ] || { echo "../shared not present: skipped"; exit 77; }
 rm -rf "$out" && mkdir -p "$out" || exit 1
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
 clips=$(ls "$shared"/data/grid-s1/video/*.mpg | sort)
 fail() { echo "FAIL: $*"; exit 1; }
 
