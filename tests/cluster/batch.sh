@@ -3,9 +3,9 @@
 # damaged files: every good input written, each bad one reported by name, a summary, exit 1;
 # --resume rewrites nothing and makes what is missing; under mpirun (if installed) 2 ranks write
 # the same files; usage mistakes are usage errors.
-# Usage: batch.sh VOXFACE OUT. Exit 77 (skipped) without espeak-ng.
+# Usage: batch.sh VOXFACE OUT [WITH_MPI: 1 when built with MPI]. Exit 77 (skipped) without espeak-ng.
 set -u
-vox=$1 out=$2
+vox=$1 out=$2 with_mpi=${3:-0}
 command -v espeak-ng >/dev/null || { echo "espeak-ng not installed: skipped"; exit 77; }
 rm -rf "$out" && mkdir -p "$out/in" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
@@ -54,7 +54,7 @@ rm "$out/in/bad_"*.wav
 cmp "$out/line5.controls.csv" "$out/motion/line5.controls.csv" || fail "animate --batch differs from a single run"
 
 # Not under ASan (Open MPI's allocations at exit read as leaks): there the threads alone.
-if command -v mpirun >/dev/null && [ -z "${ASAN_OPTIONS:-}" ]; then
+if [ "$with_mpi" = 1 ] && command -v mpirun >/dev/null && [ -z "${ASAN_OPTIONS:-}" ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
   mpirun --oversubscribe -np 2 "$vox" lipsync --batch "$out/in" -o "$out/ranks" > "$out/ranks.log" 2>&1 ||
     { cat "$out/ranks.log"; fail "lipsync --batch on 2 ranks"; }
