@@ -6,7 +6,6 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/error.h"
-#include "core/pack.h"
 #include "core/numeric.h"
 
 namespace vox::hmm {
@@ -126,18 +125,27 @@ std::vector<Gaussian> FitGaussians(const std::vector<Eigen::MatrixXd>& data,
   // The scatters (most of the cost: T D^2 per state) shared among the ranks by state; every
   // state's fit is the same arithmetic on every rank count.
   const std::vector<std::string> packed = GatherItems(ranks, static_cast<size_t>(n), [&](size_t i) {
-    const Gaussian g = fit(static_cast<Eigen::Index>(i));
     Packer p;
-    p.Vector(g.mean);
-    p.Matrix(g.covariance);
+    PackGaussian(fit(static_cast<Eigen::Index>(i)), p);
     return p.Take();
   });
   for (size_t i = 0; i < out.size(); ++i) {
     Unpacker u(packed[i], "Gaussian fit");
-    out[i].mean = u.Vector();
-    out[i].covariance = u.Matrix();
+    out[i] = UnpackGaussian(u);
   }
   return out;
+}
+
+void PackGaussian(const Gaussian& g, Packer& out) {
+  out.Vector(g.mean);
+  out.Matrix(g.covariance);
+}
+
+Gaussian UnpackGaussian(Unpacker& in) {
+  Gaussian g;
+  g.mean = in.Vector();
+  g.covariance = in.Matrix();
+  return g;
 }
 
 std::vector<Gaussian> FitGaussiansFromPaths(const std::vector<Eigen::MatrixXd>& data,

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "core/collective.h"
+#include "core/pack.h"
 
 namespace vox::hmm {
 
@@ -19,6 +20,11 @@ struct Gaussian {
   Eigen::VectorXd mean;
   Eigen::MatrixXd covariance;
 };
+
+// A Gaussian as bytes (core/pack.h) and back, bit for bit: for the ranks' exchange of fitted
+// Gaussians and EM's checkpoint.
+void PackGaussian(const Gaussian& g, Packer& out);
+Gaussian UnpackGaussian(Unpacker& in);
 
 // Precomputed log density of one Gaussian. Construction throws vox::Error when the covariance
 // is not symmetric positive definite (`what` names the state in the message).

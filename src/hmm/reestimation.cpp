@@ -49,7 +49,9 @@ std::vector<Posteriors> AllPosteriors(const GaussianHmm& model, const std::vecto
         return p.Take();
       },
       SequenceWeights(log_b));
+  const Shard mine = SequenceShard(log_b, ranks);
   for (size_t s = 0; s < log_b.size(); ++s) {
+    if (mine.Owns(s)) continue;  // computed here, in `all` already
     Unpacker u(packed[s], "posteriors");
     all[s].gamma = u.Matrix();
     all[s].xi_sum = u.Matrix();

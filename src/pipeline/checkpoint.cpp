@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/pack.h"
+#include "hmm/gaussian.h"
 #include "pipeline/clip_pack.h"
 #include "pipeline/train_option_fields.h"
 
@@ -42,10 +43,7 @@ void PackModel(const hmm::GaussianHmm& m, Packer& p) {
   p.Vector(m.initial);
   p.Matrix(m.transition);
   p.Int(static_cast<std::int64_t>(m.outputs.size()));
-  for (const hmm::Gaussian& g : m.outputs) {
-    p.Vector(g.mean);
-    p.Matrix(g.covariance);
-  }
+  for (const hmm::Gaussian& g : m.outputs) hmm::PackGaussian(g, p);
 }
 
 hmm::GaussianHmm UnpackModel(Unpacker& u) {
@@ -54,7 +52,7 @@ hmm::GaussianHmm UnpackModel(Unpacker& u) {
   m.transition = u.Matrix();
   const std::int64_t n = u.Int();
   if (n < 1 || n > 100000) Fail("EM checkpoint: {} states", n);
-  for (std::int64_t i = 0; i < n; ++i) m.outputs.push_back({u.Vector(), u.Matrix()});
+  for (std::int64_t i = 0; i < n; ++i) m.outputs.push_back(hmm::UnpackGaussian(u));
   return m;
 }
 

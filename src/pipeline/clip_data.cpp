@@ -224,12 +224,14 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
   // One tracker per rank for its clips: the landmark backends load their model (~1 s) once.
   std::unique_ptr<track::Tracker> tracker;
   std::vector<ClipData> mine(inputs.size());
+  std::vector<bool> loaded_here(inputs.size(), false);  // these are in `mine`: no unpacking
   int done = 0;
   const std::vector<std::string> packed = GatherItems(
       ranks, inputs.size(),
       [&](size_t i) {
         if (inputs[i].tracks.empty() && !tracker) tracker = track::MakeTracker(options.track);
         mine[i] = LoadOne(inputs[i], options, tracker.get());
+        loaded_here[i] = true;
         return ranks.size() == 1 ? std::string() : PackClip(mine[i]);
       },
       weights,
@@ -244,7 +246,7 @@ std::vector<ClipData> LoadClips(const std::vector<ClipInput>& inputs, const Clip
   // Rank 0's count may lag the others' last notes: the last line says all are in.
   const bool report_all = ranks.root() && progress && done < static_cast<int>(inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
-    clips.push_back(packed[i].empty() ? std::move(mine[i]) : UnpackClip(packed[i], "clip " + inputs[i].video));
+    clips.push_back(loaded_here[i] ? std::move(mine[i]) : UnpackClip(packed[i], "clip " + inputs[i].video));
     const ClipData& c = clips.back();
     const ClipData& first = clips.front();
     if (c.point_names != first.point_names)
