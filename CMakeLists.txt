@@ -56,10 +56,15 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect video)
+# What the stages link of OpenCV. Not imgcodecs: it brings GDAL and ~80 other shared libraries
+# into every voxface process at start-up, for three PNG calls that libpng makes (src/video/png.h).
+# The tests, benchmarks and fuzz seeds read and write pictures with imgcodecs and link it.
+set(VOX_OPENCV_LIBS opencv_core opencv_imgproc)
 # dlib's face detector and 68-point shape predictor (the dlib / hybrid tracker backends); the
 # model file itself comes from libdlib-data and is read at run time.
 find_package(dlib REQUIRED)
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale libswresample)
 # The training perturbations' filters (src/augment/): atempo, resampling, band filters, noise.
 pkg_check_modules(AVFILTER REQUIRED IMPORTED_TARGET libavfilter)

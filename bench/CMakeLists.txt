@@ -13,9 +13,9 @@ foreach(src ${benches})
 endforeach()
 # The tracker bench times the trackers on the drawn face with known motion (tests/support/).
 if(TARGET bench_track)
-  target_link_libraries(bench_track PRIVATE vox_test_support)
+  target_link_libraries(bench_track PRIVATE vox_test_support opencv_video)
 endif()
 # The head's render bench fits the default model's head (model stage) before timing.
 if(TARGET bench_render_head)
-  target_link_libraries(bench_render_head PRIVATE vox::model)
+  target_link_libraries(bench_render_head PRIVATE vox::model opencv_imgcodecs)
 endif()

@@ -30,5 +30,5 @@ vox_fuzz_target(fuzz_cli_values LIBS vox::core vox::features vox::controls vox::
 
 # Not a fuzz target: writes the seeds the project's own code makes (fuzz/make-seeds.sh).
 add_executable(fuzz_make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE vox::model vox::features vox::track)
+target_link_libraries(fuzz_make_seeds PRIVATE vox::model vox::features vox::track opencv_imgcodecs)
 set_target_properties(fuzz_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

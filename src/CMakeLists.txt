@@ -43,9 +43,9 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/export/player_template.cpp
   COMPILE_DEFINITIONS VOX_PLAYER_TEMPLATE_FILE="${VOX_PLAYER_TEMPLATE_FILE}"
   OBJECT_DEPENDS ${VOX_PLAYER_TEMPLATE_FILE})
 # The training side (libvoxface_train): video decoding, tracking, rendering, evaluation, training.
-vox_stage(video DEPS vox::core vox::ffmpeg PkgConfig::FFMPEG ${OpenCV_LIBS})
-vox_stage(track DEPS vox::core vox::video vox::face ${OpenCV_LIBS} dlib::dlib)
-vox_stage(render DEPS vox::core vox::ffmpeg vox::video vox::head ${OpenCV_LIBS} PkgConfig::FFMPEG)
+vox_stage(video DEPS vox::core vox::ffmpeg PkgConfig::FFMPEG ${VOX_OPENCV_LIBS} PkgConfig::LIBPNG)
+vox_stage(track DEPS vox::core vox::video vox::face ${VOX_OPENCV_LIBS} opencv_objdetect dlib::dlib)
+vox_stage(render DEPS vox::core vox::ffmpeg vox::video vox::head ${VOX_OPENCV_LIBS} PkgConfig::FFMPEG)
 # The metrics and the figure-eight experiment's numbers: no OpenCV (its plot is a preview).
 vox_stage(eval DEPS vox::core vox::hmm vox::synth)
 # Training audio perturbations (issue 22): copies of a clip's sound as other voices, channels,
@@ -142,10 +142,13 @@ add_library(voxface::train ALIAS voxface_train)
 # file paced in real time, a capture device), each final frame out as a JSON line or VMC OSC, and
 # the local web server of the live page. Built on libvoxface's public API only (its sources
 # include no stage), like the CLI; its packages (liblo, libavdevice, Beast) stay out of libvoxface.
+# libavdevice is opened with dlopen when a capture device is named (audio_input.cpp says why):
+# its headers, not its library.
 vox_api_library(voxface_live api_live)
 target_link_libraries(voxface_live
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::headers Threads::Threads PkgConfig::LIBLO
-          PkgConfig::AVDEVICE PkgConfig::FFMPEG)
+          PkgConfig::FFMPEG ${CMAKE_DL_LIBS})
+target_include_directories(voxface_live PRIVATE ${AVDEVICE_INCLUDE_DIRS})
 add_library(voxface::live ALIAS voxface_live)
 # The live page's additions to the player page (src/api_live/live_page.cpp embeds them): rebuilt
 # when the page changes.

@@ -12,6 +12,7 @@ extern "C" {
 #include <libswresample/swresample.h>
 }
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -29,6 +30,36 @@ std::string AvError(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, text, sizeof text);
   return text;
+}
+
+// libavdevice, opened the first time a capture device is named. Linked, it would load its ~40
+// shared libraries (PulseAudio, SDL, X11, libdc1394, OpenAL ...) into every voxface process at
+// start-up, where the dynamic loader's symbol lookups are most of what `voxface` costs before it
+// does any work; only `live --input DEVICE:...` needs them. Three functions are called: the
+// devices register themselves with libavformat, which opens them.
+struct LibAvDevice {
+  decltype(&avdevice_register_all) register_all = nullptr;
+  decltype(&av_input_audio_device_next) audio_device_next = nullptr;
+  decltype(&av_input_video_device_next) video_device_next = nullptr;
+};
+
+const LibAvDevice& AvDevice(const std::string& spec = {}) {
+  // A throw leaves the static unset, so the next call tries again.
+  static const LibAvDevice loaded = [&] {
+    const char* soname = "libavdevice.so." AV_STRINGIFY(LIBAVDEVICE_VERSION_MAJOR);
+    void* handle = dlopen(soname, RTLD_NOW | RTLD_LOCAL);  // never closed: FFmpeg keeps its devices
+    if (!handle)
+      throw Error(spec + ": capture devices need FFmpeg's " + soname + " (" + dlerror() + ")");
+    LibAvDevice av;
+    av.register_all = reinterpret_cast<decltype(av.register_all)>(dlsym(handle, "avdevice_register_all"));
+    av.audio_device_next = reinterpret_cast<decltype(av.audio_device_next)>(dlsym(handle, "av_input_audio_device_next"));
+    av.video_device_next = reinterpret_cast<decltype(av.video_device_next)>(dlsym(handle, "av_input_video_device_next"));
+    if (!av.register_all || !av.audio_device_next || !av.video_device_next)
+      throw Error(spec + ": " + soname + " lacks the functions this build was compiled against");
+    av.register_all();
+    return av;
+  }();
+  return loaded;
 }
 
 class RawPcmInput final : public AudioInput {
@@ -118,7 +149,7 @@ class FfmpegInput final : public AudioInput {
     if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
     const AVInputFormat* format = nullptr;
     if (!device.empty()) {
-      avdevice_register_all();
+      AvDevice(spec);
       format = av_find_input_format(device.c_str());
       if (!format) throw Error(spec + ": FFmpeg has no input device '" + device + "' (libavdevice)");
     }
@@ -221,10 +252,10 @@ std::string DeviceOf(const std::string& spec) {
   const auto colon = spec.find(':');
   if (colon == std::string::npos || colon == 0) return {};
   const std::string name = spec.substr(0, colon);
-  avdevice_register_all();
-  for (const AVInputFormat* f = nullptr; (f = av_input_audio_device_next(f));)
+  const LibAvDevice& av = AvDevice(spec);
+  for (const AVInputFormat* f = nullptr; (f = av.audio_device_next(f));)
     if (name == f->name) return name;
-  for (const AVInputFormat* f = nullptr; (f = av_input_video_device_next(f));)
+  for (const AVInputFormat* f = nullptr; (f = av.video_device_next(f));)
     if (name == f->name) return name;  // lavfi is listed among the video devices; it makes audio too
   return {};
 }

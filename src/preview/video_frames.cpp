@@ -7,7 +7,6 @@
 #include <span>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -16,6 +15,7 @@
 #include "render/head_view.h"
 #include "render/mouth_interior.h"
 #include "track/ibug68.h"
+#include "video/png.h"
 
 namespace vox::preview {
 namespace {
@@ -143,8 +143,7 @@ std::unique_ptr<FrameRenderer> MakeFrameRenderer(const model::VoxfaceModel& m, c
   view.Validate();
   if (m.reference_png.empty())
     Fail("{}: the model has no reference face image to animate (write .json or .csv instead)", path);
-  cv::Mat reference = cv::imdecode(m.reference_png, cv::IMREAD_COLOR);
-  if (reference.empty()) Fail("{}: the model's reference image does not decode", path);
+  cv::Mat reference = WithContext(path + ": the model's reference image", [&] { return video::DecodePng(m.reference_png); });
   cv::copyMakeBorder(reference, reference, 0, reference.rows % 2, 0, reference.cols % 2, cv::BORDER_REPLICATE);
   try {
     if (view.three_d) return std::make_unique<HeadFrames>(m, a, reference, view);

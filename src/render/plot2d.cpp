@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/subpixel.h"
+#include "video/png.h"
 
 namespace vox::render {
 void DataBounds::Include(double x, double y) {
@@ -181,15 +181,7 @@ void Figure::SavePng(const std::filesystem::path& path) const { render::SavePng(
 
 void SavePng(const cv::Mat& image, const std::filesystem::path& path) {
   if (image.empty()) Fail("{}: cannot save an empty image", path.string());
-  std::vector<unsigned char> png;
-  bool ok = false;
-  try {
-    ok = cv::imencode(".png", image, png);
-  } catch (const cv::Exception& e) {
-    Fail("{}: PNG encoding failed: {}", path.string(), e.what());
-  }
-  if (!ok) Fail("{}: PNG encoding failed", path.string());
-  // imencode, not imwrite: AtomicFile's temporary has no .png ending to pick the format from.
+  const std::vector<uint8_t> png = WithContext(path.string(), [&] { return video::EncodePng(image); });
   AtomicFile file(path);
   file.stream().write(reinterpret_cast<const char*>(png.data()),
                       static_cast<std::streamsize>(png.size()));

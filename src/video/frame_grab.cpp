@@ -1,8 +1,7 @@
 #include "video/frame_grab.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/error.h"
+#include "video/png.h"
 #include "video/video_reader.h"
 
 namespace vox::video {
@@ -13,9 +12,7 @@ std::vector<uint8_t> EncodeFramePng(const std::string& path, int frame) {
     VideoFrame f;
     for (int t = 0; t <= frame; ++t)
       if (!reader->Next(&f)) Fail("video has no frame {}", frame);
-    std::vector<uint8_t> png;
-    if (!cv::imencode(".png", f.bgr, png)) Fail("PNG encoding failed");
-    return png;
+    return EncodePng(f.bgr);
   });
 }
 

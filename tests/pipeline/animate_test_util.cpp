@@ -4,13 +4,13 @@
 #include <cmath>
 #include <random>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "features/feature_pipeline.h"
 #include "hmm/baum_welch.h"
 #include "pipeline/clip_data.h"
 #include "synth/vocal_hmm.h"
+#include "video/png.h"
 
 namespace vox::pipeline::testing {
 namespace {
@@ -87,9 +87,7 @@ model::VoxfaceModel Train(bool normalize) {
   const Eigen::RowVectorXd mean = m.face_space.mean_face();
   cv::line(img, cv::Point2d(50, mean(1)), cv::Point2d(70, mean(1)), cv::Scalar(40, 40, 120), 2);
   cv::line(img, cv::Point2d(50, mean(3)), cv::Point2d(70, mean(3)), cv::Scalar(40, 40, 120), 2);
-  std::vector<uchar> png;
-  cv::imencode(".png", img, png);
-  m.reference_png.assign(png.begin(), png.end());
+  m.reference_png = video::EncodePng(img);
   m.reference_points.resize(3, 2);
   for (int p = 0; p < 3; ++p) m.reference_points.row(p) << mean(2 * p), mean(2 * p + 1);
   m.provenance = {{"test", "synthetic silence/tone recording"}};
