@@ -15,6 +15,17 @@ endif()
 # what it computes are the same either way (the CLI's outputs and the trained default model are
 # byte-identical). -DCMAKE_UNITY_BUILD=OFF for a tree where one file is edited and rebuilt often.
 set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches (faster clean builds)")
+# LLVM's lld (Debian: lld) where the compiler can use it, GNU ld otherwise: the build's 48 links
+# take 18 s instead of 65 in the ASan build and 5 s instead of 18 in Release (bench/RESULTS.md
+# "CI"), and CI links three builds. What is linked is the same objects and version script.
+option(VOX_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(VOX_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld VOX_HAVE_LLD)
+  if(VOX_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Every stage's objects also go into the shared libraries of the public API.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

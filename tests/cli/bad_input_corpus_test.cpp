@@ -1,12 +1,15 @@
 // The bad-input corpus (issue 14 point 3), data-driven from bad_inputs.tsv: each case makes its
 // inputs, runs the real CLI, and asserts the exit status, one error line naming the file and
 // the problem (a regex), no output file and no temporary left behind, and every input as it was
-// (byte for byte: a failed run, one refused for writing onto its input included, changes none).
+// (byte for byte, or by size and mtime for a sparse giant: a failed run, one refused for writing
+// onto its input included, changes none).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -42,11 +45,27 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
-// Every file under `dir` with its bytes.
-std::map<fs::path, std::string> Snapshot(const fs::path& dir) {
-  std::map<fs::path, std::string> files;
+// A file as it was: its size and modification time, and its bytes unless it is one of the
+// corpus's sparse giants (a header claiming ten hours is a 1.2 GB file of holes: reading it twice
+// took 20 s, 100 s under ASan). A write to it would move its mtime.
+struct Seen {
+  std::uintmax_t size = 0;
+  fs::file_time_type mtime;
+  std::optional<std::string> bytes;
+  bool operator==(const Seen&) const = default;
+};
+constexpr std::uintmax_t kMaxSnapshotBytes = 64u << 20;
+
+// Every file under `dir` as it is.
+std::map<fs::path, Seen> Snapshot(const fs::path& dir) {
+  std::map<fs::path, Seen> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[e.path()] = testutil::ReadFile(e.path());
+    if (e.is_regular_file()) {
+      Seen& f = files[e.path()];
+      f.size = e.file_size();
+      f.mtime = e.last_write_time();
+      if (f.size <= kMaxSnapshotBytes) f.bytes = testutil::ReadFile(e.path());
+    }
   return files;
 }
 
@@ -61,7 +80,7 @@ TEST_P(BadInput, FailsCleanlyNamingTheFile) {
     std::stringstream s(c.inputs);
     for (std::string spec; std::getline(s, spec, ',');) testutil::MakeInput(spec, dir);
   }
-  const std::map<fs::path, std::string> inputs = Snapshot(dir);
+  const std::map<fs::path, Seen> inputs = Snapshot(dir);
   const std::string args = Replace(c.args, "{d}", dir.string());
   // A hang is a failure too: two minutes is ample for inputs this small.
   const auto [rc, text] = testutil::Shell("timeout 120 " + std::string(VOX_CLI_PATH) + " -q " + args);
@@ -76,10 +95,14 @@ TEST_P(BadInput, FailsCleanlyNamingTheFile) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
   EXPECT_FALSE(fs::exists("/sys/voxface-corpus.json"));
-  for (const auto& [path, bytes] : inputs) {
-    EXPECT_TRUE(fs::is_regular_file(path)) << "input gone: " << path;
-    EXPECT_TRUE(testutil::ReadFile(path) == bytes) << "input changed: " << path << " (" << bytes.size() << " bytes before, "
-                                                   << (fs::is_regular_file(path) ? fs::file_size(path) : 0) << " after)";
+  const std::map<fs::path, Seen> after = Snapshot(dir);
+  for (const auto& [path, before] : inputs) {
+    const auto now = after.find(path);
+    EXPECT_TRUE(now != after.end()) << "input gone: " << path;
+    if (now != after.end()) {
+      EXPECT_TRUE(now->second == before) << "input changed: " << path << " (" << before.size << " bytes before, "
+                                         << now->second.size << " after)";
+    }
   }
 }
 

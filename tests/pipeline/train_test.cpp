@@ -44,8 +44,9 @@ fs::path SilentTestPattern() {
 fs::path ToneTestPattern() {
   const fs::path p = TrainDir() / "testsrc_tone.mp4";
   if (!fs::exists(p))
-    Shell("ffmpeg -y -loglevel error -f lavfi -i testsrc=duration=2:size=320x240:rate=25 -f lavfi -i "
-          "sine=frequency=220:duration=2 -pix_fmt yuv420p -c:a aac -shortest " + p.string());
+    // 10 frames: the face detector looks at every one before it gives up (1.5 s a frame under ASan).
+    Shell("ffmpeg -y -loglevel error -f lavfi -i testsrc=duration=0.4:size=320x240:rate=25 -f lavfi -i "
+          "sine=frequency=220:duration=0.4 -pix_fmt yuv420p -c:a aac -shortest " + p.string());
   return p;
 }
 

@@ -75,11 +75,12 @@ TEST(LandmarkBadInput, CorruptModelIsAnErrorNamingIt) {
 }
 
 TEST(LandmarkBadInput, GreyAndNoiseFramesAreNoFace) {
-  std::vector<cv::Mat> grey(12, cv::Mat(288, 360, CV_8UC1, cv::Scalar(128)));
+  // Four frames each: the detector scans every one (about 1.5 s a frame under ASan).
+  std::vector<cv::Mat> grey(4, cv::Mat(288, 360, CV_8UC1, cv::Scalar(128)));
   EXPECT_THROW(TrackDlib(grey), Error);
   std::vector<cv::Mat> noise;
   std::mt19937_64 rng(2);
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < 4; ++i) {
     cv::Mat n(288, 360, CV_8UC1);
     cv::randu(n, 0, 255);
     noise.push_back(n);
