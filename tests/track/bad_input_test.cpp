@@ -98,11 +98,12 @@ TEST(TrackBadInput, NoFaceIsAnErrorNamingTheVideo) {
     EXPECT_NE(std::string(e.what()).find("--init"), std::string::npos) << e.what();
   }
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not installed";
+  // Four frames: each is searched for a face before the error (about 1.5 s a frame under ASan).
   const fs::path blank_video = Dir() / "blank.mp4";
-  ASSERT_EQ(Shell("ffmpeg -y -loglevel error -f lavfi -i color=c=gray:s=320x240:r=25 -t 0.4 -pix_fmt yuv420p " + blank_video.string()).first, 0);
+  ASSERT_EQ(Shell("ffmpeg -y -loglevel error -f lavfi -i color=c=gray:s=320x240:r=25 -t 0.16 -pix_fmt yuv420p " + blank_video.string()).first, 0);
   ExpectCliError(blank_video, {"blank.mp4", "no face", "--init"}, " --tracker mesh");
   // The landmark backend searches every frame itself: no --init to suggest.
-  ExpectCliError(blank_video, {"blank.mp4", "no face found in any of its 10 frames"});
+  ExpectCliError(blank_video, {"blank.mp4", "no face found in any of its 4 frames"});
 }
 
 TEST(TrackBadInput, UnknownTrackerIsRefusedBeforeAnyWork) {

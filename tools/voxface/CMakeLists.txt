@@ -7,6 +7,7 @@ add_executable(voxface ${srcs})
 target_link_libraries(voxface PRIVATE voxface_train voxface_live voxface_cluster voxface_runtime CLI11::CLI11 fmt::fmt)
 # Found next to the binary after installation ($ORIGIN/../lib) and in the build tree.
 set_target_properties(voxface PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
-# Each subcommand's file registers it through a Setup and a kRegistrar of its own (file-local):
-# compiled one file at a time even when the rest of the build is a unity build.
-set_target_properties(voxface PROPERTIES UNITY_BUILD OFF)
+# Each subcommand's file registers it through a Setup and a kRegistrar of its own, file-local
+# inside a namespace named after the file (vox::cli::animate_cmd), so that the unity build can
+# compile them eight at a time: one at a time, each parsing CLI11 again, they took ~125 s of a
+# core in every build.

@@ -9,7 +9,7 @@
 #include "output_check.h"
 #include "voxface/voxface.hpp"
 
-namespace vox::cli {
+namespace vox::cli::adapt_cmd {
 namespace {
 
 struct AdaptArgs {
@@ -41,4 +41,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"adapt", "Adapt a model to a voice from recordings of it", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::adapt_cmd

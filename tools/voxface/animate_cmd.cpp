@@ -20,7 +20,7 @@
 #include "voice_flags.h"
 #include "voxface/voxface.hpp"
 
-namespace vox::cli {
+namespace vox::cli::animate_cmd {
 namespace {
 
 struct AnimateArgs {
@@ -195,4 +195,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"animate", "Synthesise facial motion for new audio", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::animate_cmd

@@ -7,7 +7,7 @@
 #include "command.h"
 #include "voxface/train.hpp"
 
-namespace vox::cli {
+namespace vox::cli::demo_cmd {
 namespace {
 
 struct Figure8Flags {
@@ -37,4 +37,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"demo", "Run a built-in demonstration (figure8)", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::demo_cmd

@@ -16,7 +16,7 @@
 #include "voice_flags.h"
 #include "voxface/train.hpp"
 
-namespace vox::cli {
+namespace vox::cli::eval_cmd {
 namespace {
 
 struct EvalArgs {
@@ -94,4 +94,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"eval", "Score a model on held-out videos (TR-98-20 §3.1)", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::eval_cmd

@@ -12,7 +12,7 @@
 #include "progress.h"
 #include "voxface/features.hpp"
 
-namespace vox::cli {
+namespace vox::cli::features_cmd {
 namespace {
 
 struct FeaturesArgs {
@@ -78,4 +78,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"features", "Extract audio features for the vocal HMM", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::features_cmd

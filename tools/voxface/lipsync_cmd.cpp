@@ -24,7 +24,7 @@
 #include "voxface/lipsync.hpp"
 #include "voxface/voxface.hpp"
 
-namespace vox::cli {
+namespace vox::cli::lipsync_cmd {
 namespace {
 
 struct LipsyncArgs {
@@ -36,20 +36,15 @@ struct LipsyncArgs {
   std::optional<std::string> error;  // a command-line mistake, for the JSON failure event
 };
 
-std::string LowerCase(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // Everything Rhubarb's parser refuses, into args.job; throws naming the flag.
 void ReadFlags(LipsyncArgs& a) {
   if (!a.extras.empty()) throw voxface::Error("The following arguments were not expected: " + a.extras.front());
   if (a.job.input.empty() && a.batch.list.empty()) throw voxface::Error("input is required (the speech audio)");
-  const std::string format = LowerCase(a.format);
+  const std::string format = AsciiLower(a.format);
   if (format != "tsv" && format != "xml" && format != "json" && format != "dat")
     throw voxface::Error("--exportFormat: " + NotARhubarbValue(a.format, "ExportFormat", "tsv, xml, json or dat"));
   a.job.options.format = format;
-  const std::string r = LowerCase(a.recognizer);
+  const std::string r = AsciiLower(a.recognizer);
   if (r != "pocketsphinx" && r != "phonetic")
     throw voxface::Error("--recognizer: " + NotARhubarbValue(a.recognizer, "RecognizerType", "pocketSphinx or phonetic"));
   const auto level = [](const std::string& flag, const std::string& text, RhubarbLevel& out) {
@@ -196,4 +191,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"lipsync", "Rhubarb-compatible mouth cues (A-H, X) for dialogue audio", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::lipsync_cmd

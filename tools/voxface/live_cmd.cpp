@@ -22,7 +22,7 @@
 #include "voxface/live.hpp"
 #include "voxface/voxface.hpp"
 
-namespace vox::cli {
+namespace vox::cli::live_cmd {
 namespace {
 
 struct LiveArgs {
@@ -197,4 +197,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"live", "Animate a voice as it arrives (stdin, a file, a microphone)", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::live_cmd

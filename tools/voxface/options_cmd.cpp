@@ -10,7 +10,7 @@
 #include "command.h"
 #include "voxface/train.hpp"
 
-namespace vox::cli {
+namespace vox::cli::options_cmd {
 namespace {
 
 std::string Escape(std::string s) {
@@ -60,4 +60,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"options", "List the tracking and training options with their defaults", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::options_cmd

@@ -58,12 +58,6 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 RhubarbLevel Level(const std::string& value) {
   if (const auto level = ParseRhubarbLevel(value)) return *level;
   throw UsageError(NotARhubarbValue(value, "Level", kLevels));
@@ -101,12 +95,12 @@ void Apply(std::string_view name, const std::string& value, RhubarbJob& job) {
   else if (name == "dialogFile") job.dialog = value;
   else if (name == "datFrameRate") job.options.dat_frame_rate = Number<double>(name, value);
   else if (name == "exportFormat") {
-    const std::string format = Lower(value);
+    const std::string format = AsciiLower(value);
     if (format != "tsv" && format != "xml" && format != "json" && format != "dat")
       throw UsageError(NotARhubarbValue(value, "ExportFormat", "tsv, xml, json or dat"));
     job.options.format = format;
   } else if (name == "recognizer") {
-    const std::string r = Lower(value);
+    const std::string r = AsciiLower(value);
     if (r != "pocketsphinx" && r != "phonetic")
       throw UsageError(NotARhubarbValue(value, "RecognizerType", "pocketSphinx or phonetic"));
   }

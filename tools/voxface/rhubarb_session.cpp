@@ -22,12 +22,6 @@ namespace {
 
 constexpr std::string_view kLevelNames[] = {"Trace", "Debug", "Info", "Warn", "Error", "Fatal"};
 
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // Where each stage of the library's work sits in Rhubarb's one progress value: the phone decode
 // is most of a lip sync's time (2.5 of 3 s for a minute of speech, measured), the analysis and
 // the synthesis a little each, the cue file's writing nothing to speak of.
@@ -60,9 +54,16 @@ std::string ReadDialog(const std::string& path, RhubarbSession& session) {
 
 }  // namespace
 
+std::string AsciiLower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+
 std::optional<RhubarbLevel> ParseRhubarbLevel(std::string_view text) {
   for (std::size_t i = 0; i < std::size(kLevelNames); ++i)
-    if (Lower(text) == Lower(kLevelNames[i])) return static_cast<RhubarbLevel>(i);
+    if (AsciiLower(text) == AsciiLower(kLevelNames[i])) return static_cast<RhubarbLevel>(i);
   return std::nullopt;
 }
 

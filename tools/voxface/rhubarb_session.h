@@ -25,6 +25,10 @@
 
 namespace vox::cli {
 
+// `s` in ASCII lower case: Rhubarb reads its flags' values case-insensitively (--exportFormat
+// TSV, --logLevel debug), and so do its link and `lipsync`.
+std::string AsciiLower(std::string_view s);
+
 // Rhubarb's logging::Level, in its order.
 enum class RhubarbLevel { kTrace, kDebug, kInfo, kWarn, kError, kFatal };
 // Rhubarb's names (Trace, Debug, Info, Warn, Error, Fatal), any case, as its EnumConverter reads

@@ -11,7 +11,7 @@
 #include "progress.h"
 #include "voxface/train.hpp"
 
-namespace vox::cli {
+namespace vox::cli::track_cmd {
 namespace {
 
 struct TrackArgs {
@@ -60,4 +60,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"track", "Track facial points in a video (dlib landmarks, or TR-98-20's spring mesh)", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::track_cmd

@@ -18,7 +18,7 @@
 #include "voxface/cluster.hpp"
 #include "voxface/train.hpp"
 
-namespace vox::cli {
+namespace vox::cli::train_cmd {
 namespace {
 
 struct TrainArgs {
@@ -91,4 +91,4 @@ RunFunction Setup(CLI::App* app) {
 const CommandRegistrar kRegistrar({"train", "Learn a voice-to-face model from speech videos", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::train_cmd

@@ -4,7 +4,7 @@
 #include "command.h"
 #include "voxface/voxface.hpp"
 
-namespace vox::cli {
+namespace vox::cli::version_cmd {
 namespace {
 
 RunFunction Setup(CLI::App*) {
@@ -14,4 +14,4 @@ RunFunction Setup(CLI::App*) {
 const CommandRegistrar kRegistrar({"version", "Print the version", Setup});
 
 }  // namespace
-}  // namespace vox::cli
+}  // namespace vox::cli::version_cmd
