@@ -22,7 +22,7 @@ mean() {
   end=$(date +%s.%N)
   echo "scale=3; ($end - $start) / $n" | bc
 }
-libs() { LD_TRACE_LOADED_OBJECTS=1 "$1" | grep -c '=>'; }
+libs() { ldd "$1" | wc -l; }  # as docs/DEVELOPING.md counts them
 
 printf '| CLI | libraries | `version` (s) | `lipsync` 3-s clip (s) |\n|---|---|---|---|\n'
 for round in 1 2; do
