@@ -43,7 +43,7 @@ struct LibAvDevice {
   decltype(&av_input_video_device_next) video_device_next = nullptr;
 };
 
-const LibAvDevice& AvDevice(const std::string& spec = {}) {
+const LibAvDevice& AvDevice(const std::string& spec) {
   // A throw leaves the static unset, so the next call tries again.
   static const LibAvDevice loaded = [&] {
     const char* soname = "libavdevice.so." AV_STRINGIFY(LIBAVDEVICE_VERSION_MAJOR);

@@ -7,7 +7,6 @@
 // (docs/lipsync.md). The run and its log sinks are rhubarb_session.h's, the link's too; a
 // command-line mistake is voxface's usage error (exit 2), or with --machineReadable a JSON failure
 // event with Rhubarb's exit status 1, so that every stderr line stays JSON.
-#include <cctype>
 #include <iostream>
 #include <memory>
 #include <optional>

@@ -8,7 +8,6 @@
 // included (RhubarbSession::Run).
 #include "rhubarb_link.h"
 
-#include <cctype>
 #include <cstdio>
 #include <exception>
 #include <iostream>
