@@ -23,6 +23,9 @@ struct FeatureOptions {
   int64_t frames = 0;
   bool deltas = false;     // append d_ columns (rastamat 9-point deltas)
   bool normalize = false;  // per-utterance mean/variance normalisation
+  // Noise suppression of the PLP bands and the energy, as models trained since it exist use
+  // (minimum-statistics noise estimate, spectral subtraction with a floor; docs/features.md).
+  bool denoise = false;
   int lpc_order = 0;       // LPC order for lpc and lpcc
   int sample_rate = 0;     // analysis sample rate, Hz
 };

@@ -30,6 +30,7 @@ vox::features::FeaturePipelineOptions Internal(const FeatureOptions& o) {
   p.num_video_frames = o.frames;
   p.deltas = o.deltas;
   p.normalize = o.normalize;
+  p.features.noise.enabled = o.denoise;
   p.Validate();
   return p;
 }

@@ -22,7 +22,10 @@ struct MouthFeatures {
 struct VoicingOptions {
   // Speech is where the frame's log energy stands above the utterance's quiet level: the 10th
   // percentile of its frames plus this fraction of the range up to the 90th. GRID's clips have
-  // a noisy room: silences at ~22 dB, vowels at ~27 dB; 0.4 puts the line near 24 dB.
+  // a noisy room: silences at ~22 dB, vowels at ~27 dB; 0.4 puts the line near 24 dB. A model
+  // whose front end suppresses noise (features/noise_suppression.h, the default since issue 22)
+  // puts the silences up to 10 dB lower and the line with them: its cues matched GRID's
+  // silences as often (0.934 vs 0.937 of the time), and more often in 10 dB noise (0.934 vs 0.906).
   double threshold_fraction = 0.4;
   // Width of the soft step around the threshold, dB (a 1-2 dB wobble does not flip the class).
   double soft_db = 2.0;

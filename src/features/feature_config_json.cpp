@@ -18,6 +18,11 @@ nlohmann::json FeatureConfigToJson(const FeaturePipelineOptions& o) {
   // Only when set, so models without it keep their bytes.
   if (!o.normalization.stddev_floor.empty()) j["normalize_stddev_floor"] = o.normalization.stddev_floor;
   if (o.phonetic) j["phonetic"] = true;
+  if (o.features.noise.enabled) {
+    const NoiseSuppressionOptions& n = o.features.noise;
+    j["noise_suppression"] = {{"window_s", n.window_s}, {"smoothing", n.smoothing},
+                              {"subtraction", n.subtraction}, {"floor", n.floor}};
+  }
   return j;
 }
 
@@ -56,6 +61,18 @@ FeaturePipelineOptions FeatureConfigFromJson(const nlohmann::json& j) {
     if (j.contains("phonetic")) {
       if (!j.at("phonetic").is_boolean()) Fail("'phonetic' must be true or false");
       o.phonetic = j.at("phonetic").get<bool>();
+    }
+    if (j.contains("noise_suppression")) {
+      const nlohmann::json& n = j.at("noise_suppression");
+      if (!n.is_object()) Fail("'noise_suppression' must be an object");
+      NoiseSuppressionOptions& ns = o.features.noise;
+      ns.enabled = true;
+      for (auto [key, field] : {std::pair{"window_s", &ns.window_s}, {"smoothing", &ns.smoothing},
+                                {"subtraction", &ns.subtraction}, {"floor", &ns.floor}}) {
+        if (!n.contains(key) || !n.at(key).is_number())
+          Fail("'noise_suppression' needs a number '{}'", key);
+        *field = n.at(key).get<double>();
+      }
     }
     o.Validate();
     return o;

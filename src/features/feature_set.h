@@ -21,6 +21,7 @@
 #include "features/formants.h"
 #include "features/frame_analysis.h"
 #include "features/lpc.h"
+#include "features/noise_suppression.h"
 #include "features/pitch.h"
 #include "features/plp.h"
 #include "features/power_spectrum.h"
@@ -46,6 +47,9 @@ struct FeatureSetOptions {
   FormantOptions formants;          // order 2 + fs/1000
   BandEnergyOptions bands;          // 80-1000-3000-8000 Hz
   PitchOptions pitch;               // 60-500 Hz, 40 ms
+  // Off: TR-98-20's features. On: the PLP bands and the energy column are noise-suppressed
+  // (noise_suppression.h); the LPC cepstra, formants, bands and pitch are not.
+  NoiseSuppressionOptions noise;
   void Validate() const;
   // Declared here and defined in feature_set.cpp, so the one definition of each is libvoxface's,
   // which libvoxface_train calls instead of compiling an inline copy of its own.
@@ -68,9 +72,10 @@ class FeatureSet {
     PitchComputer::Scratch pitch;
     std::vector<double> power, a, formant_a, cepstrum;
   };
-  // Per utterance: the RASTA filter memory.
+  // Per utterance: the RASTA filter memory and the noise estimates.
   struct State {
     RastaFilter::State rasta;
+    NoiseSuppressor::State rasta_plp_noise, plp_noise, energy_noise;
   };
 
   FeatureSet(const FeatureSetOptions& options, int sample_rate);
@@ -102,6 +107,8 @@ class FeatureSet {
   std::unique_ptr<FormantComputer> formants_;
   std::unique_ptr<BandEnergyComputer> bands_;
   std::unique_ptr<PitchComputer> pitch_;
+  // Null unless options.noise.enabled: for the RASTA-PLP bands, the PLP bands, the energy.
+  std::unique_ptr<NoiseSuppressor> rasta_plp_noise_, plp_noise_, energy_noise_;
 };
 
 }  // namespace vox::features

@@ -120,10 +120,18 @@ PlpComputer::Scratch PlpComputer::MakeScratch() const {
 
 void PlpComputer::Compute(const double* power, RastaFilter::State* rasta_state, double* out,
                           Scratch* scratch) const {
+  Bands(power, scratch);
+  FromBands(rasta_state, out, scratch);
+}
+
+void PlpComputer::Bands(const double* power, Scratch* scratch) const {
+  // Critical-band integration (audspec).
+  filterbank_.Apply(power, scratch->bands.data());
+}
+
+void PlpComputer::FromBands(RastaFilter::State* rasta_state, double* out, Scratch* scratch) const {
   const int nb = num_bands();
   double* bands = scratch->bands.data();
-  // Critical-band integration (audspec).
-  filterbank_.Apply(power, bands);
   // RASTA on the log bands, back to linear (rastaplp.m: exp(rastafilt(log(aspectrum)))).
   if (options_.rasta) {
     VOX_ASSERT(rasta_state != nullptr);

@@ -86,6 +86,10 @@ class PlpComputer {
   // cepstra c0..c_order. `rasta_state` is required when options.rasta and ignored otherwise.
   void Compute(const double* power, RastaFilter::State* rasta_state, double* out,
                Scratch* scratch) const;
+  // Compute() in two steps, so the critical-band powers can be changed in between (noise
+  // suppression): Bands() fills scratch->bands; FromBands() continues from them.
+  void Bands(const double* power, Scratch* scratch) const;
+  void FromBands(RastaFilter::State* rasta_state, double* out, Scratch* scratch) const;
 
  private:
   PlpOptions options_;

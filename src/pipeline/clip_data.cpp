@@ -44,6 +44,11 @@ features::FeaturePipelineOptions DefaultVocalFeatures() {
   // kStddevFloorFraction), so a steady sound is not blown up.
   o.normalize = true;
   o.normalization.variance = true;
+  // Noise suppression of the PLP bands and the energy (issue 22): in noise the silences' energy
+  // reads as speech. On the 80/20 split, over three seeds, mouth_r clean 0.830 -> 0.844, the
+  // telephone band 0.806 -> 0.821, 10 dB pink noise 0.734 -> 0.744, pitch -4 st 0.810 -> 0.801
+  // (docs/train-eval.md "Noise suppression").
+  o.features.noise.enabled = true;
   return o;
 }
 

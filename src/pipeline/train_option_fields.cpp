@@ -94,6 +94,16 @@ std::vector<TrainOptionField> MakeFields() {
       VOX_FIELD(clips.features.normalization.variance)));
   variance.legacy = false;  // as DefaultVocalFeatures() had it before the option existed
   fields.push_back(std::move(variance));
+  TrainOptionField denoise = Negated(PlainField<Options>(
+      "denoise", "--no-denoise",
+      "Suppress additive noise in the PLP bands and the energy before they are normalised: each "
+      "band's noise tracked by minimum statistics over 1.5 s (Martin 2001) and subtracted with a "
+      "-10 dB floor (Berouti et al. 1979), causally, so live input gets it too; the model records "
+      "it and animate applies it. Every noise level measured, the telephone band and the other "
+      "talkers follow better, the training speaker too (docs/train-eval.md; off: as before)",
+      VOX_FIELD(clips.features.features.noise.enabled)));
+  denoise.legacy = false;  // models trained before the option existed had no noise suppression
+  fields.push_back(std::move(denoise));
   TrainOptionField phonetic = PlainField<Options>(
       "phonetic", "--phonetic",
       "Add speaker-independent phonetic evidence to the vocal HMM's features: per frame, the "

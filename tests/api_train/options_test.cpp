@@ -50,6 +50,7 @@ const std::map<std::string, std::string> kTrainDefaults = {
     {"pca_max_components", "0"},
     {"normalize_features", "true"},
     {"normalize_variance", "true"},
+    {"denoise", "true"},
     {"phonetic", "false"},
     {"augment", "speed=0.9,speed=1.1,noise=15,rate=8000"},
     {"tracker", "dlib"},

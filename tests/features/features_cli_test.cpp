@@ -80,6 +80,26 @@ TEST_F(CliTest, JsonAnalysisRateWithDeltasAndPitch) {
   EXPECT_NEAR(j["rows"][50][2].get<double>(), 150.0, 3.0);
 }
 
+// A sound as steady as the buzz reads as noise to the suppression (its power never falls below
+// itself): with --denoise its energy sits at the floor, 0.1 of the noise estimate (ln 10 lower), and the
+// pitch group is untouched.
+TEST_F(CliTest, DenoiseTakesASteadySoundToTheFloor) {
+  auto rows = [&](const std::string& extra) {
+    const fs::path out = dir / "d.json";
+    EXPECT_EQ(Cli((dir / "buzz.wav").string() + " --rate analysis --set pitch,energy " + extra + " -o " +
+                  out.string()),
+              0);
+    std::ifstream in(out);
+    return nlohmann::json::parse(in)["rows"];
+  };
+  const auto plain = rows(""), denoised = rows("--denoise");
+  ASSERT_EQ(plain.size(), denoised.size());
+  for (std::size_t k = 10; k < plain.size(); ++k) {
+    EXPECT_NEAR(plain[k][4].get<double>() - denoised[k][4].get<double>(), std::log(10.0), 0.01) << k;  // its frames vary by ~0.5 %
+    EXPECT_EQ(plain[k][2], denoised[k][2]) << k;
+  }
+}
+
 TEST_F(CliTest, NtscRateGivesRoundedFrameCount) {
   const fs::path out = dir / "f.csv";
   ASSERT_EQ(Cli((dir / "buzz.wav").string() + " --fps 30000/1001 --normalize -o " + out.string()), 0);

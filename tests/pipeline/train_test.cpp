@@ -325,6 +325,7 @@ TEST(Provenance, EveryRecordedOptionRoundTrips) {
   o.clips.augment = "noise=20+band=300-3400";
   o.clips.features.normalization.variance = false;
   o.clips.features.phonetic = true;
+  o.clips.features.features.noise.enabled = false;
   TrainedModel t;
   t.report.history.push_back({});
   const std::vector<ClipData> clips = {SyntheticClip(5, 1)};

@@ -44,6 +44,8 @@ RunFunction Setup(CLI::App* app) {
       ->check(check(&voxface::FeatureOptions::groups));
   app->add_flag("--deltas", o.deltas, "Append d_ columns (rastamat 9-point deltas)");
   app->add_flag("--normalize", o.normalize, "Per-utterance mean/variance normalisation");
+  app->add_flag("--denoise", o.denoise,
+                "Suppress additive noise in the PLP bands and energy (as trained models since it do)");
   app->add_option("--lpc-order", o.lpc_order, "LPC order for lpc and lpcc, 1-64")
       ->capture_default_str()
       ->check(check(&voxface::FeatureOptions::lpc_order));
