@@ -99,8 +99,9 @@ std::vector<TrainOptionField> MakeFields() {
       "Suppress additive noise in the PLP bands and the energy before they are normalised: each "
       "band's noise tracked by minimum statistics over 1.5 s (Martin 2001) and subtracted with a "
       "-10 dB floor (Berouti et al. 1979), causally, so live input gets it too; the model records "
-      "it and animate applies it. Every noise level measured, the telephone band and the other "
-      "talkers follow better, the training speaker too (docs/train-eval.md; off: as before)",
+      "it and animate applies it. On the 80/20 split (three seeds) the clean speech, the telephone "
+      "band and 10 dB noise follow by 0.01-0.015 of mouth_r better, 20 dB noise the same, pitch "
+      "-4 st 0.01 worse; other talkers 0.622 -> 0.632 (docs/train-eval.md; off: as before)",
       VOX_FIELD(clips.features.features.noise.enabled)));
   denoise.legacy = false;  // models trained before the option existed had no noise suppression
   fields.push_back(std::move(denoise));
