@@ -79,9 +79,9 @@ FeatureSet::FeatureSet(const FeatureSetOptions& options, int sample_rate)
         o.rasta = group == FeatureGroup::kRastaPlp;
         auto& computer = o.rasta ? rasta_plp_ : plp_;
         computer = std::make_unique<PlpComputer>(o, spectrum_.num_bins(), sample_rate);
-        if (options_.noise.enabled)
-          (o.rasta ? rasta_plp_noise_ : plp_noise_) = std::make_unique<NoiseSuppressor>(
-              options_.noise, computer->num_bands(), options_.frame.hop_s);
+        if (options_.noise.enabled && !band_noise_)  // both PLP groups have the same bands
+          band_noise_ = std::make_unique<NoiseSuppressor>(options_.noise, computer->num_bands(),
+                                                          options_.frame.hop_s);
         for (int i = 0; i < computer->num_ceps(); ++i)
           columns_.push_back(fmt::format("{}_{}", o.rasta ? "rasta_plp" : "plp", i));
         break;
@@ -146,33 +146,29 @@ std::unique_ptr<FeatureSet::Scratch> FeatureSet::MakeScratch() const {
 std::unique_ptr<FeatureSet::State> FeatureSet::MakeState() const {
   auto s = std::make_unique<State>();
   if (rasta_plp_) s->rasta = rasta_plp_->MakeRastaState();
-  if (rasta_plp_noise_) s->rasta_plp_noise = rasta_plp_noise_->MakeState();
-  if (plp_noise_) s->plp_noise = plp_noise_->MakeState();
+  if (band_noise_) s->rasta_plp_noise = s->plp_noise = band_noise_->MakeState();
   if (energy_noise_) s->energy_noise = energy_noise_->MakeState();
   return s;
 }
 
 void FeatureSet::Compute(const float* frame, const float* pitch_frame, State* state,
                          double* row, Scratch* s) const {
-  double log_energy = spectrum_.Compute(frame, s->power.data(), &s->spectrum);
-  if (energy_noise_) {
-    double total = std::exp(log_energy);
-    energy_noise_->Apply(&total, &state->energy_noise);
-    log_energy = std::log(std::max(total, 1e-10));  // powspec.m's floor, as Compute() has it
-  }
+  double total = spectrum_.Compute(frame, s->power.data(), &s->spectrum);
+  if (energy_noise_) energy_noise_->Apply(&total, &state->energy_noise);
+  const double log_energy = PowerSpectrumComputer::LogEnergy(total);
   if (lpc_) lpc_->Compute(frame, s->a.data(), &s->lpc);
   double* out = row;
   for (FeatureGroup group : options_.groups) {
     switch (group) {
       case FeatureGroup::kRastaPlp:
         rasta_plp_->Bands(s->power.data(), &s->rasta_plp);
-        if (rasta_plp_noise_) rasta_plp_noise_->Apply(s->rasta_plp.bands.data(), &state->rasta_plp_noise);
+        if (band_noise_) band_noise_->Apply(s->rasta_plp.bands.data(), &state->rasta_plp_noise);
         rasta_plp_->FromBands(&state->rasta, out, &s->rasta_plp);
         out += rasta_plp_->num_ceps();
         break;
       case FeatureGroup::kPlp:
         plp_->Bands(s->power.data(), &s->plp);
-        if (plp_noise_) plp_noise_->Apply(s->plp.bands.data(), &state->plp_noise);
+        if (band_noise_) band_noise_->Apply(s->plp.bands.data(), &state->plp_noise);
         plp_->FromBands(nullptr, out, &s->plp);
         out += plp_->num_ceps();
         break;

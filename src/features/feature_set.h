@@ -107,8 +107,9 @@ class FeatureSet {
   std::unique_ptr<FormantComputer> formants_;
   std::unique_ptr<BandEnergyComputer> bands_;
   std::unique_ptr<PitchComputer> pitch_;
-  // Null unless options.noise.enabled: for the RASTA-PLP bands, the PLP bands, the energy.
-  std::unique_ptr<NoiseSuppressor> rasta_plp_noise_, plp_noise_, energy_noise_;
+  // Null unless options.noise.enabled: for the PLP groups' Bark bands (each group its own
+  // State), and for the energy.
+  std::unique_ptr<NoiseSuppressor> band_noise_, energy_noise_;
 };
 
 }  // namespace vox::features

@@ -60,7 +60,6 @@ class NoiseSuppressor {
 
   // hop_s: the analysis frames' spacing, which turns window_s into frames.
   NoiseSuppressor(const NoiseSuppressionOptions& options, int channels, double hop_s);
-  int channels() const { return channels_; }
   int window_frames() const { return kSubWindows * sub_window_; }
   State MakeState() const;
   // power[c] <- max(power[c] - alpha N_c, beta N_c) with N_c estimated from frames <= this one.

@@ -5,8 +5,6 @@
 
 #include "features/power_spectrum.h"
 
-#include <algorithm>
-#include <cmath>
 
 #include "core/fft_planning.h"
 
@@ -44,9 +42,7 @@ double PowerSpectrumComputer::Compute(const float* samples, double* power,
     power[k] = std::norm(scratch->spectrum[k]) + floor;
     total += power[k];
   }
-  // powspec.m (2012-09-03): e = log(sum(y)) after the dither; floored so silence without
-  // dither still gives a finite value.
-  return std::log(std::max(total, 1e-10));
+  return total;
 }
 
 }  // namespace vox::features

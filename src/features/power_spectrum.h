@@ -13,6 +13,8 @@
 // The two differ by ~1e-2 in the cepstra; the fixtures decide the default.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <vector>
 
@@ -51,8 +53,12 @@ class PowerSpectrumComputer {
   const FrameLayout& layout() const { return layout_; }
   Scratch MakeScratch() const;
 
-  // samples: layout().window samples; power: num_bins() values. Returns rastamat's log energy.
+  // samples: layout().window samples; power: num_bins() values. Returns the bins' sum, the
+  // power whose LogEnergy() is rastamat's log energy (kept apart so it can be noise-suppressed).
   double Compute(const float* samples, double* power, Scratch* scratch) const;
+  // powspec.m (2012-09-03): e = log(sum(y)) after the dither; floored so silence without
+  // dither still gives a finite value.
+  static double LogEnergy(double total) { return std::log(std::max(total, 1e-10)); }
 
  private:
   FrameLayout layout_;

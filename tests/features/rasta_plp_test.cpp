@@ -42,7 +42,8 @@ Computed RunRastamatChain(const std::vector<float>& x, int rate,
                Eigen::MatrixXd(frames, plain.num_bands()), Eigen::MatrixXd(frames, 1)};
   std::vector<double> power(spectrum.num_bins()), ceps(plain.num_ceps()), bands(plain.num_bands());
   for (std::int64_t k = 0; k < frames; ++k) {
-    out.logenergy(k, 0) = spectrum.Compute(&x[k * layout.hop], power.data(), &spectrum_scratch);
+    out.logenergy(k, 0) =
+        PowerSpectrumComputer::LogEnergy(spectrum.Compute(&x[k * layout.hop], power.data(), &spectrum_scratch));
     plain.filterbank().Apply(power.data(), bands.data());
     for (int b = 0; b < plain.num_bands(); ++b) out.audspec(k, b) = bands[b];
     plain.Compute(power.data(), nullptr, ceps.data(), &plain_scratch);
